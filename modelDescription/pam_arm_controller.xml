@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM arm controller: PID, LMS-PID and ILC with rehabilitation trajectories (Chu, Lin &amp; Chen 2022)" guid="{534896e1-58a5-16a2-f1e1-0947412929d0}" description="Controller of the four joints of the PAM rehabilitation arm: PID (Eq. 40), LMS-adaptive PID (Eqs. 41-43) and iterative learning control (Eqs. 44-46, P-type or robust with zero-phase Q filter and phase lead) on trajectories planned by inverse kinematics (Tables 7-8). The learned feed-forward carries from trial to trial inside the instance." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM arm controller: PID, LMS-PID and ILC with rehabilitation trajectories (Chu, Lin &amp; Chen 2022)" guid="{ed888d7a-90f7-1248-cbd8-cddc2bc54486}" description="Controller of the four joints of the PAM rehabilitation arm: PID (Eq. 40), LMS-adaptive PID (Eqs. 41-43) and iterative learning control (Eqs. 44-46, P-type or robust with zero-phase Q filter and phase lead) on trajectories planned by inverse kinematics (Tables 7-8). The learned feed-forward carries from trial to trial inside the instance." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_controller" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -43,6 +43,7 @@
   <LogCategories>
     <Category name="logEvents" description="Initialization, steps and other events of the instance"/>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
     <Category name="logStatusError" description="Messages with status fmi2Error"/>
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
     <Category name="logAll" description="Every message"/>

@@ -1314,6 +1314,8 @@ impl<M: SlaveModel> Runtime<M> {
         self.to_master(nack(seq, self.slave_id, exp, code));
     }
 
+    // "to the master", not a conversion.
+    #[allow(clippy::wrong_self_convention)]
     fn to_master(&mut self, pdu: Pdu) {
         if let Some(master) = self.master {
             self.outbox.push((pdu.encode(), master));

@@ -10,20 +10,60 @@ use model_description::BaseType;
 
 use crate::CoSimModel;
 use crate::instance::{Instance, Refusal, check_integer, check_real};
-use crate::interface::Context;
+use crate::interface::{Context, ModelStatus, WARNING_CATEGORY};
 use crate::snapshot;
 pub use crate::state::Function;
 use crate::state::State;
 use crate::sys::*;
 
-/// An instance as the importer holds it: the callbacks and the safe instance.
+/// An instance as the importer holds it: the callbacks, the safe instance and the FMU states it
+/// handed out (freed with it by fmi2FreeInstance; a pointer not in the list is refused).
 pub struct Component<M> {
     callbacks: fmi2CallbackFunctions,
     instance_name: CString,
     inner: Instance<M>,
+    states: Vec<*mut crate::instance::Snapshot<M>>,
+}
+
+impl<M> Drop for Component<M> {
+    fn drop(&mut self) {
+        for state in self.states.drain(..) {
+            // SAFETY: every pointer in the list came from Box::into_raw in this module and is removed
+            // from the list when fmi2FreeFMUstate frees it, so each is freed exactly once.
+            drop(unsafe { Box::from_raw(state) });
+        }
+    }
+}
+
+impl<M> Component<M> {
+    /// The state behind `pointer` when this instance made it; other pointers are refused (a state
+    /// of another instance or FMU, or one already freed).
+    fn own_state(
+        &mut self,
+        pointer: fmi2FMUstate,
+    ) -> Result<&mut crate::instance::Snapshot<M>, Refusal> {
+        let pointer = pointer.cast::<crate::instance::Snapshot<M>>();
+        if pointer.is_null() {
+            return Err(Refusal::error("FMUstate is NULL"));
+        }
+        if !self.states.contains(&pointer) {
+            return Err(Refusal::error(
+                "FMUstate was not made by this instance (or was freed already)",
+            ));
+        }
+        // SAFETY: the pointer is one of this instance's live states (checked above).
+        Ok(unsafe { &mut *pointer })
+    }
+
+    fn adopt_state(&mut self, snapshot: crate::instance::Snapshot<M>) -> fmi2FMUstate {
+        let pointer = Box::into_raw(Box::new(snapshot));
+        self.states.push(pointer);
+        pointer.cast()
+    }
 }
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
+const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
@@ -70,34 +110,47 @@ impl<M: CoSimModel> Component<M> {
         );
     }
 
-    /// Errors and fatal errors are always logged; other messages when their category is enabled.
+    /// Discards, errors and fatal errors are always logged, with their status. A Discard of
+    /// fmi2DoStep leaves the instance in StepFailed (FMI 2.0 section 4.2.4); a Discard of another
+    /// function leaves its state as it was; an Error moves it to Error, a Fatal to Fatal.
     fn log_refusal(&mut self, function: Function, refusal: &Refusal) -> fmi2Status {
-        let (status, category) = if refusal.fatal {
-            (FATAL, "logStatusFatal")
-        } else {
-            (ERROR, "logStatusError")
+        let (status, category) = match refusal.status {
+            ModelStatus::Discard => (DISCARD, "logStatusDiscard"),
+            ModelStatus::Error => (ERROR, "logStatusError"),
+            ModelStatus::Fatal => (FATAL, "logStatusFatal"),
         };
         self.log(
             status,
             category,
             &format!("{}: {}", function.name(), refusal.message),
         );
-        if refusal.fatal {
-            self.inner.snapshot.state = State::Fatal;
-        } else if self.inner.state() != State::Fatal {
-            self.inner.snapshot.state = State::Error;
+        match refusal.status {
+            ModelStatus::Fatal => self.inner.snapshot.state = State::Fatal,
+            _ if self.inner.state() == State::Fatal => {}
+            ModelStatus::Discard if function == Function::DoStep => {
+                self.inner.snapshot.state = State::StepFailed
+            }
+            ModelStatus::Discard => {}
+            ModelStatus::Error => self.inner.snapshot.state = State::Error,
         }
         status
     }
 
-    fn flush_messages(&mut self) {
+    /// Sends the queued messages: warnings always (status fmi2Warning), others when their category
+    /// is enabled. Returns whether there was a warning.
+    fn flush_messages(&mut self) -> bool {
         let messages: Vec<(&'static str, String)> =
             self.inner.context.messages.borrow_mut().drain(..).collect();
+        let mut warned = false;
         for (category, message) in messages {
-            if self.inner.logs(category) {
+            if category == WARNING_CATEGORY {
+                warned = true;
+                self.log(WARNING, category, &message);
+            } else if self.inner.logs(category) {
                 self.log(OK, category, &message);
             }
         }
+        warned
     }
 
     fn log_event(&self, message: impl FnOnce() -> String) {
@@ -138,8 +191,12 @@ unsafe fn with_instance<M: CoSimModel>(
             Ok(status) => status,
             Err(refusal) => instance.log_refusal(function, &refusal),
         };
-        instance.flush_messages();
-        status
+        // A warning the model raised turns fmi2OK into fmi2Warning (statuses escalate).
+        if instance.flush_messages() && status == OK {
+            WARNING
+        } else {
+            status
+        }
     }));
     match result {
         Ok(status) => status,
@@ -147,10 +204,7 @@ unsafe fn with_instance<M: CoSimModel>(
             // SAFETY: the borrow inside the closure ended with the unwind; the Component is still
             // allocated. It may be inconsistent, which is why it goes to the Fatal state.
             let instance = unsafe { &mut *component };
-            let refusal = Refusal {
-                message: format!("panic: {}", panic_message(payload.as_ref())),
-                fatal: true,
-            };
+            let refusal = Refusal::fatal(format!("panic: {}", panic_message(payload.as_ref())));
             instance.log_refusal(function, &refusal)
         }
     }
@@ -333,6 +387,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
             callbacks,
             instance_name: name_c,
             inner: Instance::new(context, logging_on != 0),
+            states: Vec::new(),
         };
         component.log_event(|| {
             format!(
@@ -713,9 +768,9 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
             }
             let saved = comp.inner.snapshot.clone();
             if (*state).is_null() {
-                *state = Box::into_raw(Box::new(saved)).cast();
+                *state = comp.adopt_state(saved);
             } else {
-                *(*state).cast::<SavedState<M>>() = saved;
+                *comp.own_state(*state)? = saved;
             }
             Ok(OK)
         })
@@ -731,10 +786,7 @@ pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate
     unsafe {
         with_instance::<M>(c, Function::SetFmuState, |comp| {
             refuse_without_state_capability::<M>("fmi2SetFMUstate")?;
-            if state.is_null() {
-                return Err(Refusal::error("FMUstate is NULL"));
-            }
-            comp.inner.snapshot = (*state.cast::<SavedState<M>>()).clone();
+            comp.inner.snapshot = comp.own_state(state)?.clone();
             Ok(OK)
         })
     }
@@ -750,9 +802,13 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(c, Function::FreeFmuState, |_| {
+        with_instance::<M>(c, Function::FreeFmuState, |comp| {
+            refuse_without_state_capability::<M>("fmi2FreeFMUstate")?;
             if !state.is_null() && !(*state).is_null() {
-                drop(Box::from_raw((*state).cast::<SavedState<M>>()));
+                comp.own_state(*state)?;
+                let pointer = (*state).cast::<SavedState<M>>();
+                comp.states.retain(|p| *p != pointer);
+                drop(Box::from_raw(pointer));
                 *state = std::ptr::null_mut();
             }
             Ok(OK)
@@ -771,13 +827,12 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(c, Function::SerializedFmuStateSize, |_| {
+        with_instance::<M>(c, Function::SerializedFmuStateSize, |comp| {
             refuse_without_state_capability::<M>("fmi2SerializedFMUstateSize")?;
             if state.is_null() || size.is_null() {
                 return Err(Refusal::error("FMUstate or size is NULL"));
             }
-            let bytes =
-                snapshot::serialize(&*state.cast::<SavedState<M>>()).map_err(Refusal::error)?;
+            let bytes = snapshot::serialize(&*comp.own_state(state)?).map_err(Refusal::error)?;
             *size = bytes.len();
             Ok(OK)
         })
@@ -796,13 +851,10 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(c, Function::SerializeFmuState, |_| {
+        with_instance::<M>(c, Function::SerializeFmuState, |comp| {
             refuse_without_state_capability::<M>("fmi2SerializeFMUstate")?;
-            if state.is_null() {
-                return Err(Refusal::error("FMUstate is NULL"));
-            }
             let serialized =
-                snapshot::serialize(&*state.cast::<SavedState<M>>()).map_err(Refusal::error)?;
+                snapshot::serialize(&*comp.own_state(state)?).map_err(Refusal::error)?;
             if size < serialized.len() {
                 return Err(Refusal::error(format!(
                     "the buffer has {size} bytes, the serialized state needs {}",
@@ -829,7 +881,7 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(c, Function::DeserializeFmuState, |_| {
+        with_instance::<M>(c, Function::DeserializeFmuState, |comp| {
             refuse_without_state_capability::<M>("fmi2DeSerializeFMUstate")?;
             if state.is_null() {
                 return Err(Refusal::error("FMUstate is NULL"));
@@ -838,9 +890,9 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
             let restored: SavedState<M> =
                 snapshot::deserialize::<M>(data).map_err(Refusal::error)?;
             if (*state).is_null() {
-                *state = Box::into_raw(Box::new(restored)).cast();
+                *state = comp.adopt_state(restored);
             } else {
-                *(*state).cast::<SavedState<M>>() = restored;
+                *comp.own_state(*state)? = restored;
             }
             Ok(OK)
         })

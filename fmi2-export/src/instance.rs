@@ -7,7 +7,8 @@ use model_description::{BaseType, Causality, Initial, ScalarVariable, Variabilit
 use serde::{Deserialize, Serialize};
 
 use crate::CoSimModel;
-use crate::interface::{Context, ModelError, Values};
+use crate::interface::{Context, ModelError, ModelStatus, Values};
+use crate::readable;
 use crate::state::{Function, State};
 
 /// The part of an instance that an FMU state saves and restores.
@@ -74,21 +75,31 @@ pub(crate) struct Instance<M> {
 #[derive(Debug)]
 pub(crate) struct Refusal {
     pub message: String,
-    pub fatal: bool,
+    pub status: ModelStatus,
 }
 
 impl Refusal {
     pub fn error(message: impl Into<String>) -> Refusal {
         Refusal {
             message: message.into(),
-            fatal: false,
+            status: ModelStatus::Error,
+        }
+    }
+    pub fn fatal(message: impl Into<String>) -> Refusal {
+        Refusal {
+            message: message.into(),
+            status: ModelStatus::Fatal,
         }
     }
 }
 
 impl From<ModelError> for Refusal {
+    /// Keeps the model's status (Discard, Error, Fatal) and logs the message with its causes.
     fn from(e: ModelError) -> Refusal {
-        Refusal::error(e.0)
+        Refusal {
+            message: e.full_message(),
+            status: e.status(),
+        }
     }
 }
 
@@ -157,14 +168,17 @@ impl<M: CoSimModel> Instance<M> {
     ) -> Result<(), Refusal> {
         if !start_time.is_finite() {
             return Err(Refusal::error(format!(
-                "startTime {start_time} is not finite"
+                "startTime {} is not finite",
+                readable(start_time)
             )));
         }
         if let Some(stop) = stop_time
             && (!stop.is_finite() || stop < start_time)
         {
             return Err(Refusal::error(format!(
-                "stopTime {stop} is not finite or before startTime {start_time}"
+                "stopTime {} is not finite or before startTime {}",
+                readable(stop),
+                readable(start_time)
             )));
         }
         self.snapshot.clock = Clock::new(start_time, stop_time);
@@ -193,20 +207,32 @@ impl<M: CoSimModel> Instance<M> {
     pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), Refusal> {
         if !h.is_finite() || h <= 0.0 {
             return Err(Refusal::error(format!(
-                "communicationStepSize {h} must be finite and > 0"
+                "communicationStepSize {} must be finite and > 0",
+                readable(h)
+            )));
+        }
+        let max_step = M::max_communication_step();
+        if h > max_step {
+            return Err(Refusal::error(format!(
+                "communicationStepSize {} s is longer than this FMU's maximum communication step of {} s per fmi2DoStep; take several shorter steps",
+                readable(h),
+                readable(max_step)
             )));
         }
         if !current.is_finite() {
             return Err(Refusal::error(format!(
-                "currentCommunicationPoint {current} is not finite"
+                "currentCommunicationPoint {} is not finite",
+                readable(current)
             )));
         }
         let clock = self.snapshot.clock;
         let now = clock.time();
         if (current - now).abs() > clock.tolerance(now) {
             return Err(Refusal::error(format!(
-                "currentCommunicationPoint {current} is not the instance's time {now} (tolerance {})",
-                clock.tolerance(now)
+                "currentCommunicationPoint {} is not the instance's time {} (tolerance {})",
+                readable(current),
+                readable(now),
+                readable(clock.tolerance(now))
             )));
         }
         let next = clock.after(h);
@@ -214,8 +240,11 @@ impl<M: CoSimModel> Instance<M> {
             && next.time() > stop + clock.tolerance(stop)
         {
             return Err(Refusal::error(format!(
-                "a step of {h} from {now} ends at {} past the stopTime {stop} given to fmi2SetupExperiment",
-                next.time()
+                "a step of {} from {} ends at {} past the stopTime {} given to fmi2SetupExperiment",
+                readable(h),
+                readable(now),
+                readable(next.time()),
+                readable(stop)
             )));
         }
         let model = self
@@ -369,8 +398,9 @@ fn round_off(bound: f64) -> f64 {
 pub(crate) fn check_real(variable: &ScalarVariable, value: &f64) -> Result<f64, String> {
     if !value.is_finite() {
         return Err(format!(
-            "{} = {value} refused: not a finite number",
-            variable.name
+            "{} = {} refused: not a finite number",
+            variable.name,
+            readable(*value)
         ));
     }
     let mut stored = *value;
@@ -378,8 +408,10 @@ pub(crate) fn check_real(variable: &ScalarVariable, value: &f64) -> Result<f64, 
         if let Some(min) = r.min {
             if *value < min - round_off(min) {
                 return Err(format!(
-                    "{} = {value} refused: below its min {min}",
-                    variable.name
+                    "{} = {} refused: below its min {}",
+                    variable.name,
+                    readable(*value),
+                    readable(min)
                 ));
             }
             stored = stored.max(min);
@@ -387,8 +419,10 @@ pub(crate) fn check_real(variable: &ScalarVariable, value: &f64) -> Result<f64, 
         if let Some(max) = r.max {
             if *value > max + round_off(max) {
                 return Err(format!(
-                    "{} = {value} refused: above its max {max}",
-                    variable.name
+                    "{} = {} refused: above its max {}",
+                    variable.name,
+                    readable(*value),
+                    readable(max)
                 ));
             }
             stored = stored.min(max);

@@ -23,17 +23,131 @@ pub struct BoolVar(pub u32);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct StrVar(pub u32);
 
-/// An error of the model, reported to the importer as fmi2Error with the message.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct ModelError(pub String);
+/// How bad a [`ModelError`] is: the three failing statuses of FMI 2.0 (section 2.1.3). The other two,
+/// fmi2OK and fmi2Warning, are not errors: a model returns `Ok` and, for a warning, calls
+/// [`Context::warn`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum ModelStatus {
+    /// fmi2Discard: the call (a step) was not done, the instance is intact; the importer may retry with
+    /// a smaller step, restore an FMU state or stop. After fmi2DoStep the instance is in `StepFailed`.
+    Discard,
+    /// fmi2Error: the call failed; the instance is in the Error state (reset, free, inspect only).
+    Error,
+    /// fmi2Fatal: the model's state is corrupted; only fmi2FreeInstance is allowed.
+    Fatal,
+}
+
+/// An error of the model: the status it is reported with (fmi2Error unless built otherwise), the
+/// message the glue logs, and the error it came from, if any, kept for `std::error::Error::source`.
+#[derive(Clone, Debug)]
+pub struct ModelError {
+    status: ModelStatus,
+    message: String,
+    source: Option<std::sync::Arc<dyn std::error::Error + Send + Sync + 'static>>,
+}
 
 impl ModelError {
-    /// An error with this message.
+    /// An fmi2Error with this message.
     pub fn new(message: impl Into<String>) -> ModelError {
-        ModelError(message.into())
+        ModelError {
+            status: ModelStatus::Error,
+            message: message.into(),
+            source: None,
+        }
+    }
+
+    /// An fmi2Discard with this message: the step is refused, the instance stays usable.
+    pub fn discard(message: impl Into<String>) -> ModelError {
+        ModelError {
+            status: ModelStatus::Discard,
+            ..ModelError::new(message)
+        }
+    }
+
+    /// An fmi2Fatal with this message: the instance can only be freed.
+    pub fn fatal(message: impl Into<String>) -> ModelError {
+        ModelError {
+            status: ModelStatus::Fatal,
+            ..ModelError::new(message)
+        }
+    }
+
+    /// An fmi2Error from another error: its text is the message, the error itself is the source.
+    pub fn from_error(error: impl std::error::Error + Send + Sync + 'static) -> ModelError {
+        ModelError {
+            status: ModelStatus::Error,
+            message: error.to_string(),
+            source: Some(std::sync::Arc::new(error)),
+        }
+    }
+
+    /// The same error with `source` kept as its cause.
+    pub fn with_source(
+        mut self,
+        source: impl std::error::Error + Send + Sync + 'static,
+    ) -> ModelError {
+        self.source = Some(std::sync::Arc::new(source));
+        self
+    }
+
+    /// The same error reported with another status.
+    pub fn with_status(mut self, status: ModelStatus) -> ModelError {
+        self.status = status;
+        self
+    }
+
+    /// The status the glue returns for this error.
+    pub fn status(&self) -> ModelStatus {
+        self.status
+    }
+
+    /// The message as the model wrote it.
+    pub fn message(&self) -> &str {
+        &self.message
+    }
+
+    /// The message followed by every cause that it does not already contain, as logged.
+    pub fn full_message(&self) -> String {
+        let mut text = self.message.clone();
+        let mut cause: Option<&(dyn std::error::Error + 'static)> = self
+            .source
+            .as_deref()
+            .map(|e| e as &(dyn std::error::Error + 'static));
+        while let Some(error) = cause {
+            let part = error.to_string();
+            if !text.contains(&part) {
+                text.push_str(": ");
+                text.push_str(&part);
+            }
+            cause = error.source();
+        }
+        text
     }
 }
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ModelError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.source
+            .as_deref()
+            .map(|e| e as &(dyn std::error::Error + 'static))
+    }
+}
+
+impl PartialEq for ModelError {
+    /// Equal status and message (sources are not compared).
+    fn eq(&self, other: &ModelError) -> bool {
+        self.status == other.status && self.message == other.message
+    }
+}
+
+/// The log category of warnings; messages in it are always sent, with status fmi2Warning.
+pub const WARNING_CATEGORY: &str = "logStatusWarning";
 
 /// A log category the model declares (besides the standard `logStatus*` ones the glue declares).
 #[derive(Clone, Debug, PartialEq)]
@@ -59,9 +173,17 @@ pub struct Context {
 }
 
 impl Context {
-    /// Queues a debug message in `category` (sent only when that category is enabled).
+    /// Queues a debug message in `category` (sent only when that category is enabled; a message in
+    /// [`WARNING_CATEGORY`] is a warning, see [`Context::warn`]).
     pub fn log(&self, category: &'static str, message: impl Into<String>) {
         self.messages.borrow_mut().push((category, message.into()));
+    }
+
+    /// A warning: always logged with status fmi2Warning, whatever the enabled categories, and the
+    /// call that raised it returns fmi2Warning instead of fmi2OK (FMI 2.0 section 2.1.3: "things are
+    /// not quite right, but the computation can continue").
+    pub fn warn(&self, message: impl Into<String>) {
+        self.log(WARNING_CATEGORY, message);
     }
 }
 
@@ -239,12 +361,13 @@ pub struct InterfaceBuilder {
 }
 
 /// The log categories every FMU of this glue declares (the names FMI tools expect).
-pub const STANDARD_LOG_CATEGORIES: [(&str, &str); 5] = [
+pub const STANDARD_LOG_CATEGORIES: [(&str, &str); 6] = [
     (
         "logEvents",
         "Initialization, steps and other events of the instance",
     ),
     ("logStatusWarning", "Messages with status fmi2Warning"),
+    ("logStatusDiscard", "Messages with status fmi2Discard"),
     ("logStatusError", "Messages with status fmi2Error"),
     ("logStatusFatal", "Messages with status fmi2Fatal"),
     ("logAll", "Every message"),
@@ -371,6 +494,8 @@ impl InterfaceBuilder {
         self
     }
 
+    // One private constructor for every variable kind; its arguments are the columns of the table.
+    #[allow(clippy::too_many_arguments)]
     fn push(
         &mut self,
         base: BaseType,
@@ -604,7 +729,14 @@ fn explicit_initial(causality: Causality, has_start: bool) -> Option<Initial> {
 /// The units the project's FMUs use: name, SI base-unit exponents (kg, m, s, A, K, rad), factor
 /// (value_SI = factor · value) and display units (name, factor, offset). A unit outside it is declared by
 /// name only.
-const UNIT_CATALOGUE: &[(&str, [i32; 6], Option<f64>, &[(&str, f64, Option<f64>)])] = {
+type DisplayUnitEntry = (&'static str, f64, Option<f64>);
+type UnitEntry = (
+    &'static str,
+    [i32; 6],
+    Option<f64>,
+    &'static [DisplayUnitEntry],
+);
+const UNIT_CATALOGUE: &[UnitEntry] = {
     const DEG: f64 = 180.0 / std::f64::consts::PI;
     &[
         ("s", [0, 0, 1, 0, 0, 0], None, &[]),

@@ -23,10 +23,23 @@ pub mod state;
 
 pub use fmi_sys::fmi2 as sys;
 pub use interface::{
-    BoolVar, Context, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError, RealAttributes,
-    RealVar, StrVar, Values,
+    BoolVar, Context, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError, ModelStatus,
+    RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
 };
 pub use model_description;
+
+/// The default [`CoSimModel::max_communication_step`]: 10 s per fmi2DoStep.
+pub const DEFAULT_MAX_COMMUNICATION_STEP: f64 = 10.0;
+
+/// A number as people read it: `1e308`, not 309 digits; `0.01` stays `0.01`.
+pub fn readable(value: f64) -> String {
+    let magnitude = value.abs();
+    if value.is_finite() && magnitude != 0.0 && !(1e-4..1e15).contains(&magnitude) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
 
 /// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
 ///
@@ -45,8 +58,18 @@ pub trait CoSimModel:
     /// tool reads a calculated variable.
     fn initialize(values: &mut Values, context: &Context) -> Result<Self, ModelError>;
 
+    /// The longest communication step one fmi2DoStep may take, in seconds. A longer step is refused
+    /// with fmi2Error naming the step and this limit, before the model sees it: the cost of a step
+    /// grows with its length and an FMU call cannot be interrupted (issue 9, item 5). Default
+    /// [`DEFAULT_MAX_COMMUNICATION_STEP`]; a model whose step costs little may allow more.
+    fn max_communication_step() -> f64 {
+        DEFAULT_MAX_COMMUNICATION_STEP
+    }
+
     /// Advances the model from `time` to `time + step` with the inputs in `values`, then writes the
-    /// outputs at `time + step`.
+    /// outputs at `time + step`. An `Err` is returned with its [`ModelStatus`]: a
+    /// [`ModelError::discard`] leaves the instance usable (state StepFailed); a warning is
+    /// [`Context::warn`] and `Ok`.
     fn do_step(
         &mut self,
         values: &mut Values,

@@ -8,6 +8,7 @@ use sha2::{Digest, Sha256};
 
 use crate::CoSimModel;
 use crate::instance::Snapshot;
+use crate::state::{Function, State};
 
 const MAGIC: &[u8; 8] = b"PAMFMUST";
 /// Version of the byte layout; bump when it changes.
@@ -91,5 +92,69 @@ pub(crate) fn deserialize<M: CoSimModel>(all: &[u8]) -> Result<Snapshot<M>, Stri
     if Sha256::digest(covered)[..CHECKSUM_LEN] != *checksum {
         return Err("serialized state is corrupt: the checksum does not match".into());
     }
-    bincode::deserialize(payload).map_err(|e| format!("serialized state does not decode: {e}"))
+    let snapshot: Snapshot<M> = bincode::deserialize(payload)
+        .map_err(|e| format!("serialized state does not decode: {e}"))?;
+    check_snapshot::<M>(&snapshot)?;
+    Ok(snapshot)
+}
+
+/// A state with a valid checksum may still be crafted: it must hold a mode in which an FMU state can
+/// be taken (never StepInProgress or Fatal, issue 9 item 11), one value per variable of this
+/// interface, finite Reals and a clock with a finite time.
+fn check_snapshot<M: CoSimModel>(snapshot: &Snapshot<M>) -> Result<(), String> {
+    if !Function::GetFmuState.allowed_in(snapshot.state) {
+        return Err(format!(
+            "serialized state is in mode {:?}, in which no FMU state can be taken",
+            snapshot.state
+        ));
+    }
+    let expected = M::interface().start_values();
+    let counts = [
+        ("Real", snapshot.values.reals.len(), expected.reals.len()),
+        (
+            "Integer",
+            snapshot.values.integers.len(),
+            expected.integers.len(),
+        ),
+        (
+            "Boolean",
+            snapshot.values.booleans.len(),
+            expected.booleans.len(),
+        ),
+        (
+            "String",
+            snapshot.values.strings.len(),
+            expected.strings.len(),
+        ),
+    ];
+    for (kind, got, wanted) in counts {
+        if got != wanted {
+            return Err(format!(
+                "serialized state holds {got} {kind} values, this FMU has {wanted}"
+            ));
+        }
+    }
+    if let Some(vr) = snapshot.values.reals.iter().position(|v| !v.is_finite()) {
+        return Err(format!(
+            "serialized state holds a non-finite Real value (value reference {vr})"
+        ));
+    }
+    let clock = &snapshot.clock;
+    if !(clock.start_time.is_finite()
+        && clock.base_time.is_finite()
+        && clock.step.is_finite()
+        && clock.step >= 0.0
+        && clock.time().is_finite()
+        && clock.stop_time.is_none_or(f64::is_finite))
+    {
+        return Err("serialized state holds a clock with a non-finite time or step".into());
+    }
+    if matches!(snapshot.state, State::StepComplete | State::StepFailed) && snapshot.model.is_none()
+    {
+        return Err(format!(
+            "serialized state is in mode {:?} without a model",
+            snapshot.state
+        ));
+    }
+    Ok(())
 }

@@ -423,7 +423,7 @@ fn do_step_refuses_bad_steps_and_time_is_counted() {
             0.01,
             "currentCommunicationPoint 0.5 is not the instance's time 0",
         ),
-        (0.0, 10.5, "past the stopTime 10"),
+        (0.0, 10.5, "maximum communication step of 10 s"),
     ] {
         let f = Fixture::initialized();
         assert_eq!(f.step(t, h), fmi2Status_fmi2Error);
@@ -433,6 +433,14 @@ fn do_step_refuses_bad_steps_and_time_is_counted() {
             f.recorder.text()
         );
     }
+    let f = Fixture::initialized();
+    assert_eq!(f.step(0.0, 9.0), fmi2Status_fmi2OK);
+    assert_eq!(f.step(9.0, 1.5), fmi2Status_fmi2Error);
+    assert!(
+        f.recorder.text().contains("past the stopTime 10"),
+        "{}",
+        f.recorder.text()
+    );
     let f = Fixture::initialized();
     let mut t = 0.0;
     for _ in 0..1000 {

@@ -22,8 +22,8 @@ fn vr(name: &str) -> u32 {
 fn run(inst: &Instance, q: &mut [f64; 4], from: usize, n: usize) -> Vec<u64> {
     let mut trace = Vec::new();
     for k in from..from + n {
-        for i in 0..4 {
-            inst.set_real(vr(&format!("joint[{}].angle", i + 1)), q[i]);
+        for (i, angle) in q.iter().enumerate() {
+            inst.set_real(vr(&format!("joint[{}].angle", i + 1)), *angle);
         }
         assert_eq!(
             inst.step(k as f64 * 0.01, 0.01),

@@ -226,3 +226,31 @@ fn valve_step_raises_the_elbow() {
         "7 V on valve 4 must raise joint 4: {before} -> {after}"
     );
 }
+
+/// Issue 9 item 5: one fmi2DoStep of 492 883 s was accepted (h = 1000 s took 17.6 s, an
+/// uninterruptible hour for the largest); now refused at once with the value and the limit.
+#[test]
+fn a_step_longer_than_the_declared_maximum_is_refused() {
+    let inst = Instance::new("plant", &guid(), None).unwrap_or_else(|r| panic!("{}", r.text()));
+    assert_eq!(
+        inst.initialize(&[], 1e6),
+        fmi2Status_fmi2OK,
+        "{}",
+        inst.recorder.text()
+    );
+    assert_eq!(inst.step(0.0, 492_883.0), fmi2Status_fmi2Error);
+    let text = inst.recorder.text();
+    assert!(text.contains("communicationStepSize 492883 s"), "{text}");
+    assert!(
+        text.contains("maximum communication step of 10 s"),
+        "{text}"
+    );
+    let inst = Instance::new("plant", &guid(), None).unwrap_or_else(|r| panic!("{}", r.text()));
+    assert_eq!(inst.initialize(&[], 10.0), fmi2Status_fmi2OK);
+    assert_eq!(
+        inst.step(0.0, 0.5),
+        fmi2Status_fmi2OK,
+        "{}",
+        inst.recorder.text()
+    );
+}

@@ -202,8 +202,11 @@ pub fn model_description_xml() -> String {
     RigModel::interface().model_description().to_xml()
 }
 
+/// `(name, value reference)` of exchanged variables, in table order.
+pub type NamedReferences = Vec<(String, u32)>;
+
 /// `(name, value reference)` of the plant inputs and outputs exchanged with the rig, in table order.
-pub fn exchanged_variables() -> (Vec<(String, u32)>, Vec<(String, u32)>) {
+pub fn exchanged_variables() -> (NamedReferences, NamedReferences) {
     let interface = &rig_interface().0;
     let of = |causality: Causality| {
         interface
@@ -311,12 +314,19 @@ fn error(message: impl Into<String>) -> ModelError {
     ModelError::new(message)
 }
 
-fn steps_of(h: f64) -> Result<u32, ModelError> {
+/// `h` in steps of the rig's resolution; `what` names the value in the error (`rig.period` or
+/// `communicationStepSize`).
+fn steps_of(what: &str, h: f64) -> Result<u32, ModelError> {
     let per_second = f64::from(RESOLUTION.1) / f64::from(RESOLUTION.0);
     let steps = (h * per_second).round();
-    if steps < 1.0 || (steps - h * per_second).abs() > 1e-6 || steps > f64::from(u32::MAX) {
+    if !steps.is_finite()
+        || steps < 1.0
+        || (steps - h * per_second).abs() > 1e-6
+        || steps > f64::from(u32::MAX)
+    {
         return Err(error(format!(
-            "communicationStepSize {h} s is not a whole number of the rig's 1 ms resolution"
+            "{what} {} s is not a whole number of the rig's 1 ms resolution",
+            fmi2_export::readable(h)
         )));
     }
     Ok(steps as u32)
@@ -363,10 +373,8 @@ impl RigModel {
                 )))
             }
             LinkLoss::HoldLast => {
-                context.log(
-                    "logStatusWarning",
-                    format!("the link to the rig at {address} is lost ({why}); outputs are held at the last measurement"),
-                );
+                // A warning (fmi2Warning, always logged): the run goes on with frozen outputs.
+                context.warn(format!("the link to the rig at {address} is lost ({why}); outputs are held at the last measurement"));
                 link.mark_lost(why);
                 let last = link.last_outputs.clone();
                 Self::write(values, link, &last);
@@ -401,7 +409,7 @@ impl CoSimModel for RigModel {
             other => return Err(error(format!("rig.on_link_loss {other} is not 1 or 2"))),
         };
         let timeout = Duration::from_secs_f64(values.real(vars.timeout));
-        let period_steps = steps_of(values.real(vars.period))?;
+        let period_steps = steps_of("rig.period", values.real(vars.period))?;
         let (inputs, outputs) = exchanged_variables();
         let mut config = MasterConfig::new(
             address,
@@ -469,9 +477,13 @@ impl CoSimModel for RigModel {
         let mut guard = lock(&self.link);
         let link = &mut *guard;
         if link.lost.is_some() {
-            // hold_last after a lost link: nothing is sent any more.
+            // hold_last after a lost link: nothing is sent any more; every such step is fmi2Warning.
             let last = link.last_outputs.clone();
             Self::write(values, link, &last);
+            context.warn(format!(
+                "the link to the rig at {} is lost: outputs are held at the last measurement",
+                link.address
+            ));
             return Ok(());
         }
         let u = valve_commands(values, &vars.plant);
@@ -485,7 +497,7 @@ impl CoSimModel for RigModel {
                 i + 1
             )));
         }
-        let steps = steps_of(step)?;
+        let steps = steps_of("communicationStepSize", step)?;
         let Some(master) = link.master.as_mut() else {
             return Err(error(
                 "the link to the rig is closed (fmi2Terminate was called)",

@@ -247,16 +247,81 @@ fn hold_last_on_a_lost_link_freezes_the_outputs_and_says_so() {
     }
     let before = inst.get_reals(&output_vrs());
     emu.stop().unwrap();
-    assert_eq!(inst.step(0.05, 0.01), fmi2Status_fmi2OK);
-    assert_eq!(inst.step(0.06, 0.01), fmi2Status_fmi2OK);
+    inst.recorder.clear();
+    // Issue 9 item 10: a lost link with hold_last is fmi2Warning, logged with no category enabled.
+    assert_eq!(inst.step(0.05, 0.01), fmi2Status_fmi2Warning);
+    assert_eq!(inst.step(0.06, 0.01), fmi2Status_fmi2Warning);
     assert_eq!(inst.get_reals(&output_vrs()), before);
+    let warnings: Vec<_> = inst
+        .recorder
+        .messages()
+        .into_iter()
+        .filter(|m| m.status == fmi2Status_fmi2Warning)
+        .collect();
+    assert!(warnings.len() >= 2, "{}", inst.recorder.text());
+    assert!(
+        warnings[0].text.contains("is lost"),
+        "{}",
+        inst.recorder.text()
+    );
     let mut link_ok = 1;
     // SAFETY: live instance, one element.
     unsafe { fmi2_boolean(&inst, vr("rig.link_ok"), &mut link_ok) };
     assert_eq!(link_ok, 0);
 }
 
+/// Issue 9 item 12: a bad rig.period is reported as rig.period, not as communicationStepSize.
+#[test]
+fn a_bad_rig_period_is_named_rig_period() {
+    let emu = emulator(EmulatorOptions::default());
+    let setup = Setup::nrt(emu.local_addr());
+    let guid = fmu_rig::RigModel::interface().guid().to_string();
+    let inst = Instance::new(setup.name, &guid, None).unwrap_or_else(|r| panic!("{}", r.text()));
+    let address = CString::new(setup.address.as_str()).unwrap();
+    let ptr = address.as_ptr();
+    let period = 0.0105;
+    // SAFETY: live instance, one element each.
+    let status = unsafe {
+        fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2SetString(inst.c, &vr("rig.address"), 1, &ptr);
+        assert_eq!(
+            fmi2SetReal(inst.c, &vr("rig.period"), 1, &period),
+            fmi2Status_fmi2OK,
+            "{}",
+            inst.recorder.text()
+        );
+        fmi2EnterInitializationMode(inst.c);
+        fmi2ExitInitializationMode(inst.c)
+    };
+    assert_eq!(status, fmi2Status_fmi2Error);
+    let text = inst.recorder.text();
+    assert!(text.contains("rig.period 0.0105 s"), "{text}");
+    assert!(!text.contains("communicationStepSize"), "{text}");
+}
+
+/// Issue 9 item 11: the rig declares no FMU-state support, so fmi2FreeFMUstate refuses any pointer
+/// (it freed whatever it was given before).
+#[test]
+fn the_rig_refuses_to_free_an_fmu_state() {
+    let guid = fmu_rig::RigModel::interface().guid().to_string();
+    let inst = Instance::new("rig", &guid, None).unwrap_or_else(|r| panic!("{}", r.text()));
+    let mut bogus = Box::into_raw(Box::new([0u8; 64])).cast::<std::ffi::c_void>();
+    let kept = bogus;
+    // SAFETY: live instance; the pointer is ours and must not be freed by the FMU.
+    let status = unsafe { fmi2FreeFMUstate(inst.c, &mut bogus) };
+    assert_eq!(status, fmi2Status_fmi2Error);
+    assert_eq!(bogus, kept, "the pointer is left alone");
+    assert!(
+        inst.recorder.text().contains("canGetAndSetFMUstate"),
+        "{}",
+        inst.recorder.text()
+    );
+    // SAFETY: allocated above by Box::into_raw, not freed by the FMU.
+    drop(unsafe { Box::from_raw(kept.cast::<[u8; 64]>()) });
+}
+
 unsafe extern "C" {
+    fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status;
     fn fmi2GetBoolean(
         c: fmi2Component,
         vr: *const fmi2ValueReference,
@@ -274,13 +339,15 @@ unsafe fn fmi2_boolean(inst: &Instance, vr: u32, out: &mut fmi2Boolean) {
 /// completes and every output of every step is the simulated plant's (no stale data).
 #[test]
 fn five_percent_loss_and_reordering_complete_with_fresh_data_only() {
-    let mut options = EmulatorOptions::default();
-    options.faults = FaultConfig {
-        seed: 42,
-        drop: 0.05,
-        delay: 0.05,
-        max_delay: Duration::from_millis(5),
-        duplicate: 0.02,
+    let options = EmulatorOptions {
+        faults: FaultConfig {
+            seed: 42,
+            drop: 0.05,
+            delay: 0.05,
+            max_delay: Duration::from_millis(5),
+            duplicate: 0.02,
+        },
+        ..EmulatorOptions::default()
     };
     let mut emu = emulator(options);
     let (inst, status) = start(&Setup::nrt(emu.local_addr()));
@@ -370,8 +437,10 @@ fn datagrams_from_a_foreign_address_or_another_registration_are_ignored_and_coun
 /// next step of the FMU is an error within its timeout.
 #[test]
 fn the_emulator_centres_the_valves_when_the_master_falls_silent() {
-    let mut options = EmulatorOptions::default();
-    options.watchdog = Some(Duration::from_millis(150));
+    let options = EmulatorOptions {
+        watchdog: Some(Duration::from_millis(150)),
+        ..EmulatorOptions::default()
+    };
     let mut emu = emulator(options);
     let (inst, status) = start(&Setup::nrt(emu.local_addr()));
     assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());

@@ -55,12 +55,15 @@ pub fn combinations(parameters: &[SweepParameter]) -> Vec<Vec<(String, String)>>
 }
 
 /// Runs every combination; results in combination order. `jobs` 0 means all cores.
+/// One run of a sweep: its parameter values and its outcome.
+pub type SweepOutcome = (Vec<(String, String)>, Result<RunResult>);
+
 pub fn run_sweep(
     path: &Path,
     base: &RunOptions,
     parameters: &[SweepParameter],
     jobs: usize,
-) -> Vec<(Vec<(String, String)>, Result<RunResult>)> {
+) -> Vec<SweepOutcome> {
     let runs = combinations(parameters);
     let jobs = if jobs == 0 {
         std::thread::available_parallelism()

@@ -27,6 +27,53 @@ pub enum Error {
     /// The file declares an FMI version other than 2.0.
     #[error("fmiVersion is \"{0}\", this reader supports \"2.0\" only")]
     Version(String),
+    /// The file is larger than a reader limit allows (see [`MAX_MODEL_DESCRIPTION_BYTES`] and
+    /// [`MAX_ATTRIBUTES_PER_ELEMENT`]).
+    #[error("modelDescription.xml refused: {0}")]
+    Limit(String),
+}
+
+/// The largest modelDescription.xml [`ModelDescription::from_xml`] reads (64 MiB). FMI 2.0 sets no
+/// limit; 64 MiB holds a few hundred thousand variables, and a larger file costs gigabytes to parse.
+pub const MAX_MODEL_DESCRIPTION_BYTES: usize = 64 << 20;
+
+/// The most attributes one element may carry (256). The FMI 2.0 schema defines at most 21 on any
+/// element; the limit leaves room for vendor attributes and keeps the XML reader's duplicate-attribute
+/// check (quadratic in the attributes of one element) cheap: 40 000 attributes on one element took
+/// 13 s before this limit (issue 9, item 3).
+pub const MAX_ATTRIBUTES_PER_ELEMENT: usize = 256;
+
+/// Refuses a document past the reader's limits, in one linear pass over the XML that does not check
+/// attributes for duplicates (the deserializer does that afterwards, on at most
+/// [`MAX_ATTRIBUTES_PER_ELEMENT`] per element).
+fn check_reader_limits(xml: &str) -> Result<(), Error> {
+    if xml.len() > MAX_MODEL_DESCRIPTION_BYTES {
+        return Err(Error::Limit(format!(
+            "{} bytes, more than the limit of {MAX_MODEL_DESCRIPTION_BYTES} bytes",
+            xml.len()
+        )));
+    }
+    let mut reader = quick_xml::Reader::from_str(xml);
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Start(element))
+            | Ok(quick_xml::events::Event::Empty(element)) => {
+                let count = element.attributes().with_checks(false).count();
+                if count > MAX_ATTRIBUTES_PER_ELEMENT {
+                    return Err(Error::Limit(format!(
+                        "element <{}> at byte {} has {count} attributes, more than the limit of \
+                         {MAX_ATTRIBUTES_PER_ELEMENT}",
+                        String::from_utf8_lossy(element.name().as_ref()),
+                        reader.buffer_position()
+                    )));
+                }
+            }
+            Ok(quick_xml::events::Event::Eof) => return Ok(()),
+            Ok(_) => {}
+            // Malformed XML is reported by the deserializer, with its own message.
+            Err(_) => return Ok(()),
+        }
+    }
 }
 
 macro_rules! xml_list {
@@ -759,7 +806,11 @@ mod index_list {
 
 impl ModelDescription {
     /// Reads a modelDescription.xml.
+    ///
+    /// Refused with [`Error::Limit`]: a document larger than [`MAX_MODEL_DESCRIPTION_BYTES`] or an
+    /// element with more than [`MAX_ATTRIBUTES_PER_ELEMENT`] attributes.
     pub fn from_xml(xml: &str) -> Result<ModelDescription, Error> {
+        check_reader_limits(xml)?;
         let md: ModelDescription =
             quick_xml::de::from_str(xml).map_err(|e| Error::Parse(e.to_string()))?;
         if md.fmi_version != "2.0" {

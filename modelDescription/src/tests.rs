@@ -306,3 +306,49 @@ fn refuses_other_fmi_versions_and_broken_xml() {
         Err(Error::Parse(_))
     ));
 }
+
+/// Issue 9, item 3: 40 000 attributes on one element took 13 s (the reader's duplicate-attribute
+/// check is quadratic). Now refused at once with the count and the limit; a vendor element with many
+/// (but fewer than the limit) attributes still reads.
+#[test]
+fn refuses_an_element_with_more_attributes_than_the_limit() {
+    let xml = sample().to_xml();
+    let many: String = (0..40_000).map(|i| format!(" a{i}=\"x\"")).collect();
+    let hostile = xml.replacen(
+        "<fmiModelDescription",
+        &format!("<fmiModelDescription{many}"),
+        1,
+    );
+    match ModelDescription::from_xml(&hostile) {
+        Err(Error::Limit(message)) => {
+            assert!(message.contains("has 400"), "{message}");
+            assert!(
+                message.contains(&MAX_ATTRIBUTES_PER_ELEMENT.to_string()),
+                "{message}"
+            );
+        }
+        other => panic!("expected a limit error, got {other:?}"),
+    }
+    let some: String = (0..200).map(|i| format!(" vendor{i}=\"x\"")).collect();
+    let fine = xml.replacen(
+        "<fmiModelDescription",
+        &format!("<fmiModelDescription{some}"),
+        1,
+    );
+    assert_eq!(ModelDescription::from_xml(&fine).expect("reads"), sample());
+}
+
+#[test]
+fn refuses_a_description_larger_than_the_limit() {
+    let xml = sample().to_xml();
+    let padding = " ".repeat(MAX_MODEL_DESCRIPTION_BYTES);
+    let huge = xml.replacen(
+        "<fmiModelDescription",
+        &format!("<fmiModelDescription{padding}"),
+        1,
+    );
+    match ModelDescription::from_xml(&huge) {
+        Err(Error::Limit(message)) => assert!(message.contains("bytes"), "{message}"),
+        other => panic!("expected a limit error, got {other:?}"),
+    }
+}

@@ -314,12 +314,12 @@ impl Simulation {
             .step_size
             .or(system.experiment.step_size)
             .unwrap_or(stop * 1e-2);
-        if !(step > 0.0) || !step.is_finite() {
+        if step.is_nan() || step <= 0.0 || !step.is_finite() {
             return Err(Error::Usage(format!(
                 "step size must be positive, got {step}"
             )));
         }
-        if !(stop >= start) {
+        if stop.is_nan() || start.is_nan() || stop < start {
             return Err(Error::Usage(format!(
                 "stop time {stop} is before start time {start}"
             )));
