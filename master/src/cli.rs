@@ -14,6 +14,9 @@ use crate::sweep::{SweepParameter, run_sweep};
 use crate::system::{SspWriter, SystemFile};
 use crate::{Error, Result};
 
+/// The default of `--call-timeout`: 60 s (the rig FMU waits up to its 60 s `rig.timeout`).
+pub const DEFAULT_CALL_TIMEOUT_S: f64 = 60.0;
+
 #[derive(Debug, Parser)]
 #[command(
     name = "pamsim",
@@ -21,9 +24,15 @@ use crate::{Error, Result};
     about = "FMI 2.0 Co-Simulation master: FMUs, SSP systems, experiments"
 )]
 pub struct Cli {
-    /// More log output (-v: FMU info messages, -vv: debug).
+    /// More log output (-v: FMU info messages, -vv: debug, -vvv: every FMI call with its arguments
+    /// and status).
     #[arg(short, long, action = clap::ArgAction::Count, global = true)]
     pub verbose: u8,
+    /// Time limit of one FMU call in seconds (0: none). A call that does not return in time is
+    /// reported with the FMU, instance and function; pamsim then removes its temporary folders and
+    /// exits with code 1.
+    #[arg(long, global = true, value_name = "SECONDS", default_value_t = DEFAULT_CALL_TIMEOUT_S)]
+    pub call_timeout: f64,
     #[command(subcommand)]
     pub command: Command,
 }
@@ -32,7 +41,8 @@ pub struct Cli {
 pub enum Command {
     /// Show what an FMU is: model, capabilities, default experiment, variables (like `fmpy info`).
     Info { fmu: PathBuf },
-    /// Check an FMU's archive, model description and library; exit 3 if a problem is found.
+    /// Check an FMU's archive, model description and library, or an SSP system (its SSP rules and
+    /// each component FMU); exit 3 if a problem is found.
     Validate { fmu: PathBuf },
     /// Run a system (.ssp, .ssd or a single .fmu).
     Run {
@@ -207,10 +217,21 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
     let level = match cli.verbose {
         0 => log::LevelFilter::Warn,
         1 => log::LevelFilter::Info,
-        _ => log::LevelFilter::Debug,
+        2 => log::LevelFilter::Debug,
+        _ => log::LevelFilter::Trace,
     };
     let _ = log::set_logger(Box::leak(Box::new(StderrLogger { level })))
         .map(|_| log::set_max_level(level));
+    if !(cli.call_timeout.is_finite() && cli.call_timeout >= 0.0) {
+        eprintln!(
+            "error: --call-timeout {} must be a number of seconds >= 0 (0: no limit)",
+            cli.call_timeout
+        );
+        return 2;
+    }
+    crate::importer::set_call_timeout(
+        (cli.call_timeout > 0.0).then(|| std::time::Duration::from_secs_f64(cli.call_timeout)),
+    );
     match run_command(cli.command) {
         Ok(code) => code,
         Err(error) => {
@@ -228,7 +249,11 @@ fn run_command(command: Command) -> Result<i32> {
             Ok(0)
         }
         Command::Validate { fmu } => {
-            let problems = validate_fmu(&fmu);
+            let problems = if is_system_path(&fmu) {
+                validate_system(&fmu)
+            } else {
+                validate_fmu(&fmu)
+            };
             if problems.is_empty() {
                 println!("{}: no problems found", fmu.display());
                 Ok(0)
@@ -492,6 +517,10 @@ fn report_run(outcome: &RunResult, out: Option<&Path>, plot: Option<&Path>) -> R
         outcome.wall_time.as_secs_f64(),
         stop_text(&outcome.stop)
     );
+    let warnings = crate::importer::warning_count();
+    if warnings > 0 {
+        eprintln!("warning: the FMUs reported {warnings} warning(s) (shown above)");
+    }
     match &outcome.stop {
         Stop::Finished => Ok(0),
         Stop::Discarded { .. } => {
@@ -614,10 +643,53 @@ pub fn info_text(description: &ModelDescription) -> String {
     text
 }
 
+/// Whether `path` is an SSP system: named `.ssp` or `.ssd`, or a zip holding SystemStructure.ssd.
+fn is_system_path(path: &Path) -> bool {
+    let extension = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match extension.as_deref() {
+        Some("ssp" | "ssd") => true,
+        Some("fmu") => false,
+        _ => crate::importer::archive::open_regular_file(path)
+            .ok()
+            .and_then(|file| zip::ZipArchive::new(file).ok())
+            .is_some_and(|mut zip| zip.by_name("SystemStructure.ssd").is_ok()),
+    }
+}
+
+/// `pamsim validate SYSTEM.ssp`: the SSP rules (see [`crate::system::check`]), then each component
+/// FMU as `validate X.fmu` checks it, its problems prefixed by the component.
+pub fn validate_system(path: &Path) -> Vec<String> {
+    let file = match SystemFile::open(path) {
+        Ok(file) => file,
+        Err(Error::Validation(text)) => {
+            return text
+                .lines()
+                .skip(1)
+                .map(|line| line.trim().to_string())
+                .collect();
+        }
+        Err(error) => return vec![error.to_string()],
+    };
+    let mut problems = Vec::new();
+    for component in &file.system.components {
+        let shown = file.component_display_path(component);
+        for problem in validate_fmu(&file.component_path(component)) {
+            let problem = problem.replace(
+                &file.component_path(component).display().to_string(),
+                &shown.display().to_string(),
+            );
+            problems.push(format!("component `{}`: {problem}", component.name));
+        }
+    }
+    problems
+}
+
 /// The project's checks of an FMU: archive, XML (model-description's `validate`) and library.
 pub fn validate_fmu(path: &Path) -> Vec<String> {
     let mut problems = Vec::new();
-    let description = match read_model_description_from_fmu(path) {
+    let description = match crate::importer::read_model_description_from_fmu_unchecked(path) {
         Ok(description) => description,
         Err(error) => return vec![error.to_string()],
     };
@@ -638,6 +710,7 @@ pub fn validate_fmu(path: &Path) -> Vec<String> {
     }
     match &description.co_simulation {
         None => problems.push("no CoSimulation element".into()),
+        Some(_) if !problems.is_empty() => {}
         Some(_) => match Fmu::open(path) {
             Err(error) => problems.push(error.to_string()),
             Ok(fmu) => {

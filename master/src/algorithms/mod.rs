@@ -300,7 +300,7 @@ impl Simulation {
         let fmus: Vec<Fmu> = system
             .components
             .iter()
-            .map(|c| Fmu::open(file.component_path(c)))
+            .map(|c| file.open_component(c))
             .collect::<Result<_>>()?;
         let start = options
             .start_time

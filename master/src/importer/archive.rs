@@ -5,13 +5,99 @@
 //! entries, and archives that expand past [`ExtractLimits::max_total_bytes`]. The size limit is
 //! enforced on the bytes actually inflated, not on the sizes the archive declares, so an archive that
 //! lies about its sizes is stopped too. Files are created with `create_new`, which never follows an
-//! existing link, and only below the temporary folder.
+//! existing link, and only below the temporary folder; each is synced to disk before the archive
+//! counts as extracted (a library is mapped into memory from it).
+//!
+//! Only regular files are opened as archives: a FIFO, a device or a folder is refused before it is
+//! read (opening a FIFO would block forever). Every extraction folder is registered while it lives,
+//! so that [`remove_all_temp_folders`] can remove them on an abnormal exit (a hung FMU call).
 
 use std::fs;
 use std::io::{Read, Write};
 use std::path::{Component, Path, PathBuf};
+use std::sync::Mutex;
 
 use crate::Error;
+
+/// The extraction folders alive in this process.
+static TEMP_FOLDERS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// A private temporary folder of an extracted archive, removed when dropped.
+#[derive(Debug)]
+pub struct TempFolder {
+    dir: tempfile::TempDir,
+}
+
+impl TempFolder {
+    fn new(archive_path: &Path) -> Result<TempFolder, Error> {
+        let dir = tempfile::Builder::new()
+            .prefix("pamsim-")
+            .tempdir()
+            .map_err(|e| Error::io(archive_path, e))?;
+        if let Ok(mut folders) = TEMP_FOLDERS.lock() {
+            folders.push(dir.path().to_path_buf());
+        }
+        Ok(TempFolder { dir })
+    }
+
+    pub fn path(&self) -> &Path {
+        self.dir.path()
+    }
+}
+
+impl Drop for TempFolder {
+    fn drop(&mut self) {
+        if let Ok(mut folders) = TEMP_FOLDERS.lock() {
+            folders.retain(|p| p != self.dir.path());
+        }
+    }
+}
+
+/// Removes every extraction folder of this process (for an exit that skips the destructors). Does
+/// not block: when another thread holds the registry, nothing is removed.
+pub fn remove_all_temp_folders() {
+    if let Ok(folders) = TEMP_FOLDERS.try_lock() {
+        for folder in folders.iter() {
+            let _ = fs::remove_dir_all(folder);
+        }
+    }
+}
+
+/// Opens `path` for reading if it is a regular file. Opened without blocking (O_NONBLOCK), so that
+/// a FIFO is refused rather than waited on; a folder, FIFO, device or socket gets an error that says
+/// what it is.
+pub fn open_regular_file(path: &Path) -> Result<fs::File, Error> {
+    use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
+    let refuse = |what: &str| Error::Archive {
+        path: path.to_path_buf(),
+        reason: format!("is {what}, not an archive file"),
+    };
+    let metadata = fs::metadata(path).map_err(|e| Error::io(path, e))?;
+    let kind = metadata.file_type();
+    if kind.is_dir() {
+        return Err(refuse("a directory"));
+    }
+    if kind.is_fifo() {
+        return Err(refuse("a FIFO (named pipe)"));
+    }
+    if kind.is_char_device() || kind.is_block_device() {
+        return Err(refuse("a device"));
+    }
+    if kind.is_socket() {
+        return Err(refuse("a socket"));
+    }
+    let file = fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(path)
+        .map_err(|e| Error::io(path, e))?;
+    // The path may have been replaced between the two looks: decide on the opened file.
+    let opened = file.metadata().map_err(|e| Error::io(path, e))?;
+    if !opened.is_file() {
+        return Err(refuse("not a regular file"));
+    }
+    Ok(file)
+}
 
 /// Limits applied while extracting an archive.
 #[derive(Debug, Clone, Copy)]
@@ -64,15 +150,10 @@ pub fn safe_entry_path(name: &str) -> Result<PathBuf, String> {
 }
 
 /// Extracts `archive_path` into a fresh temporary folder and returns it.
-pub fn extract_to_temp(
-    archive_path: &Path,
-    limits: ExtractLimits,
-) -> Result<tempfile::TempDir, Error> {
-    let dir = tempfile::Builder::new()
-        .prefix("pamsim-")
-        .tempdir()
-        .map_err(|e| Error::io(archive_path, e))?;
-    extract_into(archive_path, dir.path(), limits)?;
+pub fn extract_to_temp(archive_path: &Path, limits: ExtractLimits) -> Result<TempFolder, Error> {
+    let file = open_regular_file(archive_path)?;
+    let dir = TempFolder::new(archive_path)?;
+    extract_file_into(archive_path, file, dir.path(), limits)?;
     Ok(dir)
 }
 
@@ -82,11 +163,20 @@ pub fn extract_into(
     destination: &Path,
     limits: ExtractLimits,
 ) -> Result<(), Error> {
+    let file = open_regular_file(archive_path)?;
+    extract_file_into(archive_path, file, destination, limits)
+}
+
+fn extract_file_into(
+    archive_path: &Path,
+    file: fs::File,
+    destination: &Path,
+    limits: ExtractLimits,
+) -> Result<(), Error> {
     let refuse = |reason: String| Error::Archive {
         path: archive_path.to_path_buf(),
         reason,
     };
-    let file = fs::File::open(archive_path).map_err(|e| Error::io(archive_path, e))?;
     let mut archive =
         zip::ZipArchive::new(file).map_err(|e| refuse(format!("not a zip archive: {e}")))?;
     if archive.len() > limits.max_entries {
@@ -126,12 +216,15 @@ pub fn extract_into(
     let mut written_total: u64 = 0;
     for (index, relative, is_directory) in plan {
         let target = destination.join(&relative);
+        // Errors name the archive and the entry, never the temporary folder.
+        let entry_error =
+            |e: std::io::Error| refuse(format!("entry `{}`: {e}", relative.display()));
         if is_directory {
-            fs::create_dir_all(&target).map_err(|e| Error::io(&target, e))?;
+            fs::create_dir_all(&target).map_err(entry_error)?;
             continue;
         }
         if let Some(parent) = target.parent() {
-            fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
+            fs::create_dir_all(parent).map_err(entry_error)?;
         }
         let mut entry = archive
             .by_index(index)
@@ -140,7 +233,7 @@ pub fn extract_into(
             .write(true)
             .create_new(true)
             .open(&target)
-            .map_err(|e| Error::io(&target, e))?;
+            .map_err(entry_error)?;
         let remaining = limits.max_total_bytes - written_total;
         let mut limited = (&mut entry).take(remaining + 1);
         let copied = std::io::copy(&mut limited, &mut output)
@@ -154,7 +247,9 @@ pub fn extract_into(
             )));
         }
         written_total += copied;
-        output.flush().map_err(|e| Error::io(&target, e))?;
+        output.flush().map_err(entry_error)?;
+        // Fully on disk before anyone maps it (a shared library is mmapped by dlopen).
+        output.sync_all().map_err(entry_error)?;
     }
     Ok(())
 }

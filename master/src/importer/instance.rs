@@ -1,21 +1,25 @@
 //! A safe, typed FMI 2.0 Co-Simulation instance.
 //!
-//! Every C call goes through one of the small wrappers here and its status through [`Instance::check`],
-//! the one place where `fmi2Status` becomes `Result`. The callback table and the logger context are
-//! boxed and owned by the instance, so they live exactly as long as the FMU may use them; `Drop`
-//! terminates (when initialised and not failed) and frees the instance.
+//! Every C call goes through [`Instance::call`], the one choke point: it runs the call under the
+//! watchdog ([`super::call`]), logs it at `trace` level with its arguments and status (`pamsim -vvv`)
+//! and turns its `fmi2Status` into `Result`. The callback table and the logger context are boxed and
+//! owned by the instance, so they live exactly as long as the FMU may use them; `Drop` frees the FMU
+//! states this instance saved and not yet freed, terminates (when initialised and not failed) and
+//! frees the instance.
 
 use std::ffi::{CStr, CString};
 use std::sync::Arc;
 
 use fmi_sys::fmi2::{
-    fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2FMUstate,
-    fmi2Status_fmi2Discard, fmi2Status_fmi2OK, fmi2Status_fmi2Warning, fmi2String,
+    Fmi2Binding, fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2FMUstate,
+    fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2OK, fmi2Status_fmi2Warning, fmi2String,
     fmi2Type_fmi2CoSimulation,
 };
 
+use super::call::{self, Fmi2Call, list};
 use super::logging::{
-    LogContext, pamsim_allocate_memory, pamsim_free_memory, pamsim_logger, status_from_raw,
+    LogContext, count_warning, pamsim_allocate_memory, pamsim_free_memory, pamsim_logger,
+    status_from_raw,
 };
 use super::{Fmu, FmuInner, Value};
 use crate::error::Status;
@@ -32,11 +36,12 @@ enum Phase {
     Failed,
 }
 
-/// A saved FMU state (fmi2GetFMUstate). Free it with [`Instance::free_fmu_state`]; a state that is
-/// never freed is released with the instance.
+/// A saved FMU state (fmi2GetFMUstate), tied to the instance that saved it: only that instance
+/// restores or frees it, and a state never freed is released with the instance.
 #[derive(Debug)]
 pub struct FmuState {
     pointer: fmi2FMUstate,
+    owner: u64,
 }
 
 /// One Co-Simulation instance of an [`Fmu`].
@@ -49,6 +54,10 @@ pub struct Instance {
     phase: Phase,
     can_get_and_set_state: bool,
     name: String,
+    /// Process-unique id: ties FMU states to this instance, names it for the watchdog.
+    id: u64,
+    /// FMU states saved by this instance and not yet freed.
+    states: Vec<fmi2FMUstate>,
 }
 
 impl std::fmt::Debug for Instance {
@@ -63,11 +72,16 @@ impl std::fmt::Debug for Instance {
 // SAFETY: FMI 2.0 allows an instance to be used from any thread as long as calls into one instance are
 // not concurrent; `&mut self` on every call guarantees that. The callback table and logger context are
 // owned by the instance (the context is internally synchronised), and the library stays loaded
-// through the Arc. Instances are Send, not Sync.
+// through the Arc. The saved states are only handed back to this instance. Instances are Send, not
+// Sync.
 unsafe impl Send for Instance {}
 
 fn c_string(text: &str, what: &str) -> Result<CString> {
     CString::new(text).map_err(|_| Error::Usage(format!("{what} `{text}` contains a NUL byte")))
+}
+
+fn status_name(raw: fmi2Status) -> String {
+    status_from_raw(raw).to_string()
 }
 
 impl Instance {
@@ -85,20 +99,38 @@ impl Instance {
             stepFinished: None,
             componentEnvironment: &*log_context as *const LogContext as fmi2ComponentEnvironment,
         });
+        let id = call::register_instance(&inner.archive_path.display().to_string(), instance_name);
+        let visible = 0;
         // SAFETY: the strings are NUL-terminated and alive for the call; `callbacks` and the logger
         // context it points to are boxed and owned by the Instance, which frees the component first.
-        let component = unsafe {
+        let component = call::guarded(Fmi2Call::Instantiate, id, || unsafe {
             inner.binding.fmi2Instantiate(
                 name.as_ptr(),
                 fmi2Type_fmi2CoSimulation,
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &*callbacks,
-                0,
+                visible,
                 i32::from(logging_on),
             )
-        };
+        });
+        if call::tracing() {
+            call::trace(
+                instance_name,
+                Fmi2Call::Instantiate,
+                &format!(
+                    "instanceName={instance_name:?}, fmuType=fmi2CoSimulation, fmuGUID={:?}, fmuResourceLocation={:?}, visible=false, loggingOn={logging_on}",
+                    description.guid, inner.resource_uri
+                ),
+                if component.is_null() {
+                    "NULL"
+                } else {
+                    "instance"
+                },
+            );
+        }
         if component.is_null() {
+            call::unregister_instance(id);
             return Err(Error::Fmi {
                 instance: instance_name.to_string(),
                 function: "fmi2Instantiate",
@@ -121,6 +153,8 @@ impl Instance {
             phase: Phase::Instantiated,
             can_get_and_set_state,
             name: instance_name.to_string(),
+            id,
+            states: Vec::new(),
         })
     }
 
@@ -133,11 +167,38 @@ impl Instance {
         &self.fmu.description
     }
 
-    /// The one conversion of `fmi2Status` into `Result`.
+    /// The one choke point of every FMI call on the instance: runs `ffi` under the watchdog, traces
+    /// the call (`arguments` is evaluated after the call, only when tracing, so it may show outputs)
+    /// and converts the status.
+    fn call(
+        &mut self,
+        function: Fmi2Call,
+        ffi: impl FnOnce(&Fmi2Binding, fmi2Component) -> fmi2Status,
+        arguments: impl FnOnce() -> String,
+    ) -> Result<()> {
+        let binding = &self.fmu.binding;
+        let component = self.component;
+        let raw = call::guarded(function, self.id, || ffi(binding, component));
+        if call::tracing() {
+            call::trace(&self.name, function, &arguments(), &status_name(raw));
+        }
+        self.check(function.name(), raw)
+    }
+
+    /// The one conversion of `fmi2Status` into `Result`. A Warning is reported (logged and counted)
+    /// and passes; a Discard leaves the instance usable; worse fails the instance.
     fn check(&mut self, function: &'static str, raw: u32) -> Result<()> {
         #[allow(non_upper_case_globals)]
         match raw {
-            fmi2Status_fmi2OK | fmi2Status_fmi2Warning => Ok(()),
+            fmi2Status_fmi2OK => Ok(()),
+            fmi2Status_fmi2Warning => {
+                if !self.log_context.take_warned() {
+                    count_warning();
+                    log::warn!(target: "pamsim::fmu", "[{}] {function} returned fmi2Warning", self.name);
+                }
+                let _ = self.log_context.take_last_problem();
+                Ok(())
+            }
             fmi2Status_fmi2Discard => Err(Error::Discard {
                 instance: self.name.clone(),
                 function,
@@ -171,13 +232,14 @@ impl Instance {
         if self.fmu.binding.fmi2SetDebugLogging.is_err() {
             return Ok(());
         }
-        // SAFETY: valid component; zero categories means all categories (nullptr allowed then).
-        let status = unsafe {
-            self.fmu
-                .binding
-                .fmi2SetDebugLogging(self.component, i32::from(on), 0, std::ptr::null())
-        };
-        self.check("fmi2SetDebugLogging", status)
+        self.call(
+            Fmi2Call::SetDebugLogging,
+            // SAFETY: valid component; zero categories means all categories (nullptr allowed then).
+            |binding, component| unsafe {
+                binding.fmi2SetDebugLogging(component, i32::from(on), 0, std::ptr::null())
+            },
+            || format!("loggingOn={on}, nCategories=0"),
+        )
     }
 
     pub fn setup_experiment(
@@ -187,34 +249,43 @@ impl Instance {
         stop_time: Option<f64>,
     ) -> Result<()> {
         self.refuse_if_failed("fmi2SetupExperiment")?;
-        // SAFETY: valid component, plain values.
-        let status = unsafe {
-            self.fmu.binding.fmi2SetupExperiment(
-                self.component,
-                i32::from(tolerance.is_some()),
-                tolerance.unwrap_or(0.0),
-                start_time,
-                i32::from(stop_time.is_some()),
-                stop_time.unwrap_or(0.0),
-            )
-        };
-        self.check("fmi2SetupExperiment", status)
+        self.call(
+            Fmi2Call::SetupExperiment,
+            // SAFETY: valid component, plain values.
+            |binding, component| unsafe {
+                binding.fmi2SetupExperiment(
+                    component,
+                    i32::from(tolerance.is_some()),
+                    tolerance.unwrap_or(0.0),
+                    start_time,
+                    i32::from(stop_time.is_some()),
+                    stop_time.unwrap_or(0.0),
+                )
+            },
+            || format!("tolerance={tolerance:?}, startTime={start_time:?}, stopTime={stop_time:?}"),
+        )
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
         self.refuse_if_failed("fmi2EnterInitializationMode")?;
-        // SAFETY: valid component.
-        let status = unsafe { self.fmu.binding.fmi2EnterInitializationMode(self.component) };
-        self.check("fmi2EnterInitializationMode", status)?;
+        self.call(
+            Fmi2Call::EnterInitializationMode,
+            // SAFETY: valid component.
+            |binding, component| unsafe { binding.fmi2EnterInitializationMode(component) },
+            String::new,
+        )?;
         self.phase = Phase::Initialization;
         Ok(())
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
         self.refuse_if_failed("fmi2ExitInitializationMode")?;
-        // SAFETY: valid component.
-        let status = unsafe { self.fmu.binding.fmi2ExitInitializationMode(self.component) };
-        self.check("fmi2ExitInitializationMode", status)?;
+        self.call(
+            Fmi2Call::ExitInitializationMode,
+            // SAFETY: valid component.
+            |binding, component| unsafe { binding.fmi2ExitInitializationMode(component) },
+            String::new,
+        )?;
         self.phase = Phase::StepMode;
         Ok(())
     }
@@ -223,9 +294,12 @@ impl Instance {
         if matches!(self.phase, Phase::Terminated | Phase::Failed) {
             return Ok(());
         }
-        // SAFETY: valid component.
-        let status = unsafe { self.fmu.binding.fmi2Terminate(self.component) };
-        self.check("fmi2Terminate", status)?;
+        self.call(
+            Fmi2Call::Terminate,
+            // SAFETY: valid component.
+            |binding, component| unsafe { binding.fmi2Terminate(component) },
+            String::new,
+        )?;
         self.phase = Phase::Terminated;
         Ok(())
     }
@@ -238,9 +312,12 @@ impl Instance {
                 what: "fmi2Reset".into(),
             });
         }
-        // SAFETY: valid component; fmi2Reset is exported (checked above).
-        let status = unsafe { self.fmu.binding.fmi2Reset(self.component) };
-        self.check("fmi2Reset", status)?;
+        self.call(
+            Fmi2Call::Reset,
+            // SAFETY: valid component; fmi2Reset is exported (checked above).
+            |binding, component| unsafe { binding.fmi2Reset(component) },
+            String::new,
+        )?;
         self.phase = Phase::Instantiated;
         Ok(())
     }
@@ -254,16 +331,23 @@ impl Instance {
         no_set_fmu_state_prior: bool,
     ) -> Result<()> {
         self.refuse_if_failed("fmi2DoStep")?;
-        // SAFETY: valid component, plain values.
-        let status = unsafe {
-            self.fmu.binding.fmi2DoStep(
-                self.component,
-                current_time,
-                step_size,
-                i32::from(no_set_fmu_state_prior),
-            )
-        };
-        self.check("fmi2DoStep", status)
+        self.call(
+            Fmi2Call::DoStep,
+            // SAFETY: valid component, plain values.
+            |binding, component| unsafe {
+                binding.fmi2DoStep(
+                    component,
+                    current_time,
+                    step_size,
+                    i32::from(no_set_fmu_state_prior),
+                )
+            },
+            || {
+                format!(
+                    "currentCommunicationPoint={current_time:?}, communicationStepSize={step_size:?}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior}"
+                )
+            },
+        )
     }
 
     pub fn get_real(&mut self, references: &[u32], values: &mut [f64]) -> Result<()> {
@@ -275,16 +359,15 @@ impl Instance {
         if references.is_empty() {
             return Ok(());
         }
-        // SAFETY: both buffers hold `references.len()` elements.
-        let status = unsafe {
-            self.fmu.binding.fmi2GetReal(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetReal", status)
+        let out = values.as_mut_ptr();
+        self.call(
+            Fmi2Call::GetReal,
+            // SAFETY: both buffers hold `references.len()` elements.
+            |binding, component| unsafe {
+                binding.fmi2GetReal(component, references.as_ptr(), references.len(), out)
+            },
+            || format!("vr={}, value={}", list(references), list(values)),
+        )
     }
 
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Result<()> {
@@ -296,16 +379,19 @@ impl Instance {
         if references.is_empty() {
             return Ok(());
         }
-        // SAFETY: both buffers hold `references.len()` elements and are only read.
-        let status = unsafe {
-            self.fmu.binding.fmi2SetReal(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetReal", status)
+        self.call(
+            Fmi2Call::SetReal,
+            // SAFETY: both buffers hold `references.len()` elements and are only read.
+            |binding, component| unsafe {
+                binding.fmi2SetReal(
+                    component,
+                    references.as_ptr(),
+                    references.len(),
+                    values.as_ptr(),
+                )
+            },
+            || format!("vr={}, value={}", list(references), list(values)),
+        )
     }
 
     pub fn get_integer(&mut self, references: &[u32], values: &mut [i32]) -> Result<()> {
@@ -317,16 +403,15 @@ impl Instance {
         if references.is_empty() {
             return Ok(());
         }
-        // SAFETY: both buffers hold `references.len()` elements.
-        let status = unsafe {
-            self.fmu.binding.fmi2GetInteger(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetInteger", status)
+        let out = values.as_mut_ptr();
+        self.call(
+            Fmi2Call::GetInteger,
+            // SAFETY: both buffers hold `references.len()` elements.
+            |binding, component| unsafe {
+                binding.fmi2GetInteger(component, references.as_ptr(), references.len(), out)
+            },
+            || format!("vr={}, value={}", list(references), list(values)),
+        )
     }
 
     pub fn set_integer(&mut self, references: &[u32], values: &[i32]) -> Result<()> {
@@ -338,16 +423,19 @@ impl Instance {
         if references.is_empty() {
             return Ok(());
         }
-        // SAFETY: both buffers hold `references.len()` elements and are only read.
-        let status = unsafe {
-            self.fmu.binding.fmi2SetInteger(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetInteger", status)
+        self.call(
+            Fmi2Call::SetInteger,
+            // SAFETY: both buffers hold `references.len()` elements and are only read.
+            |binding, component| unsafe {
+                binding.fmi2SetInteger(
+                    component,
+                    references.as_ptr(),
+                    references.len(),
+                    values.as_ptr(),
+                )
+            },
+            || format!("vr={}, value={}", list(references), list(values)),
+        )
     }
 
     pub fn get_boolean(&mut self, references: &[u32], values: &mut [bool]) -> Result<()> {
@@ -360,16 +448,15 @@ impl Instance {
             return Ok(());
         }
         let mut raw = vec![0i32; references.len()];
-        // SAFETY: both buffers hold `references.len()` elements.
-        let status = unsafe {
-            self.fmu.binding.fmi2GetBoolean(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                raw.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetBoolean", status)?;
+        let out = raw.as_mut_ptr();
+        self.call(
+            Fmi2Call::GetBoolean,
+            // SAFETY: both buffers hold `references.len()` elements.
+            |binding, component| unsafe {
+                binding.fmi2GetBoolean(component, references.as_ptr(), references.len(), out)
+            },
+            || format!("vr={}, value={}", list(references), list(&raw)),
+        )?;
         for (value, raw) in values.iter_mut().zip(raw) {
             *value = raw != 0;
         }
@@ -386,16 +473,19 @@ impl Instance {
             return Ok(());
         }
         let raw: Vec<i32> = values.iter().map(|v| i32::from(*v)).collect();
-        // SAFETY: both buffers hold `references.len()` elements and are only read.
-        let status = unsafe {
-            self.fmu.binding.fmi2SetBoolean(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                raw.as_ptr(),
-            )
-        };
-        self.check("fmi2SetBoolean", status)
+        self.call(
+            Fmi2Call::SetBoolean,
+            // SAFETY: both buffers hold `references.len()` elements and are only read.
+            |binding, component| unsafe {
+                binding.fmi2SetBoolean(
+                    component,
+                    references.as_ptr(),
+                    references.len(),
+                    raw.as_ptr(),
+                )
+            },
+            || format!("vr={}, value={}", list(references), list(values)),
+        )
     }
 
     pub fn get_string(&mut self, references: &[u32]) -> Result<Vec<String>> {
@@ -403,16 +493,16 @@ impl Instance {
             return Ok(Vec::new());
         }
         let mut raw: Vec<fmi2String> = vec![std::ptr::null(); references.len()];
-        // SAFETY: both buffers hold `references.len()` elements; the FMU fills pointers to strings it owns.
-        let status = unsafe {
-            self.fmu.binding.fmi2GetString(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                raw.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetString", status)?;
+        let out = raw.as_mut_ptr();
+        self.call(
+            Fmi2Call::GetString,
+            // SAFETY: both buffers hold `references.len()` elements; the FMU fills pointers to
+            // strings it owns.
+            |binding, component| unsafe {
+                binding.fmi2GetString(component, references.as_ptr(), references.len(), out)
+            },
+            || format!("vr={}", list(references)),
+        )?;
         Ok(raw
             .into_iter()
             .map(|pointer| {
@@ -442,17 +532,20 @@ impl Instance {
             .map(|v| c_string(v, "string value"))
             .collect::<Result<_>>()?;
         let pointers: Vec<fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
-        // SAFETY: both buffers hold `references.len()` elements; the strings outlive the call (FMI 2.0
-        // says the FMU copies them).
-        let status = unsafe {
-            self.fmu.binding.fmi2SetString(
-                self.component,
-                references.as_ptr(),
-                references.len(),
-                pointers.as_ptr(),
-            )
-        };
-        self.check("fmi2SetString", status)
+        self.call(
+            Fmi2Call::SetString,
+            // SAFETY: both buffers hold `references.len()` elements; the strings outlive the call (FMI
+            // 2.0 says the FMU copies them).
+            |binding, component| unsafe {
+                binding.fmi2SetString(
+                    component,
+                    references.as_ptr(),
+                    references.len(),
+                    pointers.as_ptr(),
+                )
+            },
+            || format!("vr={}, value={}", list(references), list(values)),
+        )
     }
 
     /// Reads one variable of any type.
@@ -508,43 +601,66 @@ impl Instance {
         Ok(())
     }
 
+    /// Refuses a state that this instance did not save, or that was freed: restoring a state of
+    /// another instance or library is undefined behaviour in C.
+    fn require_own_state(&self, state: &FmuState, function: &'static str) -> Result<()> {
+        if state.owner != self.id || !self.states.contains(&state.pointer) {
+            return Err(Error::Usage(format!(
+                "{}: {function}: the FMU state was not saved by this instance",
+                self.name
+            )));
+        }
+        Ok(())
+    }
+
     /// Saves the FMU state; refused cleanly when the FMU declares canGetAndSetFMUstate="false".
     pub fn get_fmu_state(&mut self) -> Result<FmuState> {
         self.require_state_support("fmi2GetFMUstate")?;
         self.refuse_if_failed("fmi2GetFMUstate")?;
         let mut pointer: fmi2FMUstate = std::ptr::null_mut();
-        // SAFETY: valid component; a null state asks the FMU to allocate a new one.
-        let status = unsafe {
-            self.fmu
-                .binding
-                .fmi2GetFMUstate(self.component, &mut pointer)
-        };
-        self.check("fmi2GetFMUstate", status)?;
-        Ok(FmuState { pointer })
+        let out = &mut pointer as *mut fmi2FMUstate;
+        self.call(
+            Fmi2Call::GetFmuState,
+            // SAFETY: valid component; a null state asks the FMU to allocate a new one.
+            |binding, component| unsafe { binding.fmi2GetFMUstate(component, out) },
+            || "FMUstate=NULL".into(),
+        )?;
+        self.states.push(pointer);
+        Ok(FmuState {
+            pointer,
+            owner: self.id,
+        })
     }
 
+    /// Restores a state this instance saved; a state of another instance is refused.
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<()> {
         self.require_state_support("fmi2SetFMUstate")?;
         self.refuse_if_failed("fmi2SetFMUstate")?;
-        // SAFETY: `state` was produced by fmi2GetFMUstate of an instance of this FMU.
-        let status = unsafe {
-            self.fmu
-                .binding
-                .fmi2SetFMUstate(self.component, state.pointer)
-        };
-        self.check("fmi2SetFMUstate", status)
+        self.require_own_state(state, "fmi2SetFMUstate")?;
+        let pointer = state.pointer;
+        self.call(
+            Fmi2Call::SetFmuState,
+            // SAFETY: `pointer` was produced by fmi2GetFMUstate of this instance and not freed
+            // (checked by require_own_state).
+            |binding, component| unsafe { binding.fmi2SetFMUstate(component, pointer) },
+            || format!("FMUstate={pointer:?}"),
+        )
     }
 
+    /// Frees a state this instance saved; a state of another instance is refused.
     pub fn free_fmu_state(&mut self, state: FmuState) -> Result<()> {
         self.require_state_support("fmi2FreeFMUstate")?;
+        self.require_own_state(&state, "fmi2FreeFMUstate")?;
+        self.states.retain(|p| *p != state.pointer);
         let mut pointer = state.pointer;
-        // SAFETY: `pointer` came from fmi2GetFMUstate of this instance and is freed once (moved in).
-        let status = unsafe {
-            self.fmu
-                .binding
-                .fmi2FreeFMUstate(self.component, &mut pointer)
-        };
-        self.check("fmi2FreeFMUstate", status)
+        let out = &mut pointer as *mut fmi2FMUstate;
+        self.call(
+            Fmi2Call::FreeFmuState,
+            // SAFETY: the pointer came from fmi2GetFMUstate of this instance and is freed once (it
+            // left the list above).
+            |binding, component| unsafe { binding.fmi2FreeFMUstate(component, out) },
+            || format!("FMUstate={:?}", state.pointer),
+        )
     }
 
     /// The last message of status Warning or worse that the FMU logged, if not yet reported.
@@ -555,11 +671,35 @@ impl Instance {
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        if self.phase != Phase::Failed && self.fmu.binding.fmi2FreeFMUstate.is_ok() {
+            for mut pointer in std::mem::take(&mut self.states) {
+                let out = &mut pointer as *mut fmi2FMUstate;
+                // SAFETY: a state this instance saved and did not free; freed exactly once here.
+                let _ = self.call(
+                    Fmi2Call::FreeFmuState,
+                    |binding, component| unsafe { binding.fmi2FreeFMUstate(component, out) },
+                    || "FMUstate (left by the importer)".into(),
+                );
+            }
+        }
         if matches!(self.phase, Phase::Initialization | Phase::StepMode) {
             // SAFETY: valid component in a state where fmi2Terminate is allowed; the result is ignored.
-            let _ = unsafe { self.fmu.binding.fmi2Terminate(self.component) };
+            let _ = self.call(
+                Fmi2Call::Terminate,
+                |binding, component| unsafe { binding.fmi2Terminate(component) },
+                String::new,
+            );
         }
+        let binding = &self.fmu.binding;
+        let component = self.component;
         // SAFETY: valid component, freed exactly once; the callbacks are dropped after this call.
-        unsafe { self.fmu.binding.fmi2FreeInstance(self.component) };
+        call::guarded(Fmi2Call::FreeInstance, self.id, || unsafe {
+            binding.fmi2FreeInstance(component)
+        });
+        if call::tracing() {
+            call::trace(&self.name, Fmi2Call::FreeInstance, "", "void");
+        }
+        self.log_context.flush_repeats();
+        call::unregister_instance(self.id);
     }
 }

@@ -5,9 +5,33 @@
 //! `fmi2Instantiate`: a pointer to this instance's [`LogContext`]. Messages are logged with target
 //! `pamsim::fmu`, the instance name and the category; the last message of status Warning or worse is
 //! kept so that a failing call can report the FMU's own words.
+//!
+//! Warnings and errors are always logged (level Warn and Error, shown by `pamsim` without `-v`) and
+//! counted ([`warning_count`]); a message repeated word for word by the same instance is logged once,
+//! then as "repeated N times" when another message comes or the instance is freed.
 
 use std::ffi::{CStr, c_char, c_void};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+static WARNINGS: AtomicU64 = AtomicU64::new(0);
+
+/// Warnings of every FMU in this process so far: messages logged with fmi2Warning and calls that
+/// returned fmi2Warning without a message.
+pub fn warning_count() -> u64 {
+    WARNINGS.load(Ordering::Relaxed)
+}
+
+pub(crate) fn count_warning() {
+    WARNINGS.fetch_add(1, Ordering::Relaxed);
+}
+
+/// The last message of an instance and how often it came again since.
+#[derive(Debug, Default)]
+struct Repeats {
+    last: Option<(log::Level, String)>,
+    count: u64,
+}
 
 use fmi_sys::fmi2::{fmi2ComponentEnvironment, fmi2Status};
 
@@ -18,6 +42,9 @@ use crate::error::Status;
 pub struct LogContext {
     pub instance_name: String,
     last_problem: Mutex<Option<String>>,
+    /// A warning was logged since the last [`LogContext::take_warned`].
+    warned: AtomicBool,
+    repeats: Mutex<Repeats>,
 }
 
 impl LogContext {
@@ -25,7 +52,30 @@ impl LogContext {
         LogContext {
             instance_name: instance_name.to_string(),
             last_problem: Mutex::new(None),
+            warned: AtomicBool::new(false),
+            repeats: Mutex::new(Repeats::default()),
         }
+    }
+
+    /// Whether a warning was logged since the last call.
+    pub fn take_warned(&self) -> bool {
+        self.warned.swap(false, Ordering::Relaxed)
+    }
+
+    /// Logs "repeated N times" for a message that came again and was not logged.
+    pub fn flush_repeats(&self) {
+        if let Ok(mut repeats) = self.repeats.lock() {
+            Self::report_repeats(&self.instance_name, &mut repeats);
+        }
+    }
+
+    fn report_repeats(instance_name: &str, repeats: &mut Repeats) {
+        if repeats.count > 0
+            && let Some((level, _)) = &repeats.last
+        {
+            log::log!(target: "pamsim::fmu", *level, "[{instance_name}] (the message above repeated {} more times)", repeats.count);
+        }
+        repeats.count = 0;
     }
 
     /// The last message logged with status Warning or worse, removed so it is reported once.
@@ -42,7 +92,29 @@ impl LogContext {
             Status::Warning | Status::Discard | Status::Pending => log::Level::Warn,
             Status::Error | Status::Fatal | Status::Unknown(_) => log::Level::Error,
         };
-        log::log!(target: "pamsim::fmu", level, "[{instance_name}] [{category}] {message}");
+        if status == Status::Warning {
+            count_warning();
+            self.warned.store(true, Ordering::Relaxed);
+        }
+        let repeated = match self.repeats.lock() {
+            Ok(mut repeats) => {
+                let same = repeats
+                    .last
+                    .as_ref()
+                    .is_some_and(|(l, m)| *l == level && m == message);
+                if same {
+                    repeats.count += 1;
+                } else {
+                    Self::report_repeats(instance_name, &mut repeats);
+                    repeats.last = Some((level, message.to_string()));
+                }
+                same
+            }
+            Err(_) => false,
+        };
+        if !repeated {
+            log::log!(target: "pamsim::fmu", level, "[{instance_name}] [{category}] {message}");
+        }
         if status >= Status::Warning
             && let Ok(mut guard) = self.last_problem.lock()
         {

@@ -2,6 +2,7 @@
 //! typed instances. All of pamsim's `unsafe` lives in this module.
 
 pub mod archive;
+mod call;
 mod instance;
 pub mod logging;
 
@@ -11,8 +12,10 @@ use std::sync::Arc;
 use fmi_sys::fmi2::Fmi2Binding;
 use model_description::{BaseType, ModelDescription, ScalarVariable};
 
-pub use archive::ExtractLimits;
+pub use archive::{ExtractLimits, TempFolder};
+pub use call::{Fmi2Call, set_call_timeout};
 pub use instance::{FmuState, Instance};
+pub use logging::warning_count;
 
 use crate::{Error, Result};
 
@@ -91,7 +94,7 @@ pub(crate) struct FmuInner {
     pub(crate) resource_uri: String,
     pub(crate) archive_path: PathBuf,
     pub(crate) library_path: PathBuf,
-    pub(crate) dir: tempfile::TempDir,
+    pub(crate) dir: TempFolder,
 }
 
 /// An opened FMU: extracted archive, parsed model description and loaded library.
@@ -110,23 +113,114 @@ impl std::fmt::Debug for Fmu {
     }
 }
 
-/// Reads and parses `modelDescription.xml` from an extracted FMU folder.
+/// Reads and parses `modelDescription.xml` from an extracted FMU folder and applies the
+/// `model-description` validation (value-reference and name collisions, ModelStructure indices, start
+/// values): every problem is listed in one [`Error::Validation`].
 pub fn read_model_description(archive_path: &Path, folder: &Path) -> Result<ModelDescription> {
+    let description = read_model_description_unchecked(archive_path, folder)?;
+    validated(archive_path, description)
+}
+
+fn validated(archive_path: &Path, description: ModelDescription) -> Result<ModelDescription> {
+    let problems = description.validate();
+    if problems.is_empty() {
+        return Ok(description);
+    }
+    Err(Error::Validation(format!(
+        "{}: modelDescription.xml: {} problem(s):\n  {}",
+        archive_path.display(),
+        problems.len(),
+        problems
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join("\n  ")
+    )))
+}
+
+/// Reads and parses `modelDescription.xml` from an extracted FMU folder, without the validation.
+pub fn read_model_description_unchecked(
+    archive_path: &Path,
+    folder: &Path,
+) -> Result<ModelDescription> {
     let xml_path = folder.join("modelDescription.xml");
-    let xml = std::fs::read_to_string(&xml_path).map_err(|e| Error::ModelDescription {
+    let refuse = |reason: String| Error::ModelDescription {
         path: archive_path.to_path_buf(),
-        reason: e.to_string(),
-    })?;
+        reason,
+    };
+    let size = std::fs::metadata(&xml_path)
+        .map_err(|e| refuse(format!("cannot be read: {e}")))?
+        .len();
+    if size > model_description::MAX_MODEL_DESCRIPTION_BYTES as u64 {
+        return Err(refuse(format!(
+            "{size} bytes, more than the limit of {} bytes",
+            model_description::MAX_MODEL_DESCRIPTION_BYTES
+        )));
+    }
+    let xml =
+        std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))?;
     ModelDescription::from_xml(&xml).map_err(|e| Error::ModelDescription {
         path: archive_path.to_path_buf(),
         reason: e.to_string(),
     })
 }
 
-/// Reads the model description of an `.fmu` without loading its library.
+/// Reads the model description of an `.fmu` without loading its library (validated, see
+/// [`read_model_description`]).
 pub fn read_model_description_from_fmu(path: &Path) -> Result<ModelDescription> {
     let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
     read_model_description(path, dir.path())
+}
+
+/// [`read_model_description_from_fmu`] without the validation (for `pamsim validate`, which lists
+/// the problems itself).
+pub fn read_model_description_from_fmu_unchecked(path: &Path) -> Result<ModelDescription> {
+    let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
+    read_model_description_unchecked(path, dir.path())
+}
+
+/// Reads `modelDescription.xml` straight from the `.fmu` archive at `path` (nothing extracted), at
+/// most [`model_description::MAX_MODEL_DESCRIPTION_BYTES`]; not validated.
+pub fn read_model_description_from_archive(path: &Path) -> Result<ModelDescription> {
+    use std::io::Read;
+    let refuse = |reason: String| Error::ModelDescription {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let file = archive::open_regular_file(path)?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| Error::Archive {
+        path: path.to_path_buf(),
+        reason: format!("not a zip archive: {e}"),
+    })?;
+    let entry = zip
+        .by_name("modelDescription.xml")
+        .map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    let limit = model_description::MAX_MODEL_DESCRIPTION_BYTES as u64;
+    let mut xml = String::new();
+    entry
+        .take(limit + 1)
+        .read_to_string(&mut xml)
+        .map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    if xml.len() as u64 > limit {
+        return Err(refuse(format!("more than the limit of {limit} bytes")));
+    }
+    ModelDescription::from_xml(&xml).map_err(|e| refuse(e.to_string()))
+}
+
+/// The same error naming `shown_as` where it named `path`.
+fn rename(error: Error, path: &Path, shown_as: &Path) -> Error {
+    let swap = |p: PathBuf| if p == path { shown_as.to_path_buf() } else { p };
+    match error {
+        Error::Io { path, source } => Error::Io {
+            path: swap(path),
+            source,
+        },
+        Error::Archive { path, reason } => Error::Archive {
+            path: swap(path),
+            reason,
+        },
+        other => other,
+    }
 }
 
 /// `file://` URI of a folder, percent-encoded, ending with `/`.
@@ -152,9 +246,19 @@ impl Fmu {
         Fmu::open_with_limits(path, ExtractLimits::default())
     }
 
+    /// Opens the FMU at `path` and names it `shown_as` in every error and message (an FMU inside an
+    /// `.ssp` is named `system.ssp:resources/x.fmu`, not by its temporary folder).
+    pub fn open_as(path: impl AsRef<Path>, shown_as: impl AsRef<Path>) -> Result<Fmu> {
+        Fmu::open_from(path.as_ref(), shown_as.as_ref(), ExtractLimits::default())
+    }
+
     pub fn open_with_limits(path: impl AsRef<Path>, limits: ExtractLimits) -> Result<Fmu> {
-        let archive_path = path.as_ref().to_path_buf();
-        let dir = archive::extract_to_temp(&archive_path, limits)?;
+        Fmu::open_from(path.as_ref(), path.as_ref(), limits)
+    }
+
+    fn open_from(path: &Path, shown_as: &Path, limits: ExtractLimits) -> Result<Fmu> {
+        let archive_path = shown_as.to_path_buf();
+        let dir = archive::extract_to_temp(path, limits).map_err(|e| rename(e, path, shown_as))?;
         let description = read_model_description(&archive_path, dir.path())?;
         if !description.fmi_version.starts_with("2.") {
             return Err(Error::ModelDescription {
@@ -186,6 +290,11 @@ impl Fmu {
                 reason: format!("binaries/linux64/{identifier}.so is missing"),
             });
         }
+        // dlopen maps the file: a segment past its end is a SIGBUS when touched (issue 9, item 2).
+        check_elf_file(&library_path).map_err(|reason| Error::Library {
+            path: archive_path.clone(),
+            reason: format!("binaries/linux64/{identifier}.so: {reason}"),
+        })?;
         // SAFETY: loading a shared library runs its initialisers; that is the contract of importing
         // an FMU at all. The file comes from our private folder, extracted with the checks above.
         let binding = unsafe { Fmi2Binding::new(&library_path) }.map_err(|e| Error::Library {
@@ -259,6 +368,52 @@ impl Fmu {
     pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance> {
         Instance::new(self, instance_name, logging_on)
     }
+}
+
+/// Checks that `path` is a complete 64-bit ELF file: its header, program headers and section headers
+/// parse, and every segment and section lies inside the file. A truncated library would otherwise be
+/// mapped by dlopen and crash the process with SIGBUS when a page past its end is touched.
+pub fn check_elf_file(path: &Path) -> Result<(), String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot be read: {e}"))?;
+    check_elf(&bytes)
+}
+
+/// [`check_elf_file`] on bytes in memory.
+pub fn check_elf(bytes: &[u8]) -> Result<(), String> {
+    use object::read::elf::{FileHeader, ProgramHeader, SectionHeader};
+    let length = bytes.len() as u64;
+    let broken = |what: &str, e: object::Error| {
+        format!("not a complete 64-bit ELF shared library ({length} bytes): {what}: {e}")
+    };
+    let header = object::elf::FileHeader64::<object::Endianness>::parse(bytes)
+        .map_err(|e| broken("header", e))?;
+    let endian = header.endian().map_err(|e| broken("header", e))?;
+    for segment in header
+        .program_headers(endian, bytes)
+        .map_err(|e| broken("program headers", e))?
+    {
+        let (offset, size) = segment.file_range(endian);
+        if offset.checked_add(size).is_none_or(|end| end > length) {
+            return Err(format!(
+                "a truncated ELF file: a segment spans bytes {offset}..{} but the file has {length} bytes",
+                offset.saturating_add(size)
+            ));
+        }
+    }
+    let sections = header
+        .sections(endian, bytes)
+        .map_err(|e| broken("section headers", e))?;
+    for section in sections.iter() {
+        if let Some((offset, size)) = section.file_range(endian)
+            && offset.checked_add(size).is_none_or(|end| end > length)
+        {
+            return Err(format!(
+                "a truncated ELF file: a section spans bytes {offset}..{} but the file has {length} bytes",
+                offset.saturating_add(size)
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn has_function(binding: &Fmi2Binding, name: &str) -> bool {

@@ -6,12 +6,13 @@
 //! system or component level, with `prefix`. Written by [`SspWriter`] so that FMPy's `simulate_ssp`
 //! reads the same file (see the crate README for what FMPy does and does not apply).
 
+pub mod check;
 mod read;
 mod write;
 
 use std::path::{Path, PathBuf};
 
-pub use read::{read_ssd_text, read_ssv_text};
+pub use read::{read_ssd_text, read_ssd_text_with_problems, read_ssv_text};
 pub use write::{SspWriter, ssd_xml, ssv_xml};
 
 use crate::Result;
@@ -180,7 +181,7 @@ pub struct SystemFile {
     pub system: System,
     pub path: PathBuf,
     base: PathBuf,
-    _extracted: Option<tempfile::TempDir>,
+    _extracted: Option<crate::importer::TempFolder>,
 }
 
 impl SystemFile {
@@ -237,6 +238,24 @@ impl SystemFile {
         } else {
             SystemFile::open(path)
         }
+    }
+
+    /// How errors name a component's FMU: `system.ssp:resources/plant.fmu` inside an archive (not
+    /// the temporary folder it is extracted to), else its path.
+    pub fn component_display_path(&self, component: &Component) -> PathBuf {
+        if self._extracted.is_some() {
+            PathBuf::from(format!("{}:{}", self.path.display(), component.source))
+        } else {
+            self.component_path(component)
+        }
+    }
+
+    /// Opens a component's FMU; its errors name it by [`SystemFile::component_display_path`].
+    pub fn open_component(&self, component: &Component) -> Result<crate::importer::Fmu> {
+        crate::importer::Fmu::open_as(
+            self.component_path(component),
+            self.component_display_path(component),
+        )
     }
 
     /// The absolute location of a component's FMU.

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 
-use super::{Component, Connection, Connector, ConnectorKind, SspType, System, SystemFile};
+use super::{Component, Connection, Connector, ConnectorKind, SspType, System, SystemFile, check};
 use crate::importer::archive::{ExtractLimits, extract_to_temp};
 use crate::{Error, Result};
 
@@ -64,7 +64,65 @@ struct Binding {
 }
 
 /// Parses SystemStructure.ssd. `read_source` loads a binding's `.ssv` by its `source` text.
+/// Attributes that do not parse (a `stopTime="soon"`, an Integer value `2.5`) are refused, all of
+/// them in one [`Error::Validation`], one line per problem.
 pub fn read_ssd_text(xml: &str, read_source: &dyn Fn(&str) -> Result<String>) -> Result<System> {
+    let (system, problems) = read_ssd_text_with_problems(xml, read_source)?;
+    if problems.is_empty() {
+        Ok(system)
+    } else {
+        Err(problems_error("SystemStructure.ssd", &problems))
+    }
+}
+
+/// The one error of a list of problems: a line per problem.
+pub(crate) fn problems_error(what: &str, problems: &[String]) -> Error {
+    Error::Validation(format!(
+        "{what}: {} problem(s):\n  {}",
+        problems.len(),
+        problems.join("\n  ")
+    ))
+}
+
+/// A time attribute of the SSD: a finite number, else a problem naming the attribute and the text.
+fn time_attribute(element: &BytesStart, name: &str, problems: &mut Vec<String>) -> Option<f64> {
+    let text = attribute(element, name)?;
+    match text.trim().parse::<f64>() {
+        Ok(value) if value.is_finite() => Some(value),
+        _ => {
+            problems.push(format!(
+                "{} {name}=\"{text}\" is not a finite number",
+                local_name(element)
+            ));
+            None
+        }
+    }
+}
+
+/// Whether the text of an SSV value of `value_type` parses (a problem message if not).
+fn typed_value_problem(value_type: SspType, text: &str) -> Option<String> {
+    let text = text.trim();
+    match value_type {
+        SspType::Real => match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => None,
+            _ => Some("is not a finite number".into()),
+        },
+        SspType::Integer | SspType::Enumeration => text
+            .parse::<i64>()
+            .is_err()
+            .then(|| "is not an integer".into()),
+        SspType::Boolean => (!matches!(text, "true" | "false" | "1" | "0"))
+            .then(|| "is not a Boolean (true, false, 1 or 0)".into()),
+        SspType::String => None,
+    }
+}
+
+/// [`read_ssd_text`] that returns the attribute problems instead of failing on them.
+pub fn read_ssd_text_with_problems(
+    xml: &str,
+    read_source: &dyn Fn(&str) -> Result<String>,
+) -> Result<(System, Vec<String>)> {
+    let mut problems: Vec<String> = Vec::new();
     let bad = |reason: String| Error::System(format!("SystemStructure.ssd: {reason}"));
     let mut reader = Reader::from_str(xml);
     let mut system = System::default();
@@ -201,14 +259,24 @@ pub fn read_ssd_text(xml: &str, read_source: &dyn Fn(&str) -> Result<String>) ->
                 });
             }
             "DefaultExperiment" => {
-                system.experiment.start_time =
-                    attribute(&element, "startTime").and_then(|v| v.parse().ok());
-                system.experiment.stop_time =
-                    attribute(&element, "stopTime").and_then(|v| v.parse().ok());
+                system.experiment.start_time = time_attribute(&element, "startTime", &mut problems);
+                system.experiment.stop_time = time_attribute(&element, "stopTime", &mut problems);
+                if let (Some(start), Some(stop)) =
+                    (system.experiment.start_time, system.experiment.stop_time)
+                    && stop < start
+                {
+                    problems.push(format!(
+                        "DefaultExperiment stopTime {stop} is before startTime {start}"
+                    ));
+                }
             }
             "FixedStepMaster" => {
-                system.experiment.step_size =
-                    attribute(&element, "stepSize").and_then(|v| v.parse().ok());
+                system.experiment.step_size = time_attribute(&element, "stepSize", &mut problems);
+                if let Some(step) = system.experiment.step_size
+                    && step <= 0.0
+                {
+                    problems.push(format!("FixedStepMaster stepSize {step} is not positive"));
+                }
             }
             _ => {}
         }
@@ -226,6 +294,12 @@ pub fn read_ssd_text(xml: &str, read_source: &dyn Fn(&str) -> Result<String>) ->
         }
         raw.extend(binding.inline);
         for (name, value_type, value) in raw {
+            if let Some(problem) = typed_value_problem(value_type, &value) {
+                problems.push(format!(
+                    "parameter `{name}`: {} value `{value}` {problem}",
+                    value_type.as_str()
+                ));
+            }
             let Some(relative) = name.strip_prefix(&binding.prefix) else {
                 continue;
             };
@@ -258,19 +332,19 @@ pub fn read_ssd_text(xml: &str, read_source: &dyn Fn(&str) -> Result<String>) ->
             }
         }
     }
-    Ok(system)
+    Ok((system, problems))
 }
 
 pub(super) fn open(path: &Path) -> Result<SystemFile> {
     let is_archive = {
         let mut magic = [0u8; 4];
         use std::io::Read;
-        std::fs::File::open(path)
-            .and_then(|mut f| f.read_exact(&mut magic))
+        crate::importer::archive::open_regular_file(path)?
+            .read_exact(&mut magic)
             .map_err(|e| Error::io(path, e))?;
         &magic == b"PK\x03\x04"
     };
-    let (base, extracted): (PathBuf, Option<tempfile::TempDir>) = if is_archive {
+    let (base, extracted): (PathBuf, Option<crate::importer::TempFolder>) = if is_archive {
         let dir = extract_to_temp(path, ExtractLimits::default())?;
         (dir.path().to_path_buf(), Some(dir))
     } else {
@@ -289,20 +363,77 @@ pub(super) fn open(path: &Path) -> Result<SystemFile> {
     } else {
         path.to_path_buf()
     };
-    let xml = std::fs::read_to_string(&ssd_path).map_err(|e| Error::io(&ssd_path, e))?;
+    // Errors name the .ssp and the entry, not the temporary folder.
+    let entry_error =
+        |entry: &str, e: std::io::Error| Error::System(format!("{}: {entry}: {e}", path.display()));
+    let xml = std::fs::read_to_string(&ssd_path).map_err(|e| {
+        if is_archive {
+            entry_error("SystemStructure.ssd", e)
+        } else {
+            Error::io(&ssd_path, e)
+        }
+    })?;
     let read_source = |source: &str| -> Result<String> {
         let relative = crate::importer::archive::safe_entry_path(source).map_err(Error::System)?;
         let file = base.join(relative);
-        std::fs::read_to_string(&file).map_err(|e| Error::io(&file, e))
+        std::fs::read_to_string(&file).map_err(|e| entry_error(source, e))
     };
-    let system = read_ssd_text(&xml, &read_source).map_err(|e| match e {
-        Error::System(reason) => Error::System(format!("{}: {reason}", path.display())),
-        other => other,
-    })?;
-    Ok(SystemFile {
+    let (system, mut problems) =
+        read_ssd_text_with_problems(&xml, &read_source).map_err(|e| match e {
+            Error::System(reason) => Error::System(format!("{}: {reason}", path.display())),
+            other => other,
+        })?;
+    problems.extend(check::structural_problems(&system, is_archive));
+    let file = SystemFile {
         system,
         path: path.to_path_buf(),
         base,
         _extracted: extracted,
-    })
+    };
+    // The components' model descriptions, read from the archives without extracting them.
+    let mut descriptions = Vec::new();
+    for component in &file.system.components {
+        let readable = !(is_archive
+            && problems
+                .iter()
+                .any(|p| p.contains(&format!("component `{}`: source", component.name))));
+        let description = if readable {
+            match crate::importer::read_model_description_from_archive(
+                &file.component_path(component),
+            ) {
+                Ok(description) => Some(description),
+                Err(error) => {
+                    problems.push(format!(
+                        "component `{}`: {}: {}",
+                        component.name,
+                        component.source,
+                        error_reason(&error)
+                    ));
+                    None
+                }
+            }
+        } else {
+            None
+        };
+        descriptions.push(description);
+    }
+    let references: Vec<Option<&model_description::ModelDescription>> =
+        descriptions.iter().map(Option::as_ref).collect();
+    problems.extend(check::interface_problems(&file.system, &references));
+    if problems.is_empty() {
+        Ok(file)
+    } else {
+        Err(problems_error(&path.display().to_string(), &problems))
+    }
+}
+
+/// An error's text without the temporary path it may start with.
+fn error_reason(error: &Error) -> String {
+    match error {
+        Error::Io { source, .. } => source.to_string(),
+        Error::Archive { reason, .. }
+        | Error::ModelDescription { reason, .. }
+        | Error::Library { reason, .. } => reason.clone(),
+        other => other.to_string(),
+    }
 }

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "fmi2Functions.h"
 
 #define N 16
@@ -105,6 +106,26 @@ static fmi2Status model_step(Instance *m, double t, double h) { (void)t; m->r[3]
 static void model_start(Instance *m) { m->r[1] = 1.0; m->r[2] = 0.0; }
 static void model_calculate(Instance *m) { m->r[3] = m->r[1] * m->r[2]; }
 static fmi2Status model_step(Instance *m, double t, double h) { (void)t; (void)h; model_calculate(m); return fmi2OK; }
+#elif defined(MODEL_SLEEP)
+#define GUID "{pamsim-test-sleep}"
+/* A hung FMU: doStep never returns once t reaches hang_at (vr 1). */
+static void model_start(Instance *m) { m->r[1] = 0.2; m->r[2] = 0.0; }
+static void model_calculate(Instance *m) { m->r[2] = m->time; }
+static fmi2Status model_step(Instance *m, double t, double h) {
+    (void)h;
+    if (t >= m->r[1] - 1e-12) for (;;) sleep(3600);
+    return fmi2OK;
+}
+#elif defined(MODEL_WARN)
+#define GUID "{pamsim-test-warn}"
+/* Every step returns fmi2Warning; every other step also logs why. */
+static void model_start(Instance *m) { m->r[1] = 0.0; m->r[2] = 0.0; }
+static void model_calculate(Instance *m) { m->r[2] = m->time; }
+static fmi2Status model_step(Instance *m, double t, double h) {
+    (void)h;
+    if (((int)(t * 10.0 + 0.5)) % 2 == 0) LOG(m, fmi2Warning, "logStatusWarning", "the sensor is noisy at t=%g", t);
+    return fmi2Warning;
+}
 #else
 #error "define one MODEL_*"
 #endif
@@ -179,7 +200,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_pr
     fmi2Status status;
     (void)no_prior;
     status = model_step(m, t, h);
-    if (status == fmi2OK) { m->time = t + h; model_calculate(m); }
+    if (status == fmi2OK || status == fmi2Warning) { m->time = t + h; model_calculate(m); }
     return status;
 }
 fmi2Status fmi2CancelStep(fmi2Component c) { (void)c; return fmi2Error; }

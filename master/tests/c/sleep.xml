@@ -1,0 +1,27 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Test FMU for pamsim (tests/c/test_fmu.c, -DMODEL_SLEEP). doStep hangs from t = hang_at on -->
+<fmiModelDescription fmiVersion="2.0" modelName="sleep" guid="{pamsim-test-sleep}" description="doStep hangs from t = hang_at on" generationTool="pamsim tests" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="sleep" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
+  <LogCategories>
+    <Category name="logStatusWarning"/>
+    <Category name="logStatusDiscard"/>
+    <Category name="logStatusError"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="hang_at" valueReference="1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="t" valueReference="2" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
