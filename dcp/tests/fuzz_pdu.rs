@@ -1,13 +1,13 @@
 //! Fuzz target "DCP PDUs" (issue 9): mutated datagrams, seeded from the encodings of real PDUs,
 //! never panic in `Pdu::decode`; what decodes encodes again and decodes to the same PDU.
-//! Cases: `PROPTEST_CASES` (default 512); see docs/fuzz.md for longer runs.
+//! Cases: `PROPTEST_CASES` (default 50 000); see docs/fuzz.md for longer runs.
 
 use dcp::{OpMode, Pdu, StateId, Uuid};
 use proptest::prelude::*;
 
 fn seeds() -> Vec<Vec<u8>> {
     let state_id = StateId::ALL[0];
-    let pdus = vec![
+    let pdus = [
         Pdu::StcRegister {
             pdu_seq_id: 1,
             receiver: 1,
@@ -51,7 +51,7 @@ fn cases() -> u32 {
     std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(512)
+        .unwrap_or(50_000)
 }
 
 proptest! {

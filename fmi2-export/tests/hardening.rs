@@ -410,7 +410,7 @@ fn a_crafted_state_in_step_in_progress_is_refused() {
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(256),
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000),
         ..ProptestConfig::default()
     })]
 

@@ -1,7 +1,7 @@
 //! Fuzz targets of pamsim's parsers of outside bytes (issue 9): SSD/SSV (`read_ssd_text`,
 //! `read_ssv_text`, and the structural SSP checks) and the input CSV (`InputTable::read` and its
 //! interpolation). Seeded from the repository's own systems (`dist/*.ssp` when built, and systems
-//! written by `SspWriter`); mutated bytes must never panic. Cases: `PROPTEST_CASES` (default 256);
+//! written by `SspWriter`); mutated bytes must never panic. Cases: `PROPTEST_CASES` (default 1000);
 //! see docs/fuzz.md for longer runs.
 
 use std::io::Read;
@@ -131,7 +131,7 @@ fn cases() -> u32 {
     std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(256)
+        .unwrap_or(1000)
 }
 
 fn edits() -> impl Strategy<Value = Vec<(prop::sample::Index, u8, u8)>> {

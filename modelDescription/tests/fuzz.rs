@@ -1,7 +1,7 @@
 //! Fuzz target "modelDescription XML" (issue 9): mutations of the repository's own model
 //! descriptions (the golden files of the three FMUs and the test FMUs' hand-written XML) never panic
 //! the reader; what reads also validates, writes and hashes without a panic, and what it writes
-//! reads again. Cases: `PROPTEST_CASES` (default 128); see docs/fuzz.md for longer runs.
+//! reads again. Cases: `PROPTEST_CASES` (default 2000); see docs/fuzz.md for longer runs.
 
 use model_description::{ModelDescription, guid_for};
 use proptest::prelude::*;
@@ -101,7 +101,7 @@ fn cases() -> u32 {
     std::env::var("PROPTEST_CASES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(128)
+        .unwrap_or(2000)
 }
 
 proptest! {

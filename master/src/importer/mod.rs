@@ -299,7 +299,12 @@ impl Fmu {
         // an FMU at all. The file comes from our private folder, extracted with the checks above.
         let binding = unsafe { Fmi2Binding::new(&library_path) }.map_err(|e| Error::Library {
             path: archive_path.clone(),
-            reason: format!("cannot load {identifier}.so: {e}"),
+            // The loader's message names the extracted file: name the entry instead.
+            reason: format!(
+                "cannot load {identifier}.so: {}",
+                e.to_string()
+                    .replace(&format!("{}/", dir.path().display()), "")
+            ),
         })?;
         let missing: Vec<&str> = REQUIRED_FUNCTIONS
             .iter()
