@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM arm controller: PID, LMS-PID and ILC with rehabilitation trajectories (Chu, Lin &amp; Chen 2022)" guid="{534896e1-58a5-16a2-f1e1-0947412929d0}" description="Controller of the four joints of the PAM rehabilitation arm: PID (Eq. 40), LMS-adaptive PID (Eqs. 41-43) and iterative learning control (Eqs. 44-46, P-type or robust with zero-phase Q filter and phase lead) on trajectories planned by inverse kinematics (Tables 7-8). The learned feed-forward carries from trial to trial inside the instance." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM arm controller: PID, LMS-PID and ILC with rehabilitation trajectories (Chu, Lin &amp; Chen 2022)" guid="{478b00cc-53ed-7d12-0b35-833f63eb406d}" description="Controller of the four joints of the PAM rehabilitation arm: PID (Eq. 40), LMS-adaptive PID (Eqs. 41-43) and iterative learning control (Eqs. 44-46, P-type or robust with zero-phase Q filter and phase lead) on trajectories planned by inverse kinematics (Tables 7-8). The learned feed-forward carries from trial to trial inside the instance." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_controller" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -172,184 +172,184 @@
     <ScalarVariable name="trial" valueReference="0" description="number of the trial (period of the reference) in progress, from 1" causality="output" variability="discrete" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="trajectory_file" valueReference="0" description="CSV path (absolute, or relative to the FMU's resources/ folder) when trajectory = file" causality="parameter" variability="fixed">
+    <ScalarVariable name="trajectory_file" valueReference="0" description="[S] CSV path (absolute, or relative to the FMU's resources/ folder) when trajectory = file" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="1" description="controller: 0 = PID (Eq. 40), 1 = LMS-PID (Eqs. 41-43), 2 = ILC (Eq. 46 on PID)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mode" valueReference="1" description="[S] controller: 1 = pid, 2 = lms_pid, 3 = ilc (Eq. 40; Eqs. 41-43; Eq. 46 on the PID)" causality="parameter" variability="fixed">
       <Enumeration declaredType="Mode" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="trajectory" valueReference="2" description="reference: 0 = external, 1 = sine, 2 = rehabilitation 1 (Table 7), 3 = rehabilitation 2 (Table 8), 4 = CSV file" causality="parameter" variability="fixed">
+    <ScalarVariable name="trajectory" valueReference="2" description="[S] reference: 1 = external, 2 = sine, 3 = rehabilitation_1, 4 = rehabilitation_2, 5 = file (rehabilitation 1: Table 7, rehabilitation 2: Table 8)" causality="parameter" variability="fixed">
       <Enumeration declaredType="Trajectory" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="sample_period" valueReference="40" description="communication step Ts at which the controller is stepped" causality="parameter" variability="fixed">
+    <ScalarVariable name="sample_period" valueReference="40" description="[S] communication step Ts at which the controller is stepped" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="external.period" valueReference="41" description="trial period when the reference is external" causality="parameter" variability="fixed">
+    <ScalarVariable name="external.period" valueReference="41" description="[S] trial period when the reference is external (at most 1e7 samples of sample_period)" causality="parameter" variability="fixed">
       <Real unit="s" min="0.001" max="100000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].kp" valueReference="42" description="proportional gain K_p of axis 1 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].kp" valueReference="42" description="[E] proportional gain K_p of axis 1 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].ki" valueReference="43" description="integral gain K_i of axis 1 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].ki" valueReference="43" description="[E] integral gain K_i of axis 1 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/(deg.s)" min="0" max="1000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].kd" valueReference="44" description="derivative gain K_d of axis 1 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].kd" valueReference="44" description="[P] derivative gain K_d of axis 1 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.0045"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].eta_p" valueReference="45" description="LMS convergence factor of W_p, axis 1 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].eta_p" valueReference="45" description="[P] LMS convergence factor of W_p, axis 1 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].eta_i" valueReference="46" description="LMS convergence factor of W_i, axis 1 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].eta_i" valueReference="46" description="[P] LMS convergence factor of W_i, axis 1 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/(deg3.s)" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].eta_d" valueReference="47" description="LMS convergence factor of W_d, axis 1 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].eta_d" valueReference="47" description="[P] LMS convergence factor of W_d, axis 1 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].learning_rate" valueReference="48" description="ILC learning rate L of axis 1 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].learning_rate" valueReference="48" description="[P] ILC learning rate L of axis 1 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].lms_enabled" valueReference="0" description="1: axis 1 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].lms_enabled" valueReference="0" description="[S] 1: axis 1 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].hold_angle" valueReference="49" description="angle at which the sine trajectory holds axis 1 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].hold_angle" valueReference="49" description="[P] angle at which the sine trajectory holds axis 1 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-0.08726646259971647" max="0.7853981633974483" start="0.19198621771937624"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].kp" valueReference="50" description="proportional gain K_p of axis 2 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].kp" valueReference="50" description="[P] proportional gain K_p of axis 2 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.485"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].ki" valueReference="51" description="integral gain K_i of axis 2 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].ki" valueReference="51" description="[P] integral gain K_i of axis 2 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/(deg.s)" min="0" max="1000" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].kd" valueReference="52" description="derivative gain K_d of axis 2 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].kd" valueReference="52" description="[P] derivative gain K_d of axis 2 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].eta_p" valueReference="53" description="LMS convergence factor of W_p, axis 2 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].eta_p" valueReference="53" description="[P] LMS convergence factor of W_p, axis 2 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].eta_i" valueReference="54" description="LMS convergence factor of W_i, axis 2 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].eta_i" valueReference="54" description="[P] LMS convergence factor of W_i, axis 2 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/(deg3.s)" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].eta_d" valueReference="55" description="LMS convergence factor of W_d, axis 2 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].eta_d" valueReference="55" description="[P] LMS convergence factor of W_d, axis 2 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].learning_rate" valueReference="56" description="ILC learning rate L of axis 2 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].learning_rate" valueReference="56" description="[P] ILC learning rate L of axis 2 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].lms_enabled" valueReference="1" description="1: axis 2 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].lms_enabled" valueReference="1" description="[S] 1: axis 2 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].hold_angle" valueReference="57" description="angle at which the sine trajectory holds axis 2 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].hold_angle" valueReference="57" description="[P] angle at which the sine trajectory holds axis 2 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-0.17453292519943295" max="1.7453292519943295" start="0.5759586531581288"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].kp" valueReference="58" description="proportional gain K_p of axis 3 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].kp" valueReference="58" description="[P] proportional gain K_p of axis 3 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.65"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].ki" valueReference="59" description="integral gain K_i of axis 3 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].ki" valueReference="59" description="[P] integral gain K_i of axis 3 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/(deg.s)" min="0" max="1000" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].kd" valueReference="60" description="derivative gain K_d of axis 3 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].kd" valueReference="60" description="[P] derivative gain K_d of axis 3 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.016"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].eta_p" valueReference="61" description="LMS convergence factor of W_p, axis 3 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].eta_p" valueReference="61" description="[P] LMS convergence factor of W_p, axis 3 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].eta_i" valueReference="62" description="LMS convergence factor of W_i, axis 3 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].eta_i" valueReference="62" description="[P] LMS convergence factor of W_i, axis 3 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/(deg3.s)" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].eta_d" valueReference="63" description="LMS convergence factor of W_d, axis 3 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].eta_d" valueReference="63" description="[P] LMS convergence factor of W_d, axis 3 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].learning_rate" valueReference="64" description="ILC learning rate L of axis 3 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].learning_rate" valueReference="64" description="[P] ILC learning rate L of axis 3 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].lms_enabled" valueReference="2" description="1: axis 3 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].lms_enabled" valueReference="2" description="[S] 1: axis 3 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].hold_angle" valueReference="65" description="angle at which the sine trajectory holds axis 3 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].hold_angle" valueReference="65" description="[P] angle at which the sine trajectory holds axis 3 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-0.17453292519943295" max="0.3490658503988659" start="0.30543261909900765"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].kp" valueReference="66" description="proportional gain K_p of axis 4 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].kp" valueReference="66" description="[P] proportional gain K_p of axis 4 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.365"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].ki" valueReference="67" description="integral gain K_i of axis 4 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].ki" valueReference="67" description="[P] integral gain K_i of axis 4 (Eq. 40, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/(deg.s)" min="0" max="1000" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].kd" valueReference="68" description="derivative gain K_d of axis 4 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].kd" valueReference="68" description="[P] derivative gain K_d of axis 4 (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="0.006"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].eta_p" valueReference="69" description="LMS convergence factor of W_p, axis 4 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].eta_p" valueReference="69" description="[P] LMS convergence factor of W_p, axis 4 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].eta_i" valueReference="70" description="LMS convergence factor of W_i, axis 4 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].eta_i" valueReference="70" description="[P] LMS convergence factor of W_i, axis 4 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/(deg3.s)" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].eta_d" valueReference="71" description="LMS convergence factor of W_d, axis 4 (Table 5)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].eta_d" valueReference="71" description="[P] LMS convergence factor of W_d, axis 4 (Table 5)" causality="parameter" variability="tunable">
       <Real unit="V/deg3" min="0" max="1" start="0.000002"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].learning_rate" valueReference="72" description="ILC learning rate L of axis 4 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].learning_rate" valueReference="72" description="[P] ILC learning rate L of axis 4 (Eq. 46, Table 9)" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].lms_enabled" valueReference="3" description="1: axis 4 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].lms_enabled" valueReference="3" description="[S] 1: axis 4 adapts its gains in LMS-PID mode; 0: it runs the fixed PID" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].hold_angle" valueReference="73" description="angle at which the sine trajectory holds axis 4 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].hold_angle" valueReference="73" description="[P] angle at which the sine trajectory holds axis 4 when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="0" max="1.7453292519943295" start="1.3788101090755203"/>
     </ScalarVariable>
-    <ScalarVariable name="ilc.robust" valueReference="4" description="1: robust ILC u = Q[u + L e(t + lead)]; 0: P-type ILC of Eq. 46" causality="parameter" variability="tunable">
+    <ScalarVariable name="ilc.robust" valueReference="4" description="[S] 1: robust ILC u = Q[u + L e(t + lead)]; 0: P-type ILC of Eq. 46" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="ilc.lead" valueReference="3" description="phase lead of the robust ILC update, samples" causality="parameter" variability="tunable">
+    <ScalarVariable name="ilc.lead" valueReference="3" description="[S] phase lead of the robust ILC update, samples" causality="parameter" variability="tunable">
       <Integer min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="ilc.q_cutoff" valueReference="74" description="cut-off of the zero-phase Butterworth Q filter of the robust ILC (below 1/(2 Ts))" causality="parameter" variability="tunable">
+    <ScalarVariable name="ilc.q_cutoff" valueReference="74" description="[S] cut-off of the zero-phase Butterworth Q filter of the robust ILC (below 1/(2 Ts))" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0.01" max="500" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="ilc.max_trials" valueReference="4" description="learning updates after which the ILC feed-forward is frozen" causality="parameter" variability="tunable">
+    <ScalarVariable name="ilc.max_trials" valueReference="4" description="[S] learning updates after which the ILC feed-forward is frozen" causality="parameter" variability="tunable">
       <Integer min="0" max="1000000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="ilc.feedforward_limit" valueReference="75" description="bound on the magnitude of the learned feed-forward" causality="parameter" variability="tunable">
+    <ScalarVariable name="ilc.feedforward_limit" valueReference="75" description="[S] bound on the magnitude of the learned feed-forward" causality="parameter" variability="tunable">
       <Real unit="V" min="0" max="10" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="ilc.safeguard_tolerance" valueReference="76" description="robust ILC: a trial whose RMSE exceeds the last accepted one by this fraction is rejected (feed-forward restored, that axis's L halved)" causality="parameter" variability="tunable">
+    <ScalarVariable name="ilc.safeguard_tolerance" valueReference="76" description="[S] robust ILC: a trial whose RMSE exceeds the last accepted one by this fraction is rejected (feed-forward restored, that axis's L halved)" causality="parameter" variability="tunable">
       <Real min="0" max="1000000" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.centre" valueReference="77" description="u_w: valve voltage of the closed centre (Eqs. 40/41)" causality="parameter" variability="tunable">
+    <ScalarVariable name="valve.centre" valueReference="77" description="[P] u_w: valve voltage of the closed centre (Eqs. 40/41)" causality="parameter" variability="tunable">
       <Real unit="V" min="0" max="10" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.u_min" valueReference="78" description="lower clamp of the valve voltage" causality="parameter" variability="tunable">
+    <ScalarVariable name="valve.u_min" valueReference="78" description="[F] lower clamp of the valve voltage" causality="parameter" variability="tunable">
       <Real unit="V" min="0" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.u_max" valueReference="79" description="upper clamp of the valve voltage" causality="parameter" variability="tunable">
+    <ScalarVariable name="valve.u_max" valueReference="79" description="[F] upper clamp of the valve voltage" causality="parameter" variability="tunable">
       <Real unit="V" min="0" max="10" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="pid.derivative_per_sample" valueReference="5" description="1: derivative term is the per-sample difference e_k - e_(k-1); 0: (e_k - e_(k-1))/Ts" causality="parameter" variability="fixed">
+    <ScalarVariable name="pid.derivative_per_sample" valueReference="5" description="[S] 1: derivative term is the per-sample difference e_k - e_(k-1); 0: (e_k - e_(k-1))/Ts" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="pid.derivative_cutoff" valueReference="80" description="cut-off of the first-order low-pass on the derivative" causality="parameter" variability="tunable">
+    <ScalarVariable name="pid.derivative_cutoff" valueReference="80" description="[S] cut-off of the first-order low-pass on the derivative" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0.01" max="10000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="lms.w_max_p" valueReference="81" description="upper box limit of the LMS weight W_p" causality="parameter" variability="tunable">
+    <ScalarVariable name="lms.w_max_p" valueReference="81" description="[S] upper box limit of the LMS weight W_p" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="lms.w_max_i" valueReference="82" description="upper box limit of the LMS weight W_i" causality="parameter" variability="tunable">
+    <ScalarVariable name="lms.w_max_i" valueReference="82" description="[S] upper box limit of the LMS weight W_i" causality="parameter" variability="tunable">
       <Real unit="V/(deg.s)" min="0" max="1000" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lms.w_max_d" valueReference="83" description="upper box limit of the LMS weight W_d" causality="parameter" variability="tunable">
+    <ScalarVariable name="lms.w_max_d" valueReference="83" description="[S] upper box limit of the LMS weight W_d" causality="parameter" variability="tunable">
       <Real unit="V/deg" min="0" max="100" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="lms.leakage" valueReference="84" description="LMS leakage per sample: W &lt;- (1 - leakage) W + eta e X" causality="parameter" variability="tunable">
+    <ScalarVariable name="lms.leakage" valueReference="84" description="[S] LMS leakage per sample: W &lt;- (1 - leakage) W + eta e X" causality="parameter" variability="tunable">
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="sine.axis" valueReference="5" description="axis (1..4) moved by the sine trajectory" causality="parameter" variability="fixed">
+    <ScalarVariable name="sine.axis" valueReference="5" description="[S] axis (1..4) moved by the sine trajectory" causality="parameter" variability="fixed">
       <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="sine.frequency" valueReference="85" description="sine frequency (section 3.1: 0.066 Hz), rounded to a whole number of samples per period" causality="parameter" variability="fixed">
+    <ScalarVariable name="sine.frequency" valueReference="85" description="[P] sine frequency (section 3.1: 0.066 Hz), rounded to a whole number of samples per period" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0.001" max="10" start="0.066"/>
     </ScalarVariable>
-    <ScalarVariable name="sine.amplitude" valueReference="86" description="sine amplitude: q = offset - amplitude cos(2 pi f t)" causality="parameter" variability="fixed">
+    <ScalarVariable name="sine.amplitude" valueReference="86" description="[S] sine amplitude: q = offset - amplitude cos(2 pi f t)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="0.5235987755982988"/>
     </ScalarVariable>
-    <ScalarVariable name="sine.offset" valueReference="87" description="sine centre angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="sine.offset" valueReference="87" description="[S] sine centre angle" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.8726646259971648"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{17946879-a96a-018e-7607-4654004cdf84}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{8ab39c35-b8f0-a1da-d85f-eb003929ec03}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_rig" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -188,232 +188,232 @@
     <ScalarVariable name="tip.z" valueReference="32" description="z of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="supply_pressure" valueReference="33" description="supply pressure, gauge (above atmosphere) [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="supply_pressure" valueReference="33" description="[E; fittable] supply pressure, gauge (above atmosphere)" causality="parameter" variability="tunable">
       <Real unit="Pa" displayUnit="bar" min="0" max="600000" start="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="atmospheric_pressure" valueReference="34" description="atmospheric pressure, absolute [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="atmospheric_pressure" valueReference="34" description="[E] atmospheric pressure, absolute" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="bar" min="50000" max="120000" start="101325"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.gas_constant" valueReference="35" description="specific gas constant of air [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.gas_constant" valueReference="35" description="[F] specific gas constant of air" causality="parameter" variability="fixed">
       <Real unit="J/(kg.K)" min="200" max="400" start="287"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.temperature" valueReference="36" description="gas temperature [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.temperature" valueReference="36" description="[E] gas temperature" causality="parameter" variability="fixed">
       <Real unit="K" min="250" max="350" start="293"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.polytropic_in" valueReference="37" description="polytropic exponent of inflow (Richer-Hurmuzlu) [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.polytropic_in" valueReference="37" description="[F] polytropic exponent of inflow (Richer-Hurmuzlu)" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="1.4" start="1.4"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.polytropic_out" valueReference="38" description="polytropic exponent of outflow (Richer-Hurmuzlu) [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.polytropic_out" valueReference="38" description="[F] polytropic exponent of outflow (Richer-Hurmuzlu)" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="1.4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.polytropic_volume" valueReference="39" description="polytropic exponent of the volume-change term [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.polytropic_volume" valueReference="39" description="[F] polytropic exponent of the volume-change term" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="1.4" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.reference_density" valueReference="40" description="ISO 6358 reference density [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.reference_density" valueReference="40" description="[F] ISO 6358 reference density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" min="1" max="1.4" start="1.185"/>
     </ScalarVariable>
-    <ScalarVariable name="gas.reference_temperature" valueReference="41" description="ISO 6358 reference temperature [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="gas.reference_temperature" valueReference="41" description="[F] ISO 6358 reference temperature" causality="parameter" variability="fixed">
       <Real unit="K" min="250" max="350" start="293.15"/>
     </ScalarVariable>
-    <ScalarVariable name="load.upper_arm" valueReference="42" description="load on the upper arm (point mass at mid upper arm) [P]" causality="parameter" variability="tunable">
+    <ScalarVariable name="load.upper_arm" valueReference="42" description="[P] load on the upper arm (point mass at mid upper arm)" causality="parameter" variability="tunable">
       <Real unit="kg" min="0" max="5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="load.forearm" valueReference="43" description="load on the forearm (point mass at mid forearm) [P]" causality="parameter" variability="tunable">
+    <ScalarVariable name="load.forearm" valueReference="43" description="[P] load on the forearm (point mass at mid forearm)" causality="parameter" variability="tunable">
       <Real unit="kg" min="0" max="5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.inner_radius" valueReference="44" description="inner radius r0 of the muscles [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.inner_radius" valueReference="44" description="[P] inner radius r0 of the muscles" causality="parameter" variability="fixed">
       <Real unit="m" min="0.004" max="0.03" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.braid_angle" valueReference="45" description="rest braid angle alpha0 (Tondu-Lopez fit) [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.braid_angle" valueReference="45" description="[C; fittable] rest braid angle alpha0 (Tondu-Lopez fit)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="0.2" max="0.9" start="0.4413937678293659"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.correction_k" valueReference="46" description="Tondu-Lopez correction factor k [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.correction_k" valueReference="46" description="[C; fittable] Tondu-Lopez correction factor k" causality="parameter" variability="fixed">
       <Real unit="1" min="1" max="2" start="1.446"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.dead_volume" valueReference="47" description="dead volume of each muscle chamber (tubing, fittings) [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.dead_volume" valueReference="47" description="[E; fittable] dead volume of each muscle chamber (tubing, fittings)" causality="parameter" variability="fixed">
       <Real unit="m3" min="0.0000001" max="0.001" start="0.00002"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.passive_stiffness" valueReference="48" description="passive stiffness when stretched, per unit strain [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.passive_stiffness" valueReference="48" description="[E; fittable] passive stiffness when stretched, per unit strain" causality="parameter" variability="fixed">
       <Real unit="N" min="0" max="1000000" start="200000"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.hysteresis_half_width" valueReference="49" description="hysteresis loop half-width, fraction of the static force [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.hysteresis_half_width" valueReference="49" description="[E; fittable] hysteresis loop half-width, fraction of the static force" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.3" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="muscle.hysteresis_breakaway" valueReference="50" description="hysteresis break-away displacement, fraction of the muscle length [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="muscle.hysteresis_breakaway" valueReference="50" description="[E; fittable] hysteresis break-away displacement, fraction of the muscle length" causality="parameter" variability="fixed">
       <Real unit="1" min="0.0001" max="0.05" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="friction.smoothing_velocity" valueReference="51" description="velocity scale of the tanh-smoothed Coulomb friction [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="friction.smoothing_velocity" valueReference="51" description="[E; fittable] velocity scale of the tanh-smoothed Coulomb friction" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0.001" max="1" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="end_stop.stiffness" valueReference="52" description="end-stop stiffness [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="end_stop.stiffness" valueReference="52" description="[E] end-stop stiffness" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" min="100" max="100000" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="end_stop.damping" valueReference="53" description="end-stop damping [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="end_stop.damping" valueReference="53" description="[E] end-stop damping" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" max="100" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.sonic_conductance" valueReference="54" description="sonic conductance of a fully open valve path [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="valve.sonic_conductance" valueReference="54" description="[C; fittable] sonic conductance of a fully open valve path" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0.00000000001" max="0.0000001" start="0.0000000033"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.leakage_conductance" valueReference="55" description="leakage conductance of every valve path [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="valve.leakage_conductance" valueReference="55" description="[F; fittable] leakage conductance of every valve path" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" max="0.00000001" start="0.0000000001"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.critical_ratio" valueReference="56" description="ISO 6358 critical pressure ratio b_cr [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="valve.critical_ratio" valueReference="56" description="[P] ISO 6358 critical pressure ratio b_cr" causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="0.6" start="0.528"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.laminar_ratio" valueReference="57" description="start of the laminar flow branch b_lam [F]" causality="parameter" variability="fixed">
+    <ScalarVariable name="valve.laminar_ratio" valueReference="57" description="[F] start of the laminar flow branch b_lam" causality="parameter" variability="fixed">
       <Real unit="1" min="0.9" max="0.9999" start="0.999"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.time_constant" valueReference="58" description="spool time constant [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="valve.time_constant" valueReference="58" description="[E; fittable] spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0001" max="0.05" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.centre_voltage" valueReference="59" description="valve centre (closed) voltage u_w [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="valve.centre_voltage" valueReference="59" description="[P; fittable] valve centre (closed) voltage u_w" causality="parameter" variability="fixed">
       <Real unit="V" min="4" max="6" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="spring.stiffness" valueReference="60" description="axis-1 return-spring rate per unit cable travel [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="spring.stiffness" valueReference="60" description="[E; fittable] axis-1 return-spring rate per unit cable travel" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0" max="100000" start="1500"/>
     </ScalarVariable>
-    <ScalarVariable name="spring.preload" valueReference="61" description="axis-1 return-spring preload at the lower joint limit [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="spring.preload" valueReference="61" description="[E; fittable] axis-1 return-spring preload at the lower joint limit" causality="parameter" variability="fixed">
       <Real unit="N" min="0" max="2000" start="75"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor.encoder_counts" valueReference="62" description="encoder counts per revolution [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="sensor.encoder_counts" valueReference="62" description="[E] encoder counts per revolution" causality="parameter" variability="fixed">
       <Real unit="1" min="100" max="10000000" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor.pressure_noise_std" valueReference="63" description="standard deviation of the pressure-sensor noise [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="sensor.pressure_noise_std" valueReference="63" description="[E] standard deviation of the pressure-sensor noise" causality="parameter" variability="tunable">
       <Real unit="Pa" displayUnit="bar" min="0" max="100000" start="3000"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor.angle_noise_std" valueReference="64" description="standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="sensor.angle_noise_std" valueReference="64" description="[E] standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0.00034906585039886593"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_substep" valueReference="65" description="largest integrator substep (also bounded by the stability limit) [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.max_substep" valueReference="65" description="[E] largest integrator substep (also bounded by the stability limit)" causality="parameter" variability="fixed">
       <Real unit="s" min="0.000001" max="0.002" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].initial_angle" valueReference="66" description="initial joint angle, axis 1 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].initial_angle" valueReference="66" description="[P] initial joint angle, axis 1" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.19198621771937624"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].initial_angle" valueReference="67" description="initial joint angle, axis 2 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].initial_angle" valueReference="67" description="[P] initial joint angle, axis 2" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.5759586531581288"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].initial_angle" valueReference="68" description="initial joint angle, axis 3 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].initial_angle" valueReference="68" description="[P] initial joint angle, axis 3" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.30543261909900765"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].initial_angle" valueReference="69" description="initial joint angle, axis 4 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].initial_angle" valueReference="69" description="[P] initial joint angle, axis 4" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.3788101090755203"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].pulley_radius" valueReference="70" description="pulley radius, axis 1 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].pulley_radius" valueReference="70" description="[P] pulley radius, axis 1" causality="parameter" variability="fixed">
       <Real unit="m" min="0.005" max="0.2" start="0.062"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].pulley_radius" valueReference="71" description="pulley radius, axis 2 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].pulley_radius" valueReference="71" description="[P] pulley radius, axis 2" causality="parameter" variability="fixed">
       <Real unit="m" min="0.005" max="0.2" start="0.042"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].pulley_radius" valueReference="72" description="pulley radius, axis 3 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].pulley_radius" valueReference="72" description="[P] pulley radius, axis 3" causality="parameter" variability="fixed">
       <Real unit="m" min="0.005" max="0.2" start="0.056"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].pulley_radius" valueReference="73" description="pulley radius, axis 4 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].pulley_radius" valueReference="73" description="[P] pulley radius, axis 4" causality="parameter" variability="fixed">
       <Real unit="m" min="0.005" max="0.2" start="0.034"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].muscle_length" valueReference="74" description="nominal muscle length, axis 1 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].muscle_length" valueReference="74" description="[P] nominal muscle length, axis 1" causality="parameter" variability="fixed">
       <Real unit="m" min="0.05" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].muscle_length" valueReference="75" description="nominal muscle length, axis 2 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].muscle_length" valueReference="75" description="[P] nominal muscle length, axis 2" causality="parameter" variability="fixed">
       <Real unit="m" min="0.05" max="3" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].muscle_length" valueReference="76" description="nominal muscle length, axis 3 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].muscle_length" valueReference="76" description="[P] nominal muscle length, axis 3" causality="parameter" variability="fixed">
       <Real unit="m" min="0.05" max="3" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].muscle_length" valueReference="77" description="nominal muscle length, axis 4 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].muscle_length" valueReference="77" description="[P] nominal muscle length, axis 4" causality="parameter" variability="fixed">
       <Real unit="m" min="0.05" max="3" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].mid_range_contraction" valueReference="78" description="muscle contraction at the mid-range angle (pretension), axis 1 [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].mid_range_contraction" valueReference="78" description="[C; fittable] muscle contraction at the mid-range angle (pretension), axis 1" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.25" start="0.04705"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].mid_range_contraction" valueReference="79" description="muscle contraction at the mid-range angle (pretension), axis 2 [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].mid_range_contraction" valueReference="79" description="[C; fittable] muscle contraction at the mid-range angle (pretension), axis 2" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.25" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].mid_range_contraction" valueReference="80" description="muscle contraction at the mid-range angle (pretension), axis 3 [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].mid_range_contraction" valueReference="80" description="[C; fittable] muscle contraction at the mid-range angle (pretension), axis 3" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.25" start="0.069"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].mid_range_contraction" valueReference="81" description="muscle contraction at the mid-range angle (pretension), axis 4 [C]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].mid_range_contraction" valueReference="81" description="[C; fittable] muscle contraction at the mid-range angle (pretension), axis 4" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="0.25" start="0.079"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].link_mass" valueReference="82" description="link mass, axis 1 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].link_mass" valueReference="82" description="[P] link mass, axis 1" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" max="20" start="1.16"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].link_mass" valueReference="83" description="link mass, axis 2 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].link_mass" valueReference="83" description="[P] link mass, axis 2" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" max="20" start="0.293"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].link_mass" valueReference="84" description="link mass, axis 3 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].link_mass" valueReference="84" description="[P] link mass, axis 3" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" max="20" start="0.905"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].link_mass" valueReference="85" description="link mass, axis 4 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].link_mass" valueReference="85" description="[P] link mass, axis 4" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" max="20" start="1.33"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].rotor_inertia" valueReference="86" description="inertia about the joint axis not carried by the links, axis 1 [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].rotor_inertia" valueReference="86" description="[E; fittable] inertia about the joint axis not carried by the links, axis 1" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0.0001" max="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].rotor_inertia" valueReference="87" description="inertia about the joint axis not carried by the links, axis 2 [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].rotor_inertia" valueReference="87" description="[E; fittable] inertia about the joint axis not carried by the links, axis 2" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0.0001" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].rotor_inertia" valueReference="88" description="inertia about the joint axis not carried by the links, axis 3 [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].rotor_inertia" valueReference="88" description="[E; fittable] inertia about the joint axis not carried by the links, axis 3" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0.0001" max="1" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].rotor_inertia" valueReference="89" description="inertia about the joint axis not carried by the links, axis 4 [E]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].rotor_inertia" valueReference="89" description="[E; fittable] inertia about the joint axis not carried by the links, axis 4" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0.0001" max="1" start="0.004"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].viscous_friction" valueReference="90" description="viscous joint friction, axis 1 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].viscous_friction" valueReference="90" description="[E; fittable] viscous joint friction, axis 1" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].viscous_friction" valueReference="91" description="viscous joint friction, axis 2 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].viscous_friction" valueReference="91" description="[E; fittable] viscous joint friction, axis 2" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].viscous_friction" valueReference="92" description="viscous joint friction, axis 3 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].viscous_friction" valueReference="92" description="[E; fittable] viscous joint friction, axis 3" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].viscous_friction" valueReference="93" description="viscous joint friction, axis 4 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].viscous_friction" valueReference="93" description="[E; fittable] viscous joint friction, axis 4" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" min="0" max="10" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].coulomb_friction" valueReference="94" description="Coulomb joint friction (tanh-smoothed), axis 1 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[1].coulomb_friction" valueReference="94" description="[E; fittable] Coulomb joint friction (tanh-smoothed), axis 1" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].coulomb_friction" valueReference="95" description="Coulomb joint friction (tanh-smoothed), axis 2 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[2].coulomb_friction" valueReference="95" description="[E; fittable] Coulomb joint friction (tanh-smoothed), axis 2" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].coulomb_friction" valueReference="96" description="Coulomb joint friction (tanh-smoothed), axis 3 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[3].coulomb_friction" valueReference="96" description="[E; fittable] Coulomb joint friction (tanh-smoothed), axis 3" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].coulomb_friction" valueReference="97" description="Coulomb joint friction (tanh-smoothed), axis 4 [E]" causality="parameter" variability="tunable">
+    <ScalarVariable name="axis[4].coulomb_friction" valueReference="97" description="[E; fittable] Coulomb joint friction (tanh-smoothed), axis 4" causality="parameter" variability="tunable">
       <Real unit="N.m" min="0" max="10" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].angle_min" valueReference="98" description="lower joint limit (end stop), axis 1 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].angle_min" valueReference="98" description="[P] lower joint limit (end stop), axis 1" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-0.08726646259971647"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].angle_min" valueReference="99" description="lower joint limit (end stop), axis 2 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].angle_min" valueReference="99" description="[P] lower joint limit (end stop), axis 2" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].angle_min" valueReference="100" description="lower joint limit (end stop), axis 3 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].angle_min" valueReference="100" description="[P] lower joint limit (end stop), axis 3" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="-0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].angle_min" valueReference="101" description="lower joint limit (end stop), axis 4 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].angle_min" valueReference="101" description="[P] lower joint limit (end stop), axis 4" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[1].angle_max" valueReference="102" description="upper joint limit (end stop), axis 1 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[1].angle_max" valueReference="102" description="[P] upper joint limit (end stop), axis 1" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[2].angle_max" valueReference="103" description="upper joint limit (end stop), axis 2 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[2].angle_max" valueReference="103" description="[P] upper joint limit (end stop), axis 2" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[3].angle_max" valueReference="104" description="upper joint limit (end stop), axis 3 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[3].angle_max" valueReference="104" description="[P] upper joint limit (end stop), axis 3" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="axis[4].angle_max" valueReference="105" description="upper joint limit (end stop), axis 4 [P]" causality="parameter" variability="fixed">
+    <ScalarVariable name="axis[4].angle_max" valueReference="105" description="[P] upper joint limit (end stop), axis 4" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="hysteresis" valueReference="0" description="switch of the Bouc-Wen muscle hysteresis model" causality="parameter" variability="fixed">
+    <ScalarVariable name="hysteresis" valueReference="0" description="[S] switch of the Bouc-Wen muscle hysteresis model" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor_noise" valueReference="1" description="switch of the Gaussian pressure-sensor noise" causality="parameter" variability="fixed">
+    <ScalarVariable name="sensor_noise" valueReference="1" description="[S] switch of the sensor noise (pressure sensors, encoder coupling jitter)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_seed" valueReference="0" description="seed of the sensor-noise generator" causality="parameter" variability="fixed">
+    <ScalarVariable name="noise_seed" valueReference="0" description="[S] seed of the sensor-noise generator" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1592598562"/>
     </ScalarVariable>
     <ScalarVariable name="rig.address" valueReference="0" description="IPv4 address:port of the rig's DCP control endpoint (its .dcpx, TransportProtocols/UDP_IPv4/Control)" causality="parameter" variability="fixed">

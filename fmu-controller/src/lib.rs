@@ -4,8 +4,9 @@
 //! Interface (DESIGN.md): inputs `joint[i].angle` (the plant outputs they read) and
 //! `external_reference[i].angle`; outputs `valve[i].u` (the plant inputs they drive),
 //! `reference[i].angle`, `error[i]`, `feedforward[i]`, `trial`, `rmse[i]` (last finished trial) and the
-//! LMS weights `lms[i].wp/wi/wd`; parameters from [`ControllerConfig::describe`], with `mode` and
-//! `trajectory` as Enumerations and the switches as Booleans, plus the String `trajectory_file`.
+//! LMS weights `lms[i].wp/wi/wd`; parameters from the typed table [`ControllerConfig::table`] (declared
+//! by kind: `mode` and `trajectory` as Enumerations numbered from 1, the switches as Booleans, counts as
+//! Integers, the String `trajectory_file`; each description starts with its source tag).
 //!
 //! Timing: each fmi2DoStep(t, h) is one control period. It reads `joint[i].angle` as measured at t and
 //! sets the outputs to the commands computed from it, which the plant uses from t + h on (one
@@ -17,22 +18,13 @@ use std::sync::OnceLock;
 
 use fmi2_export::model_description::{Causality, Variability};
 use fmi2_export::{
-    BoolVar, CoSimModel, Context, IntVar, Interface, InterfaceBuilder, ModelError, RealAttributes,
-    RealVar, StrVar, Values,
+    CoSimModel, Context, IntVar, Interface, InterfaceBuilder, ModelError, RealAttributes, RealVar,
+    Values,
 };
+use pam_arm_fmi::table::{ParameterVar, declare_table, numeric_value, text_value};
 use pam_control::{ArmController, ControlOutput, ControllerConfig};
 use pam_kinematics::JOINTS;
 use serde::{Deserialize, Serialize};
-
-/// How a configuration parameter appears in the FMU.
-#[derive(Clone, Copy, Debug)]
-enum Kind {
-    Real(RealVar),
-    Integer(IntVar),
-    Boolean(BoolVar),
-    /// An Enumeration whose items are numbered from 1; the configuration counts from 0.
-    Enumeration(IntVar),
-}
 
 struct Variables {
     measured: [RealVar; JOINTS],
@@ -44,49 +36,14 @@ struct Variables {
     rmse: [RealVar; JOINTS],
     weights: [[RealVar; 3]; JOINTS],
     trial: IntVar,
-    trajectory_file: StrVar,
-    parameters: Vec<(String, Kind)>,
+    /// The table's parameters (the String `trajectory_file` first), in table order.
+    parameters: Vec<(String, ParameterVar)>,
 }
 
-const BOOLEANS: [&str; 3] = ["ilc.robust", "pid.derivative_per_sample", "lms_enabled"];
-const INTEGERS: [&str; 3] = ["ilc.lead", "ilc.max_trials", "sine.axis"];
-
 fn declare(b: &mut InterfaceBuilder) -> Variables {
-    use Causality::{Input, Output, Parameter};
-    use Variability::{Continuous, Discrete, Fixed, Tunable};
+    use Causality::{Input, Output};
+    use Variability::{Continuous, Discrete};
     let defaults = ControllerConfig::default();
-    b.enumeration(
-        "Mode",
-        "controller of the four joints",
-        &[
-            ("pid", "PID of Eq. 40 with fixed gains"),
-            ("lms_pid", "LMS-adaptive PID of Eqs. 41-43 (Widrow-Hoff)"),
-            (
-                "ilc",
-                "iterative learning control (Eq. 46, or its robust form) on top of the PID",
-            ),
-        ],
-    );
-    b.enumeration(
-        "Trajectory",
-        "reference of the joints",
-        &[
-            ("external", "external_reference[i].angle inputs"),
-            ("sine", "the 0.066 Hz sine of section 3.1 on one axis"),
-            (
-                "rehabilitation_1",
-                "Table 7, as a round trip planned by inverse kinematics",
-            ),
-            (
-                "rehabilitation_2",
-                "Table 8, circle forward then backward, planned by inverse kinematics",
-            ),
-            (
-                "file",
-                "a joint or Cartesian path read from trajectory_file",
-            ),
-        ],
-    );
     let axes =
         |f: &mut dyn FnMut(usize) -> RealVar| -> [RealVar; JOINTS] { std::array::from_fn(f) };
     let hold = defaults.hold_angles_rad;
@@ -189,70 +146,7 @@ fn declare(b: &mut InterfaceBuilder) -> Variables {
         Some(1),
         None,
     );
-    let trajectory_file = b.string(
-        "trajectory_file",
-        "CSV path (absolute, or relative to the FMU's resources/ folder) when trajectory = file",
-        Parameter,
-        Fixed,
-        Some(""),
-    );
-    let parameters = ControllerConfig::describe()
-        .into_iter()
-        .map(|info| {
-            let variability = if info.structural { Fixed } else { Tunable };
-            let start = defaults
-                .get(&info.name)
-                .expect("described parameters have values");
-            let kind = match info.name.as_str() {
-                "mode" => Kind::Enumeration(b.enumeration_variable(
-                    "mode",
-                    &info.description,
-                    Parameter,
-                    variability,
-                    "Mode",
-                    start as i32 + 1,
-                )),
-                "trajectory" => Kind::Enumeration(b.enumeration_variable(
-                    "trajectory",
-                    &info.description,
-                    Parameter,
-                    variability,
-                    "Trajectory",
-                    start as i32 + 1,
-                )),
-                name if BOOLEANS.iter().any(|s| name.ends_with(s)) => Kind::Boolean(b.boolean(
-                    name,
-                    &info.description,
-                    Parameter,
-                    variability,
-                    Some(start != 0.0),
-                )),
-                name if INTEGERS.contains(&name) => Kind::Integer(b.integer(
-                    name,
-                    &info.description,
-                    Parameter,
-                    variability,
-                    Some(start as i32),
-                    Some((info.min as i32, info.max.min(f64::from(i32::MAX)) as i32)),
-                )),
-                name => Kind::Real(b.real(
-                    name,
-                    &info.description,
-                    Parameter,
-                    variability,
-                    Some(start),
-                    RealAttributes {
-                        unit: (!info.unit.is_empty()).then_some(info.unit),
-                        display_unit: (info.unit == "rad").then_some("deg"),
-                        min: Some(info.min),
-                        max: Some(info.max),
-                        nominal: None,
-                    },
-                )),
-            };
-            (info.name, kind)
-        })
-        .collect();
+    let parameters = declare_table(b, ControllerConfig::table());
     Variables {
         measured,
         external_reference,
@@ -263,7 +157,6 @@ fn declare(b: &mut InterfaceBuilder) -> Variables {
         rmse,
         weights,
         trial,
-        trajectory_file,
         parameters,
     }
 }
@@ -289,32 +182,27 @@ fn interface() -> &'static (Interface, Variables) {
     })
 }
 
-fn value_of(values: &Values, kind: Kind) -> f64 {
-    match kind {
-        Kind::Real(v) => values.real(v),
-        Kind::Integer(v) => f64::from(values.integer(v)),
-        Kind::Boolean(v) => f64::from(u8::from(values.boolean(v))),
-        Kind::Enumeration(v) => f64::from(values.integer(v) - 1),
-    }
-}
-
 fn config_from(values: &Values, context: &Context) -> Result<ControllerConfig, ModelError> {
     let vars = &interface().1;
     let mut config = ControllerConfig::default();
-    // The file first: setting trajectory = file checks that a file is named.
-    let file = values.string(vars.trajectory_file);
-    if !file.is_empty() {
-        let path = PathBuf::from(file);
-        let resolved = match (&context.resource_dir, path.is_relative()) {
-            (Some(dir), true) => dir.join(path),
-            _ => path,
-        };
-        config.trajectory_file = Some(resolved);
-    }
-    for (name, kind) in &vars.parameters {
-        config
-            .set(name, value_of(values, *kind))
-            .map_err(|e| ModelError::new(e.to_string()))?;
+    let refused = |e: pam_control::ConfigError| ModelError::new(e.to_string());
+    // Table order puts the file first: setting trajectory = file checks that a file is named.
+    for (name, var) in &vars.parameters {
+        if let Some(file) = text_value(values, *var) {
+            let path = PathBuf::from(file);
+            let resolved = match (
+                &context.resource_dir,
+                path.is_relative() && !file.is_empty(),
+            ) {
+                (Some(dir), true) => dir.join(path),
+                _ => path,
+            };
+            config
+                .set_text(name, &resolved.to_string_lossy())
+                .map_err(refused)?;
+        } else if let Some(value) = numeric_value(values, *var) {
+            config.set(name, value).map_err(refused)?;
+        }
     }
     config
         .validate()
@@ -393,8 +281,10 @@ impl CoSimModel for ControllerModel {
 
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
         let vars = &interface().1;
-        for (name, kind) in &vars.parameters {
-            let value = value_of(values, *kind);
+        for (name, var) in &vars.parameters {
+            let Some(value) = numeric_value(values, *var) else {
+                continue;
+            };
             if self.controller.config().get(name) != Some(value) {
                 self.controller
                     .set_tunable(name, value)

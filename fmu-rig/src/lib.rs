@@ -36,14 +36,11 @@ use serde::{Deserialize, Serialize};
 
 /// Model identifier.
 pub const RIG_IDENTIFIER: &str = "pam_arm_rig";
-/// Default `rig.address`: the emulator's default port on loopback.
-pub const DEFAULT_ADDRESS: &str = "127.0.0.1:28950";
-/// Default `rig.uuid`: the emulator's.
-pub const DEFAULT_UUID: &str = "5a1c0e1e-7a3d-4c2b-9f4e-0a6d2b8c9e11";
+/// The rig contract (default `rig.address` and `rig.uuid`, the DCP time resolution), written once in
+/// `pam_arm_fmi::rig`.
+pub use pam_arm_fmi::rig::{DEFAULT_ADDRESS, DEFAULT_UUID, RESOLUTION};
 /// Measured angles may exceed Table 1 by this much (end stops are compliant) before the rig is stopped.
 pub const ANGLE_MARGIN_DEG: f64 = 5.0;
-/// DCP time resolution of the link, s (1 kHz, the loop rate of a myRIO FPGA/RT target).
-pub const RESOLUTION: (u32, u32) = (1, 1000);
 
 /// Handles of the rig's variables.
 #[derive(Clone, Debug)]
@@ -204,16 +201,9 @@ pub fn model_description_xml() -> String {
 
 /// `(name, value reference)` of the plant inputs and outputs exchanged with the rig, in table order.
 pub fn exchanged_variables() -> (Vec<(String, u32)>, Vec<(String, u32)>) {
-    let interface = &rig_interface().0;
-    let of = |causality: Causality| {
-        interface
-            .variables()
-            .iter()
-            .filter(|v| v.causality == causality && !v.name.starts_with("rig."))
-            .map(|v| (v.name.clone(), v.value_reference))
-            .collect::<Vec<_>>()
-    };
-    (of(Causality::Input), of(Causality::Output))
+    // The contract's list; the rig declares the plant's variables first, so the references agree.
+    let exchange = pam_arm_fmi::rig::exchange();
+    (exchange.inputs.clone(), exchange.outputs.clone())
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -478,7 +468,7 @@ impl CoSimModel for RigModel {
         if let Some((i, v)) = u
             .iter()
             .enumerate()
-            .find(|(_, v)| !(v.is_finite() && (0.0..=10.0).contains(*v)))
+            .find(|(_, v)| !pam_arm_fmi::rig::valve_command_ok(**v))
         {
             return Err(error(format!(
                 "valve[{}].u = {v} V is outside 0..10 V: not sent to the rig",

@@ -4,19 +4,26 @@
 //!
 //! Names follow DESIGN.md: inputs `valve[i].u`; outputs `joint[i].angle`, `joint[i].velocity`,
 //! `muscle[i].a.pressure`, `muscle[i].b.pressure` (axis 1 has only `a`), `muscle[i].a.force`,
-//! `muscle[i].b.force`, `sensor[i].angle`, `tip.x/y/z`; parameters from [`PlantParameters::describe`]
-//! plus the switches `hysteresis`, `sensor_noise` and `noise_seed`.
+//! `muscle[i].b.force`, `sensor[i].angle`, `tip.x/y/z`; parameters from the typed table
+//! [`PlantParameters::table`] (Reals, the switches `hysteresis`, `sensor_noise` and the Integer
+//! `noise_seed`), declared by [`table::declare_table`].
+//!
+//! [`rig`] holds the rig contract (UUID, port, time resolution, valve range, the DCP exchange list) that
+//! `fmu-rig` and `rig-emulator` both read.
 #![forbid(unsafe_code)]
+
+pub mod rig;
+pub mod table;
 
 use std::sync::OnceLock;
 
 use fmi2_export::model_description::{Causality, Variability};
 use fmi2_export::{
-    BoolVar, CoSimModel, Context, IntVar, Interface, InterfaceBuilder, ModelError, RealAttributes,
-    RealVar, Values,
+    CoSimModel, Context, Interface, InterfaceBuilder, ModelError, RealAttributes, RealVar, Values,
 };
 use pam_arm::{AXES, Plant, PlantOutputs, PlantParameters};
 use serde::{Deserialize, Serialize};
+use table::{ParameterVar, numeric_value};
 
 /// Handles of every plant variable.
 #[derive(Clone, Debug)]
@@ -39,14 +46,8 @@ pub struct PlantVariables {
     pub sensor_angle: [RealVar; AXES],
     /// `tip.x`, `tip.y`, `tip.z`, m.
     pub tip: [RealVar; 3],
-    /// The Real parameters, by their [`PlantParameters`] name.
-    pub parameters: Vec<(String, RealVar)>,
-    /// `hysteresis` switch.
-    pub hysteresis: BoolVar,
-    /// `sensor_noise` switch.
-    pub sensor_noise: BoolVar,
-    /// `noise_seed`.
-    pub noise_seed: IntVar,
+    /// The parameters, by their name in [`PlantParameters::table`], in table order.
+    pub parameters: Vec<(String, ParameterVar)>,
 }
 
 fn axes<T>(f: impl FnMut(usize) -> T) -> [T; AXES] {
@@ -55,9 +56,8 @@ fn axes<T>(f: impl FnMut(usize) -> T) -> [T; AXES] {
 
 /// Declares the plant's variables in `b`, in a fixed order (the value references follow from it).
 pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
-    use Causality::{Input, Output, Parameter};
-    use Variability::{Continuous, Discrete, Fixed, Tunable};
-    let defaults = PlantParameters::default();
+    use Causality::{Input, Output};
+    use Variability::{Continuous, Discrete};
     let valve_u = axes(|i| {
         b.real(
             &format!("valve[{}].u", i + 1),
@@ -161,48 +161,7 @@ pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
             RealAttributes::unit("m"),
         )
     });
-    let parameters = PlantParameters::describe()
-        .into_iter()
-        .map(|info| {
-            let handle = b.real(
-                &info.name,
-                &format!("{} {}", info.description, info.source),
-                Parameter,
-                if info.structural { Fixed } else { Tunable },
-                Some(info.start),
-                RealAttributes {
-                    unit: Some(info.unit),
-                    display_unit: display_unit(info.unit),
-                    min: Some(info.min),
-                    max: Some(info.max),
-                    nominal: None,
-                },
-            );
-            (info.name, handle)
-        })
-        .collect();
-    let hysteresis = b.boolean(
-        "hysteresis",
-        "switch of the Bouc-Wen muscle hysteresis model",
-        Parameter,
-        Fixed,
-        Some(defaults.hysteresis),
-    );
-    let sensor_noise = b.boolean(
-        "sensor_noise",
-        "switch of the Gaussian pressure-sensor noise",
-        Parameter,
-        Fixed,
-        Some(defaults.sensor_noise),
-    );
-    let noise_seed = b.integer(
-        "noise_seed",
-        "seed of the sensor-noise generator",
-        Parameter,
-        Fixed,
-        Some(i32::try_from(defaults.noise_seed).unwrap_or(1)),
-        Some((0, i32::MAX)),
-    );
+    let parameters = table::declare_table(b, PlantParameters::table());
     PlantVariables {
         valve_u,
         angle,
@@ -214,17 +173,6 @@ pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
         sensor_angle,
         tip,
         parameters,
-        hysteresis,
-        sensor_noise,
-        noise_seed,
-    }
-}
-
-fn display_unit(unit: &str) -> Option<&'static str> {
-    match unit {
-        "rad" => Some("deg"),
-        "Pa" => Some("bar"),
-        _ => None,
     }
 }
 
@@ -234,14 +182,13 @@ pub fn parameters_from(
     vars: &PlantVariables,
 ) -> Result<PlantParameters, ModelError> {
     let mut params = PlantParameters::default();
-    for (name, handle) in &vars.parameters {
-        params
-            .set(name, values.real(*handle))
-            .map_err(|e| ModelError::new(e.to_string()))?;
+    for (name, var) in &vars.parameters {
+        if let Some(value) = numeric_value(values, *var) {
+            params
+                .set(name, value)
+                .map_err(|e| ModelError::new(e.to_string()))?;
+        }
     }
-    params.hysteresis = values.boolean(vars.hysteresis);
-    params.sensor_noise = values.boolean(vars.sensor_noise);
-    params.noise_seed = values.integer(vars.noise_seed) as u64;
     params
         .validate()
         .map_err(|e| ModelError::new(e.to_string()))?;
@@ -329,8 +276,10 @@ impl CoSimModel for PlantModel {
 
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
         let vars = &plant_interface().1;
-        for (name, handle) in &vars.parameters {
-            let value = values.real(*handle);
+        for (name, var) in &vars.parameters {
+            let Some(value) = numeric_value(values, *var) else {
+                continue;
+            };
             if self.plant.parameters().get(name) != Some(value) {
                 self.plant
                     .set_parameter(name, value)

@@ -22,7 +22,8 @@ mod plant;
 pub mod pneumatics;
 pub mod sensors;
 
-pub use parameters::{ParameterInfo, PlantParameters};
+pub use parameter_table::{ParameterSpec, ParameterTable, Source, Variability};
+pub use parameters::PlantParameters;
 pub use plant::{
     Plant, PlantOutputs, RK4_STABLE_RADIUS, StiffnessBound, end_stop_torque, friction_torque,
     gauge_pressure_for_force, return_spring_force,
@@ -40,8 +41,11 @@ pub enum ParameterError {
     /// NaN or infinite.
     #[error("parameter `{name}` = {value} is not finite")]
     NotFinite { name: String, value: f64 },
+    /// A fraction for an Integer or a switch.
+    #[error("parameter `{name}` = {value} must be a whole number")]
+    NotInteger { name: String, value: f64 },
     /// Outside its accepted range.
-    #[error("parameter `{name}` = {value} is outside [{min}, {max}]")]
+    #[error("parameter `{name}` = {} is outside [{min}, {max}]", parameter_table::short(*value))]
     OutOfRange {
         name: String,
         value: f64,

@@ -1,13 +1,21 @@
 //! Every physical parameter of the plant, with its value source, limits and FMI-style name.
 //!
 //! Sources: \[P] the paper's tables, \[F] a datasheet or cited source (PHYSICS.md), \[E] an estimate, \[C]
-//! computed in the PHYSICS.md prototype study. One table ([`entries`]) holds the names, units, limits,
-//! descriptions and accessors; `describe`, `get`, `set` and the range checks of `validate` all read it, so
+//! computed in the PHYSICS.md prototype study, \[S] a setting (switch, seed, solver). One typed table
+//! ([`PlantParameters::table`], built once) holds every parameter's name, kind, unit, range, default,
+//! variability, source, fittability, description and accessors; `get`, `set`, the range checks of
+//! `validate`, the FMU adapters (`pam-arm-fmi`: plant and rig) and `pamsim calibrate` all read it, so
 //! nothing about a parameter is written twice.
+
+use std::sync::LazyLock;
 
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
 use crate::{AXES, ParameterError};
 use pam_kinematics::JOINT_LIMITS_DEG;
+use parameter_table::{
+    ParameterSpec, ParameterTable, Row0, Source, TableBuilder, TableError, ValueError, Variability,
+    flag,
+};
 use serde::{Deserialize, Serialize};
 
 /// The physical parameters of the arm (SI units; pressures absolute unless the name says gauge).
@@ -169,609 +177,434 @@ impl Default for PlantParameters {
     }
 }
 
-/// One scalar parameter as the FMU interface sees it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParameterInfo {
-    /// FMI structured name, axes numbered 1..4, e.g. `axis[2].pulley_radius`.
-    pub name: String,
-    /// SI unit symbol ("1" for dimensionless).
-    pub unit: &'static str,
-    /// Smallest accepted value.
-    pub min: f64,
-    /// Largest accepted value.
-    pub max: f64,
-    /// The default (start) value.
-    pub start: f64,
-    /// What it is.
-    pub description: String,
-    /// Where the default comes from: \[P] paper, \[F] datasheet/cited source, \[E] estimate, \[C] computed.
-    pub source: &'static str,
-    /// True if it may only be set before initialization (it shapes the initial state or the geometry).
-    pub structural: bool,
-}
+static TABLE: LazyLock<ParameterTable<PlantParameters>> = LazyLock::new(build_table);
 
-type ScalarField = fn(&mut PlantParameters) -> &mut f64;
-type AxisField = fn(&mut PlantParameters) -> &mut [f64; AXES];
-
-#[derive(Clone, Copy)]
-enum Access {
-    Scalar(ScalarField),
-    Axis(AxisField, usize),
-}
-
-/// One row of the parameter table.
-#[derive(Clone)]
-struct Entry {
-    name: String,
-    unit: &'static str,
-    min: f64,
-    max: f64,
-    description: String,
-    source: &'static str,
-    structural: bool,
-    access: Access,
-}
-
-impl Entry {
-    fn value(&self, params: &PlantParameters) -> f64 {
-        let mut copy = params.clone();
-        *self.slot(&mut copy)
-    }
-
-    fn slot<'a>(&self, params: &'a mut PlantParameters) -> &'a mut f64 {
-        match self.access {
-            Access::Scalar(field) => field(params),
-            Access::Axis(field, i) => &mut field(params)[i],
-        }
-    }
-}
-
-/// The parameter table. Tunable (non-structural) parameters may change during a simulation.
-fn entries() -> Vec<Entry> {
-    struct Row(
-        &'static str,
-        &'static str,
-        f64,
-        f64,
-        &'static str,
-        &'static str,
-        bool,
-        ScalarField,
+/// The parameter table, in the order of the FMU's variables. Tunable parameters may change during a
+/// simulation; fittable ones are the candidates of `pamsim calibrate`.
+fn build_table() -> ParameterTable<PlantParameters> {
+    let mut b = TableBuilder::new(PlantParameters::default(), AXES);
+    b.scalar(
+        "supply_pressure",
+        Row0::real("Pa", 0.0, 6.0e5)
+            .tunable()
+            .source(Source::Estimate)
+            .fittable(),
+        "supply pressure, gauge (above atmosphere)",
+        |p| p.supply_pressure_pa,
+        |p, v| p.supply_pressure_pa = v,
     );
-    struct AxisRow(
-        &'static str,
-        &'static str,
-        f64,
-        f64,
-        &'static str,
-        &'static str,
-        bool,
-        AxisField,
+    b.scalar(
+        "atmospheric_pressure",
+        Row0::real("Pa", 5.0e4, 1.2e5).source(Source::Estimate),
+        "atmospheric pressure, absolute",
+        |p| p.atmospheric_pressure_pa,
+        |p, v| p.atmospheric_pressure_pa = v,
     );
-    let scalars = [
-        Row(
-            "supply_pressure",
-            "Pa",
-            0.0,
-            6.0e5,
-            "supply pressure, gauge (above atmosphere)",
-            "[E]",
-            false,
-            |p| &mut p.supply_pressure_pa,
-        ),
-        Row(
-            "atmospheric_pressure",
-            "Pa",
-            5.0e4,
-            1.2e5,
-            "atmospheric pressure, absolute",
-            "[E]",
-            true,
-            |p| &mut p.atmospheric_pressure_pa,
-        ),
-        Row(
-            "gas.gas_constant",
-            "J/(kg.K)",
-            200.0,
-            400.0,
-            "specific gas constant of air",
-            "[F]",
-            true,
-            |p| &mut p.gas_constant_j_kg_k,
-        ),
-        Row(
-            "gas.temperature",
-            "K",
-            250.0,
-            350.0,
-            "gas temperature",
-            "[E]",
-            true,
-            |p| &mut p.gas_temperature_k,
-        ),
-        Row(
-            "gas.polytropic_in",
-            "1",
-            1.0,
-            1.4,
-            "polytropic exponent of inflow (Richer-Hurmuzlu)",
-            "[F]",
-            true,
-            |p| &mut p.polytropic_in,
-        ),
-        Row(
-            "gas.polytropic_out",
-            "1",
-            1.0,
-            1.4,
-            "polytropic exponent of outflow (Richer-Hurmuzlu)",
-            "[F]",
-            true,
-            |p| &mut p.polytropic_out,
-        ),
-        Row(
-            "gas.polytropic_volume",
-            "1",
-            1.0,
-            1.4,
-            "polytropic exponent of the volume-change term",
-            "[F]",
-            true,
-            |p| &mut p.polytropic_volume,
-        ),
-        Row(
-            "gas.reference_density",
-            "kg/m3",
-            1.0,
-            1.4,
-            "ISO 6358 reference density",
-            "[F]",
-            true,
-            |p| &mut p.reference_density_kg_m3,
-        ),
-        Row(
-            "gas.reference_temperature",
-            "K",
-            250.0,
-            350.0,
-            "ISO 6358 reference temperature",
-            "[F]",
-            true,
-            |p| &mut p.reference_temperature_k,
-        ),
-        Row(
-            "load.upper_arm",
-            "kg",
-            0.0,
-            5.0,
-            "load on the upper arm (point mass at mid upper arm)",
-            "[P]",
-            false,
-            |p| &mut p.load_upper_arm_kg,
-        ),
-        Row(
-            "load.forearm",
-            "kg",
-            0.0,
-            5.0,
-            "load on the forearm (point mass at mid forearm)",
-            "[P]",
-            false,
-            |p| &mut p.load_forearm_kg,
-        ),
-        Row(
-            "muscle.inner_radius",
-            "m",
-            0.004,
-            0.03,
-            "inner radius r0 of the muscles",
-            "[P]",
-            true,
-            |p| &mut p.muscle_inner_radius_m,
-        ),
-        Row(
-            "muscle.braid_angle",
-            "rad",
-            0.2,
-            0.9,
-            "rest braid angle alpha0 (Tondu-Lopez fit)",
-            "[C]",
-            true,
-            |p| &mut p.muscle_braid_angle_rad,
-        ),
-        Row(
-            "muscle.correction_k",
-            "1",
-            1.0,
-            2.0,
-            "Tondu-Lopez correction factor k",
-            "[C]",
-            true,
-            |p| &mut p.muscle_correction_k,
-        ),
-        Row(
-            "muscle.dead_volume",
-            "m3",
-            1.0e-7,
-            1.0e-3,
-            "dead volume of each muscle chamber (tubing, fittings)",
-            "[E]",
-            true,
-            |p| &mut p.muscle_dead_volume_m3,
-        ),
-        Row(
-            "muscle.passive_stiffness",
-            "N",
-            0.0,
-            1.0e6,
-            "passive stiffness when stretched, per unit strain",
-            "[E]",
-            true,
-            |p| &mut p.muscle_passive_stiffness_n,
-        ),
-        Row(
-            "muscle.hysteresis_half_width",
-            "1",
-            0.0,
-            0.3,
-            "hysteresis loop half-width, fraction of the static force",
-            "[E]",
-            true,
-            |p| &mut p.hysteresis_half_width,
-        ),
-        Row(
-            "muscle.hysteresis_breakaway",
-            "1",
-            1.0e-4,
-            0.05,
-            "hysteresis break-away displacement, fraction of the muscle length",
-            "[E]",
-            true,
-            |p| &mut p.hysteresis_breakaway_strain,
-        ),
-        Row(
-            "friction.smoothing_velocity",
-            "rad/s",
-            1.0e-3,
-            1.0,
-            "velocity scale of the tanh-smoothed Coulomb friction",
-            "[E]",
-            true,
-            |p| &mut p.friction_smoothing_rad_s,
-        ),
-        Row(
-            "end_stop.stiffness",
-            "N.m/rad",
-            1.0e2,
-            1.0e5,
-            "end-stop stiffness",
-            "[E]",
-            true,
-            |p| &mut p.end_stop_stiffness_n_m_rad,
-        ),
-        Row(
-            "end_stop.damping",
-            "N.m.s/rad",
-            0.0,
-            100.0,
-            "end-stop damping",
-            "[E]",
-            true,
-            |p| &mut p.end_stop_damping_n_m_s,
-        ),
-        Row(
-            "valve.sonic_conductance",
-            "m3/(s.Pa)",
-            1.0e-11,
-            1.0e-7,
-            "sonic conductance of a fully open valve path",
-            "[C]",
-            true,
-            |p| &mut p.valve_sonic_conductance,
-        ),
-        Row(
-            "valve.leakage_conductance",
-            "m3/(s.Pa)",
-            0.0,
-            1.0e-8,
-            "leakage conductance of every valve path",
-            "[F]",
-            true,
-            |p| &mut p.valve_leakage_conductance,
-        ),
-        Row(
-            "valve.critical_ratio",
-            "1",
-            0.1,
-            0.6,
-            "ISO 6358 critical pressure ratio b_cr",
-            "[P]",
-            true,
-            |p| &mut p.valve_critical_ratio,
-        ),
-        Row(
-            "valve.laminar_ratio",
-            "1",
-            0.9,
-            0.9999,
-            "start of the laminar flow branch b_lam",
-            "[F]",
-            true,
-            |p| &mut p.valve_laminar_ratio,
-        ),
-        Row(
-            "valve.time_constant",
-            "s",
-            1.0e-4,
-            0.05,
-            "spool time constant",
-            "[E]",
-            true,
-            |p| &mut p.valve_time_constant_s,
-        ),
-        Row(
-            "valve.centre_voltage",
-            "V",
-            4.0,
-            6.0,
-            "valve centre (closed) voltage u_w",
-            "[P]",
-            true,
-            |p| &mut p.valve_centre_voltage,
-        ),
-        Row(
-            "spring.stiffness",
-            "N/m",
-            0.0,
-            1.0e5,
-            "axis-1 return-spring rate per unit cable travel",
-            "[E]",
-            true,
-            |p| &mut p.spring_stiffness_n_m,
-        ),
-        Row(
-            "spring.preload",
-            "N",
-            0.0,
-            2000.0,
-            "axis-1 return-spring preload at the lower joint limit",
-            "[E]",
-            true,
-            |p| &mut p.spring_preload_n,
-        ),
-        Row(
-            "sensor.encoder_counts",
-            "1",
-            100.0,
-            1.0e7,
-            "encoder counts per revolution",
-            "[E]",
-            true,
-            |p| &mut p.encoder_counts_per_rev,
-        ),
-        Row(
-            "sensor.pressure_noise_std",
-            "Pa",
-            0.0,
-            1.0e5,
-            "standard deviation of the pressure-sensor noise",
-            "[E]",
-            false,
-            |p| &mut p.pressure_noise_std_pa,
-        ),
-        Row(
-            "sensor.angle_noise_std",
-            "rad",
-            0.0,
-            0.01,
-            "standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization",
-            "[E]",
-            false,
-            |p| &mut p.angle_noise_std_rad,
-        ),
-        Row(
-            "solver.max_substep",
-            "s",
-            1.0e-6,
-            2.0e-3,
-            "largest integrator substep (also bounded by the stability limit)",
-            "[E]",
-            true,
-            |p| &mut p.max_substep_s,
-        ),
-    ];
-    let axes = [
-        AxisRow(
-            "initial_angle",
-            "rad",
-            -std::f64::consts::PI,
-            std::f64::consts::PI,
-            "initial joint angle",
-            "[P]",
-            true,
-            |p| &mut p.initial_angles_rad,
-        ),
-        AxisRow(
-            "pulley_radius",
-            "m",
-            0.005,
-            0.2,
-            "pulley radius",
-            "[P]",
-            true,
-            |p| &mut p.pulley_radius_m,
-        ),
-        AxisRow(
-            "muscle_length",
-            "m",
-            0.05,
-            3.0,
-            "nominal muscle length",
-            "[P]",
-            true,
-            |p| &mut p.muscle_length_m,
-        ),
-        AxisRow(
-            "mid_range_contraction",
-            "1",
-            0.0,
-            0.25,
-            "muscle contraction at the mid-range angle (pretension)",
-            "[C]",
-            true,
-            |p| &mut p.mid_range_contraction,
-        ),
-        AxisRow(
-            "link_mass",
-            "kg",
-            0.0,
-            20.0,
-            "link mass",
-            "[P]",
-            true,
-            |p| &mut p.link_mass_kg,
-        ),
-        AxisRow(
-            "rotor_inertia",
-            "kg.m2",
-            1.0e-4,
-            1.0,
-            "inertia about the joint axis not carried by the links",
-            "[E]",
-            true,
-            |p| &mut p.rotor_inertia_kg_m2,
-        ),
-        AxisRow(
-            "viscous_friction",
-            "N.m.s/rad",
-            0.0,
-            10.0,
-            "viscous joint friction",
-            "[E]",
-            false,
-            |p| &mut p.viscous_friction_n_m_s,
-        ),
-        AxisRow(
-            "coulomb_friction",
-            "N.m",
-            0.0,
-            10.0,
-            "Coulomb joint friction (tanh-smoothed)",
-            "[E]",
-            false,
-            |p| &mut p.coulomb_friction_n_m,
-        ),
-        AxisRow(
-            "angle_min",
-            "rad",
-            -std::f64::consts::PI,
-            std::f64::consts::PI,
-            "lower joint limit (end stop)",
-            "[P]",
-            true,
-            |p| &mut p.angle_min_rad,
-        ),
-        AxisRow(
-            "angle_max",
-            "rad",
-            -std::f64::consts::PI,
-            std::f64::consts::PI,
-            "upper joint limit (end stop)",
-            "[P]",
-            true,
-            |p| &mut p.angle_max_rad,
-        ),
-    ];
-    let mut out: Vec<Entry> = scalars
-        .into_iter()
-        .map(
-            |Row(name, unit, min, max, description, source, structural, field)| Entry {
-                name: name.to_string(),
-                unit,
-                min,
-                max,
-                description: description.to_string(),
-                source,
-                structural,
-                access: Access::Scalar(field),
-            },
-        )
-        .collect();
-    for AxisRow(name, unit, min, max, description, source, structural, field) in axes {
-        for i in 0..AXES {
-            out.push(Entry {
-                name: format!("axis[{}].{name}", i + 1),
-                unit,
-                min,
-                max,
-                description: format!("{description}, axis {}", i + 1),
-                source,
-                structural,
-                access: Access::Axis(field, i),
-            });
-        }
+    b.scalar(
+        "gas.gas_constant",
+        Row0::real("J/(kg.K)", 200.0, 400.0).source(Source::Datasheet),
+        "specific gas constant of air",
+        |p| p.gas_constant_j_kg_k,
+        |p, v| p.gas_constant_j_kg_k = v,
+    );
+    b.scalar(
+        "gas.temperature",
+        Row0::real("K", 250.0, 350.0).source(Source::Estimate),
+        "gas temperature",
+        |p| p.gas_temperature_k,
+        |p, v| p.gas_temperature_k = v,
+    );
+    b.scalar(
+        "gas.polytropic_in",
+        Row0::real("1", 1.0, 1.4).source(Source::Datasheet),
+        "polytropic exponent of inflow (Richer-Hurmuzlu)",
+        |p| p.polytropic_in,
+        |p, v| p.polytropic_in = v,
+    );
+    b.scalar(
+        "gas.polytropic_out",
+        Row0::real("1", 1.0, 1.4).source(Source::Datasheet),
+        "polytropic exponent of outflow (Richer-Hurmuzlu)",
+        |p| p.polytropic_out,
+        |p, v| p.polytropic_out = v,
+    );
+    b.scalar(
+        "gas.polytropic_volume",
+        Row0::real("1", 1.0, 1.4).source(Source::Datasheet),
+        "polytropic exponent of the volume-change term",
+        |p| p.polytropic_volume,
+        |p, v| p.polytropic_volume = v,
+    );
+    b.scalar(
+        "gas.reference_density",
+        Row0::real("kg/m3", 1.0, 1.4).source(Source::Datasheet),
+        "ISO 6358 reference density",
+        |p| p.reference_density_kg_m3,
+        |p, v| p.reference_density_kg_m3 = v,
+    );
+    b.scalar(
+        "gas.reference_temperature",
+        Row0::real("K", 250.0, 350.0).source(Source::Datasheet),
+        "ISO 6358 reference temperature",
+        |p| p.reference_temperature_k,
+        |p, v| p.reference_temperature_k = v,
+    );
+    b.scalar(
+        "load.upper_arm",
+        Row0::real("kg", 0.0, 5.0).tunable().source(Source::Paper),
+        "load on the upper arm (point mass at mid upper arm)",
+        |p| p.load_upper_arm_kg,
+        |p, v| p.load_upper_arm_kg = v,
+    );
+    b.scalar(
+        "load.forearm",
+        Row0::real("kg", 0.0, 5.0).tunable().source(Source::Paper),
+        "load on the forearm (point mass at mid forearm)",
+        |p| p.load_forearm_kg,
+        |p, v| p.load_forearm_kg = v,
+    );
+    b.scalar(
+        "muscle.inner_radius",
+        Row0::real("m", 0.004, 0.03).source(Source::Paper),
+        "inner radius r0 of the muscles",
+        |p| p.muscle_inner_radius_m,
+        |p, v| p.muscle_inner_radius_m = v,
+    );
+    b.scalar(
+        "muscle.braid_angle",
+        Row0::real("rad", 0.2, 0.9)
+            .source(Source::Calculated)
+            .fittable(),
+        "rest braid angle alpha0 (Tondu-Lopez fit)",
+        |p| p.muscle_braid_angle_rad,
+        |p, v| p.muscle_braid_angle_rad = v,
+    );
+    b.scalar(
+        "muscle.correction_k",
+        Row0::real("1", 1.0, 2.0)
+            .source(Source::Calculated)
+            .fittable(),
+        "Tondu-Lopez correction factor k",
+        |p| p.muscle_correction_k,
+        |p, v| p.muscle_correction_k = v,
+    );
+    b.scalar(
+        "muscle.dead_volume",
+        Row0::real("m3", 1.0e-7, 1.0e-3)
+            .source(Source::Estimate)
+            .fittable(),
+        "dead volume of each muscle chamber (tubing, fittings)",
+        |p| p.muscle_dead_volume_m3,
+        |p, v| p.muscle_dead_volume_m3 = v,
+    );
+    b.scalar(
+        "muscle.passive_stiffness",
+        Row0::real("N", 0.0, 1.0e6)
+            .source(Source::Estimate)
+            .fittable(),
+        "passive stiffness when stretched, per unit strain",
+        |p| p.muscle_passive_stiffness_n,
+        |p, v| p.muscle_passive_stiffness_n = v,
+    );
+    b.scalar(
+        "muscle.hysteresis_half_width",
+        Row0::real("1", 0.0, 0.3)
+            .source(Source::Estimate)
+            .fittable(),
+        "hysteresis loop half-width, fraction of the static force",
+        |p| p.hysteresis_half_width,
+        |p, v| p.hysteresis_half_width = v,
+    );
+    b.scalar(
+        "muscle.hysteresis_breakaway",
+        Row0::real("1", 1.0e-4, 0.05)
+            .source(Source::Estimate)
+            .fittable(),
+        "hysteresis break-away displacement, fraction of the muscle length",
+        |p| p.hysteresis_breakaway_strain,
+        |p, v| p.hysteresis_breakaway_strain = v,
+    );
+    b.scalar(
+        "friction.smoothing_velocity",
+        Row0::real("rad/s", 1.0e-3, 1.0)
+            .source(Source::Estimate)
+            .fittable(),
+        "velocity scale of the tanh-smoothed Coulomb friction",
+        |p| p.friction_smoothing_rad_s,
+        |p, v| p.friction_smoothing_rad_s = v,
+    );
+    b.scalar(
+        "end_stop.stiffness",
+        Row0::real("N.m/rad", 1.0e2, 1.0e5).source(Source::Estimate),
+        "end-stop stiffness",
+        |p| p.end_stop_stiffness_n_m_rad,
+        |p, v| p.end_stop_stiffness_n_m_rad = v,
+    );
+    b.scalar(
+        "end_stop.damping",
+        Row0::real("N.m.s/rad", 0.0, 100.0).source(Source::Estimate),
+        "end-stop damping",
+        |p| p.end_stop_damping_n_m_s,
+        |p, v| p.end_stop_damping_n_m_s = v,
+    );
+    b.scalar(
+        "valve.sonic_conductance",
+        Row0::real("m3/(s.Pa)", 1.0e-11, 1.0e-7)
+            .source(Source::Calculated)
+            .fittable(),
+        "sonic conductance of a fully open valve path",
+        |p| p.valve_sonic_conductance,
+        |p, v| p.valve_sonic_conductance = v,
+    );
+    b.scalar(
+        "valve.leakage_conductance",
+        Row0::real("m3/(s.Pa)", 0.0, 1.0e-8)
+            .source(Source::Datasheet)
+            .fittable(),
+        "leakage conductance of every valve path",
+        |p| p.valve_leakage_conductance,
+        |p, v| p.valve_leakage_conductance = v,
+    );
+    b.scalar(
+        "valve.critical_ratio",
+        Row0::real("1", 0.1, 0.6).source(Source::Paper),
+        "ISO 6358 critical pressure ratio b_cr",
+        |p| p.valve_critical_ratio,
+        |p, v| p.valve_critical_ratio = v,
+    );
+    b.scalar(
+        "valve.laminar_ratio",
+        Row0::real("1", 0.9, 0.9999).source(Source::Datasheet),
+        "start of the laminar flow branch b_lam",
+        |p| p.valve_laminar_ratio,
+        |p, v| p.valve_laminar_ratio = v,
+    );
+    b.scalar(
+        "valve.time_constant",
+        Row0::real("s", 1.0e-4, 0.05)
+            .source(Source::Estimate)
+            .fittable(),
+        "spool time constant",
+        |p| p.valve_time_constant_s,
+        |p, v| p.valve_time_constant_s = v,
+    );
+    b.scalar(
+        "valve.centre_voltage",
+        Row0::real("V", 4.0, 6.0).source(Source::Paper).fittable(),
+        "valve centre (closed) voltage u_w",
+        |p| p.valve_centre_voltage,
+        |p, v| p.valve_centre_voltage = v,
+    );
+    b.scalar(
+        "spring.stiffness",
+        Row0::real("N/m", 0.0, 1.0e5)
+            .source(Source::Estimate)
+            .fittable(),
+        "axis-1 return-spring rate per unit cable travel",
+        |p| p.spring_stiffness_n_m,
+        |p, v| p.spring_stiffness_n_m = v,
+    );
+    b.scalar(
+        "spring.preload",
+        Row0::real("N", 0.0, 2000.0)
+            .source(Source::Estimate)
+            .fittable(),
+        "axis-1 return-spring preload at the lower joint limit",
+        |p| p.spring_preload_n,
+        |p, v| p.spring_preload_n = v,
+    );
+    b.scalar(
+        "sensor.encoder_counts",
+        Row0::real("1", 100.0, 1.0e7).source(Source::Estimate),
+        "encoder counts per revolution",
+        |p| p.encoder_counts_per_rev,
+        |p, v| p.encoder_counts_per_rev = v,
+    );
+    b.scalar(
+        "sensor.pressure_noise_std",
+        Row0::real("Pa", 0.0, 1.0e5)
+            .tunable()
+            .source(Source::Estimate),
+        "standard deviation of the pressure-sensor noise",
+        |p| p.pressure_noise_std_pa,
+        |p, v| p.pressure_noise_std_pa = v,
+    );
+    b.scalar(
+        "sensor.angle_noise_std",
+        Row0::real("rad", 0.0, 0.01).tunable().source(Source::Estimate),
+        "standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization",
+        |p| p.angle_noise_std_rad,
+        |p, v| p.angle_noise_std_rad = v,
+    );
+    b.scalar(
+        "solver.max_substep",
+        Row0::real("s", 1.0e-6, 2.0e-3).source(Source::Estimate),
+        "largest integrator substep (also bounded by the stability limit)",
+        |p| p.max_substep_s,
+        |p, v| p.max_substep_s = v,
+    );
+    b.per_axis(
+        "axis[{axis}].initial_angle",
+        Row0::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
+        "initial joint angle, axis {axis}",
+        |p, i| p.initial_angles_rad[i],
+        |p, i, v| p.initial_angles_rad[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].pulley_radius",
+        Row0::real("m", 0.005, 0.2).source(Source::Paper),
+        "pulley radius, axis {axis}",
+        |p, i| p.pulley_radius_m[i],
+        |p, i, v| p.pulley_radius_m[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].muscle_length",
+        Row0::real("m", 0.05, 3.0).source(Source::Paper),
+        "nominal muscle length, axis {axis}",
+        |p, i| p.muscle_length_m[i],
+        |p, i, v| p.muscle_length_m[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].mid_range_contraction",
+        Row0::real("1", 0.0, 0.25)
+            .source(Source::Calculated)
+            .fittable(),
+        "muscle contraction at the mid-range angle (pretension), axis {axis}",
+        |p, i| p.mid_range_contraction[i],
+        |p, i, v| p.mid_range_contraction[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].link_mass",
+        Row0::real("kg", 0.0, 20.0).source(Source::Paper),
+        "link mass, axis {axis}",
+        |p, i| p.link_mass_kg[i],
+        |p, i, v| p.link_mass_kg[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].rotor_inertia",
+        Row0::real("kg.m2", 1.0e-4, 1.0)
+            .source(Source::Estimate)
+            .fittable(),
+        "inertia about the joint axis not carried by the links, axis {axis}",
+        |p, i| p.rotor_inertia_kg_m2[i],
+        |p, i, v| p.rotor_inertia_kg_m2[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].viscous_friction",
+        Row0::real("N.m.s/rad", 0.0, 10.0)
+            .tunable()
+            .source(Source::Estimate)
+            .fittable(),
+        "viscous joint friction, axis {axis}",
+        |p, i| p.viscous_friction_n_m_s[i],
+        |p, i, v| p.viscous_friction_n_m_s[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].coulomb_friction",
+        Row0::real("N.m", 0.0, 10.0)
+            .tunable()
+            .source(Source::Estimate)
+            .fittable(),
+        "Coulomb joint friction (tanh-smoothed), axis {axis}",
+        |p, i| p.coulomb_friction_n_m[i],
+        |p, i, v| p.coulomb_friction_n_m[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].angle_min",
+        Row0::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
+        "lower joint limit (end stop), axis {axis}",
+        |p, i| p.angle_min_rad[i],
+        |p, i, v| p.angle_min_rad[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].angle_max",
+        Row0::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
+        "upper joint limit (end stop), axis {axis}",
+        |p, i| p.angle_max_rad[i],
+        |p, i, v| p.angle_max_rad[i] = v,
+    );
+    b.scalar(
+        "hysteresis",
+        Row0::boolean().source(Source::Setting),
+        "switch of the Bouc-Wen muscle hysteresis model",
+        |p| flag(p.hysteresis),
+        |p, v| p.hysteresis = v != 0.0,
+    );
+    b.scalar(
+        "sensor_noise",
+        Row0::boolean().source(Source::Setting),
+        "switch of the sensor noise (pressure sensors, encoder coupling jitter)",
+        |p| flag(p.sensor_noise),
+        |p, v| p.sensor_noise = v != 0.0,
+    );
+    b.scalar(
+        "noise_seed",
+        Row0::integer(0.0, f64::from(i32::MAX)).source(Source::Setting),
+        "seed of the sensor-noise generator",
+        |p| p.noise_seed as f64,
+        |p, v| p.noise_seed = v as u64,
+    );
+    b.build()
+}
+
+fn parameter_error(e: ValueError) -> ParameterError {
+    match e {
+        ValueError::NotFinite { name, value } => ParameterError::NotFinite { name, value },
+        ValueError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+            ..
+        } => ParameterError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+        },
+        ValueError::NotInteger { name, value } => ParameterError::NotInteger { name, value },
     }
-    out
 }
 
 impl PlantParameters {
-    /// One entry per scalar parameter (f64 fields and each array element), in a fixed order.
-    /// The switches `hysteresis`, `sensor_noise` and `noise_seed` are plain fields and not listed.
-    pub fn describe() -> Vec<ParameterInfo> {
-        let defaults = PlantParameters::default();
-        entries()
-            .into_iter()
-            .map(|e| ParameterInfo {
-                start: e.value(&defaults),
-                name: e.name,
-                unit: e.unit,
-                min: e.min,
-                max: e.max,
-                description: e.description,
-                source: e.source,
-                structural: e.structural,
-            })
-            .collect()
+    /// The typed parameter table (built once): every parameter, including the switches and the seed.
+    pub fn table() -> &'static ParameterTable<PlantParameters> {
+        &TABLE
     }
 
-    /// The value of the parameter named as in [`describe`](Self::describe), or `None` for an unknown name.
+    /// The spec of the parameter named `name`.
+    pub fn spec(name: &str) -> Option<&'static ParameterSpec> {
+        TABLE.spec(name)
+    }
+
+    /// The value of the parameter named as in [`table`](Self::table) (switches as 0/1), or `None` for an
+    /// unknown name.
     pub fn get(&self, name: &str) -> Option<f64> {
-        entries()
-            .iter()
-            .find(|e| e.name == name)
-            .map(|e| e.value(self))
+        TABLE.get(self, name)
     }
 
-    /// Set the parameter named as in [`describe`](Self::describe), refusing unknown names, non-finite values
-    /// and values outside [min, max]; on error nothing changes. Cross-parameter checks are in
-    /// [`validate`](Self::validate).
+    /// Set the parameter named as in [`table`](Self::table), refusing unknown names, non-finite values,
+    /// values outside [min, max] and fractions of Integers and switches; on error nothing changes.
+    /// Cross-parameter checks are in [`validate`](Self::validate).
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParameterError> {
-        let entries = entries();
-        let entry =
-            entries
-                .iter()
-                .find(|e| e.name == name)
-                .ok_or_else(|| ParameterError::Unknown {
-                    name: name.to_string(),
-                })?;
-        check_range(entry, value)?;
-        *entry.slot(self) = value;
-        Ok(())
+        TABLE.set(self, name, value).map_err(|e| match e {
+            TableError::Value(e) => parameter_error(e),
+            TableError::Unknown(name)
+            | TableError::NotNumeric(name)
+            | TableError::NotText(name) => ParameterError::Unknown { name },
+        })
     }
 
-    /// True if the named parameter may only be set before initialization.
+    /// True if the named parameter may only be set before initialization (`None`: unknown name).
     pub fn is_structural(name: &str) -> Option<bool> {
-        entries()
-            .iter()
-            .find(|e| e.name == name)
-            .map(|e| e.structural)
+        TABLE
+            .spec(name)
+            .map(|s| s.variability == Variability::Fixed)
     }
 
-    /// Check every range of [`describe`](Self::describe) and the relations between parameters.
+    /// Check every range of the [`table`](Self::table) and the relations between parameters.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        for entry in entries() {
-            check_range(&entry, entry.value(self))?;
-        }
+        TABLE.check_all(self).map_err(parameter_error)?;
         if self.valve_laminar_ratio <= self.valve_critical_ratio {
             return Err(ParameterError::Inconsistent {
                 name: "valve.laminar_ratio".into(),
@@ -852,24 +685,6 @@ impl PlantParameters {
     }
 }
 
-fn check_range(entry: &Entry, value: f64) -> Result<(), ParameterError> {
-    if !value.is_finite() {
-        return Err(ParameterError::NotFinite {
-            name: entry.name.clone(),
-            value,
-        });
-    }
-    if value < entry.min || value > entry.max {
-        return Err(ParameterError::OutOfRange {
-            name: entry.name.clone(),
-            value,
-            min: entry.min,
-            max: entry.max,
-        });
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -877,24 +692,29 @@ mod tests {
     #[test]
     fn defaults_are_valid_and_named_uniquely() {
         PlantParameters::default().validate().unwrap();
-        let info = PlantParameters::describe();
-        let mut names: Vec<_> = info.iter().map(|i| i.name.clone()).collect();
+        let table = PlantParameters::table();
+        let mut names: Vec<_> = table.specs().map(|i| i.name.clone()).collect();
         names.sort();
         names.dedup();
-        assert_eq!(names.len(), info.len());
-        assert!(info.iter().any(|i| i.name == "axis[2].pulley_radius"));
-        assert!(info.iter().any(|i| i.name == "load.upper_arm"));
-        assert!(info.iter().any(|i| i.name == "supply_pressure"));
-        for i in &info {
-            assert!(
-                i.min <= i.start && i.start <= i.max,
-                "{} = {} not in [{}, {}]",
-                i.name,
-                i.start,
-                i.min,
-                i.max
-            );
+        assert_eq!(names.len(), table.len());
+        for name in [
+            "axis[2].pulley_radius",
+            "load.upper_arm",
+            "supply_pressure",
+            "noise_seed",
+        ] {
+            assert!(PlantParameters::spec(name).is_some(), "{name}");
         }
+        for i in table.specs() {
+            i.check(i.default).unwrap();
+        }
+        let leak = PlantParameters::spec("valve.leakage_conductance").unwrap();
+        assert_eq!((leak.source, leak.fittable), (Source::Datasheet, true));
+        assert!(
+            !PlantParameters::spec("solver.max_substep")
+                .unwrap()
+                .fittable
+        );
     }
 
     #[test]

@@ -110,7 +110,9 @@ pub extern "C" fn pam_control_config_new() -> *mut PamControlConfig {
 }
 
 /// Sets a parameter by its name in the `pam_arm_controller` FMU (`mode`, `trajectory`,
-/// `sample_period`, `axis[1].kp`, `ilc.lead`, ...; integers and switches as numbers). A refused value
+/// `sample_period`, `axis[1].kp`, `ilc.lead`, ...; integers and switches as numbers, Enumerations as the
+/// FMU's 1-based item numbers: `mode` 1 = PID, 2 = LMS-PID, 3 = ILC). Names, ranges and kinds come from
+/// the controller's one parameter table (`ControllerConfig::table`), as in the FMU. A refused value
 /// leaves the configuration unchanged.
 ///
 /// # Safety

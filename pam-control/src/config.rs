@@ -1,8 +1,18 @@
-//! The controller's configuration and its parameter table (names, units, ranges, structural or
-//! tunable) for the FMU interface. The table is the one source of truth: `describe`, `get`, `set` and
-//! `validate` all read it.
+//! The controller's configuration and its typed parameter table (names, kinds, units, ranges, defaults,
+//! fixed or tunable, sources), built once. The table is the one source of truth: `get`, `set`,
+//! `validate`, the `pam_arm_controller` FMU and the C API (`pam-control-ffi`) all read it.
+//!
+//! Enumerations (`mode`, `trajectory`) count from 1 as the FMU's items do (`mode = 3` is ILC), in the
+//! FMU, in the C API and here.
 
 use std::path::PathBuf;
+use std::sync::LazyLock;
+
+pub use parameter_table::Kind;
+use parameter_table::{
+    EnumerationType, ParameterSpec, ParameterTable, Row0, Source, TableBuilder, TableError,
+    ValueError, Variability, flag,
+};
 
 use pam_kinematics::{JOINT_LIMITS_DEG, JOINTS};
 
@@ -33,10 +43,17 @@ pub enum TrajectoryKind {
 }
 
 impl Mode {
+    /// In the order of [`MODE_TYPE`]'s items (item number = position + 1).
     pub const ALL: [Mode; 3] = [Mode::Pid, Mode::LmsPid, Mode::Ilc];
+
+    /// The 1-based item number of the FMU's `Mode` Enumeration.
+    pub fn item(&self) -> f64 {
+        (Mode::ALL.iter().position(|m| m == self).unwrap_or(0) + 1) as f64
+    }
 }
 
 impl TrajectoryKind {
+    /// In the order of [`TRAJECTORY_TYPE`]'s items (item number = position + 1).
     pub const ALL: [TrajectoryKind; 5] = [
         TrajectoryKind::External,
         TrajectoryKind::Sine,
@@ -44,7 +61,56 @@ impl TrajectoryKind {
         TrajectoryKind::Rehabilitation2,
         TrajectoryKind::File,
     ];
+
+    /// The 1-based item number of the FMU's `Trajectory` Enumeration.
+    pub fn item(&self) -> f64 {
+        (TrajectoryKind::ALL
+            .iter()
+            .position(|t| t == self)
+            .unwrap_or(0)
+            + 1) as f64
+    }
 }
+
+/// The controller modes as the FMU's Enumeration `Mode`.
+pub static MODE_TYPE: EnumerationType = EnumerationType {
+    name: "Mode",
+    description: "controller of the four joints",
+    items: &[
+        ("pid", "PID of Eq. 40 with fixed gains"),
+        ("lms_pid", "LMS-adaptive PID of Eqs. 41-43 (Widrow-Hoff)"),
+        (
+            "ilc",
+            "iterative learning control (Eq. 46, or its robust form) on top of the PID",
+        ),
+    ],
+};
+
+/// The references as the FMU's Enumeration `Trajectory`.
+pub static TRAJECTORY_TYPE: EnumerationType = EnumerationType {
+    name: "Trajectory",
+    description: "reference of the joints",
+    items: &[
+        ("external", "external_reference[i].angle inputs"),
+        ("sine", "the 0.066 Hz sine of section 3.1 on one axis"),
+        (
+            "rehabilitation_1",
+            "Table 7, as a round trip planned by inverse kinematics",
+        ),
+        (
+            "rehabilitation_2",
+            "Table 8, circle forward then backward, planned by inverse kinematics",
+        ),
+        (
+            "file",
+            "a joint or Cartesian path read from trajectory_file",
+        ),
+    ],
+};
+
+/// The most samples one trial may hold: 10⁷ (4 axes × 8 bytes × 10⁷ = 320 MB for the path, as much
+/// again for the ILC memory). A trial is period / sample_period samples.
+pub const MAX_TRIAL_SAMPLES: usize = 10_000_000;
 
 /// Table 9 internal controller gains (load case; the paper uses the same for no load).
 pub const TABLE9_KP: [f64; JOINTS] = [0.055, 0.485, 0.65, 0.365];
@@ -161,7 +227,9 @@ impl Default for ControllerConfig {
 pub enum ConfigError {
     #[error("unknown parameter `{0}`")]
     UnknownParameter(String),
-    #[error("parameter `{name}` = {value} is outside {min}..={max} {unit}")]
+    #[error("parameter `{name}` = {value} is not finite")]
+    NotFinite { name: String, value: f64 },
+    #[error("parameter `{name}` = {} is outside {min}..={max} {unit}", parameter_table::short(*value))]
     OutOfRange {
         name: String,
         value: f64,
@@ -171,6 +239,8 @@ pub enum ConfigError {
     },
     #[error("parameter `{name}` = {value} must be an integer")]
     NotInteger { name: String, value: f64 },
+    #[error("parameter `{0}` is a String: set it as text")]
+    NotNumeric(String),
     #[error("parameter `{0}` is structural: it is fixed after initialization")]
     Structural(String),
     #[error("inconsistent configuration: {0}")]
@@ -179,188 +249,365 @@ pub enum ConfigError {
     Path(#[from] PathError),
 }
 
-/// Metadata of one scalar parameter for the FMU interface.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParameterInfo {
-    pub name: String,
-    pub unit: &'static str,
-    pub min: f64,
-    pub max: f64,
-    pub description: String,
-    /// Fixed after initialization (true) or tunable during the run (false).
-    pub structural: bool,
+static TABLE: LazyLock<ParameterTable<ControllerConfig>> = LazyLock::new(build_table);
+
+/// The parameter table, in the order of the FMU's parameters.
+fn build_table() -> ParameterTable<ControllerConfig> {
+    let real = Row0::real;
+    let fixed_setting = |row: Row0| row.source(Source::Setting);
+    let tunable_setting = |row: Row0| row.tunable().source(Source::Setting);
+    let mut b = TableBuilder::new(ControllerConfig::default(), JOINTS);
+    b.text(
+        "trajectory_file",
+        "CSV path (absolute, or relative to the FMU's resources/ folder) when trajectory = file",
+        Source::Setting,
+        |c| {
+            c.trajectory_file
+                .as_ref()
+                .map(|p| p.display().to_string())
+                .unwrap_or_default()
+        },
+        |c, text| c.trajectory_file = (!text.is_empty()).then(|| PathBuf::from(text)),
+    );
+    b.scalar(
+        "mode",
+        fixed_setting(Row0::enumeration(&MODE_TYPE)),
+        &format!(
+            "controller: {} (Eq. 40; Eqs. 41-43; Eq. 46 on the PID)",
+            MODE_TYPE.numbered_items()
+        ),
+        |c| c.mode.item(),
+        |c, v| c.mode = Mode::ALL[v as usize - 1].clone(),
+    );
+    b.scalar(
+        "trajectory",
+        fixed_setting(Row0::enumeration(&TRAJECTORY_TYPE)),
+        &format!(
+            "reference: {} (rehabilitation 1: Table 7, rehabilitation 2: Table 8)",
+            TRAJECTORY_TYPE.numbered_items()
+        ),
+        |c| c.trajectory.item(),
+        |c, v| c.trajectory = TrajectoryKind::ALL[v as usize - 1].clone(),
+    );
+    b.scalar(
+        "sample_period",
+        fixed_setting(real("s", 1e-4, 1.0)),
+        "communication step Ts at which the controller is stepped",
+        |c| c.sample_period_s,
+        |c, v| c.sample_period_s = v,
+    );
+    b.scalar(
+        "external.period",
+        fixed_setting(real("s", 1e-3, 1e5)),
+        "trial period when the reference is external (at most 1e7 samples of sample_period)",
+        |c| c.external_period_s,
+        |c, v| c.external_period_s = v,
+    );
+    // One block of rows per axis, axis by axis, as the FMU has always listed them.
+    for axis in 0..JOINTS {
+        axis_rows(&mut b, axis);
+    }
+    b.scalar(
+        "ilc.robust",
+        tunable_setting(Row0::boolean()),
+        "1: robust ILC u = Q[u + L e(t + lead)]; 0: P-type ILC of Eq. 46",
+        |c| flag(c.ilc_robust),
+        |c, v| c.ilc_robust = v != 0.0,
+    );
+    b.scalar(
+        "ilc.lead",
+        tunable_setting(Row0::integer(0.0, 1000.0)),
+        "phase lead of the robust ILC update, samples",
+        |c| f64::from(c.lead_samples),
+        |c, v| c.lead_samples = v as u32,
+    );
+    b.scalar(
+        "ilc.q_cutoff",
+        tunable_setting(real("Hz", 0.01, 500.0)),
+        "cut-off of the zero-phase Butterworth Q filter of the robust ILC (below 1/(2 Ts))",
+        |c| c.q_cutoff_hz,
+        |c, v| c.q_cutoff_hz = v,
+    );
+    b.scalar(
+        "ilc.max_trials",
+        tunable_setting(Row0::integer(0.0, 1e6)),
+        "learning updates after which the ILC feed-forward is frozen",
+        |c| f64::from(c.max_learning_trials),
+        |c, v| c.max_learning_trials = v as u32,
+    );
+    b.scalar(
+        "ilc.feedforward_limit",
+        tunable_setting(real("V", 0.0, 10.0)),
+        "bound on the magnitude of the learned feed-forward",
+        |c| c.feedforward_limit_v,
+        |c, v| c.feedforward_limit_v = v,
+    );
+    b.scalar(
+        "ilc.safeguard_tolerance",
+        tunable_setting(real("", 0.0, 1e6)),
+        "robust ILC: a trial whose RMSE exceeds the last accepted one by this fraction is rejected (feed-forward restored, that axis's L halved)",
+        |c| c.ilc_safeguard_tolerance,
+        |c, v| c.ilc_safeguard_tolerance = v,
+    );
+    b.scalar(
+        "valve.centre",
+        real("V", 0.0, 10.0).tunable().source(Source::Paper),
+        "u_w: valve voltage of the closed centre (Eqs. 40/41)",
+        |c| c.valve_centre_v,
+        |c, v| c.valve_centre_v = v,
+    );
+    b.scalar(
+        "valve.u_min",
+        real("V", 0.0, 10.0).tunable().source(Source::Datasheet),
+        "lower clamp of the valve voltage",
+        |c| c.u_min_v,
+        |c, v| c.u_min_v = v,
+    );
+    b.scalar(
+        "valve.u_max",
+        real("V", 0.0, 10.0).tunable().source(Source::Datasheet),
+        "upper clamp of the valve voltage",
+        |c| c.u_max_v,
+        |c, v| c.u_max_v = v,
+    );
+    b.scalar(
+        "pid.derivative_per_sample",
+        fixed_setting(Row0::boolean()),
+        "1: derivative term is the per-sample difference e_k - e_(k-1); 0: (e_k - e_(k-1))/Ts",
+        |c| flag(c.derivative_per_sample),
+        |c, v| c.derivative_per_sample = v != 0.0,
+    );
+    b.scalar(
+        "pid.derivative_cutoff",
+        tunable_setting(real("Hz", 0.01, 1e4)),
+        "cut-off of the first-order low-pass on the derivative",
+        |c| c.derivative_cutoff_hz,
+        |c, v| c.derivative_cutoff_hz = v,
+    );
+    b.scalar(
+        "lms.w_max_p",
+        tunable_setting(real("V/deg", 0.0, 100.0)),
+        "upper box limit of the LMS weight W_p",
+        |c| c.lms_w_max[0],
+        |c, v| c.lms_w_max[0] = v,
+    );
+    b.scalar(
+        "lms.w_max_i",
+        tunable_setting(real("V/(deg.s)", 0.0, 1000.0)),
+        "upper box limit of the LMS weight W_i",
+        |c| c.lms_w_max[1],
+        |c, v| c.lms_w_max[1] = v,
+    );
+    b.scalar(
+        "lms.w_max_d",
+        tunable_setting(real("V/deg", 0.0, 100.0)),
+        "upper box limit of the LMS weight W_d",
+        |c| c.lms_w_max[2],
+        |c, v| c.lms_w_max[2] = v,
+    );
+    b.scalar(
+        "lms.leakage",
+        tunable_setting(real("", 0.0, 1.0)),
+        "LMS leakage per sample: W <- (1 - leakage) W + eta e X",
+        |c| c.lms_leakage,
+        |c, v| c.lms_leakage = v,
+    );
+    b.scalar(
+        "sine.axis",
+        fixed_setting(Row0::integer(1.0, 4.0)),
+        "axis (1..4) moved by the sine trajectory",
+        |c| c.sine_axis as f64,
+        |c, v| c.sine_axis = v as usize,
+    );
+    b.scalar(
+        "sine.frequency",
+        real("Hz", 1e-3, 10.0).source(Source::Paper),
+        "sine frequency (section 3.1: 0.066 Hz), rounded to a whole number of samples per period",
+        |c| c.sine_frequency_hz,
+        |c, v| c.sine_frequency_hz = v,
+    );
+    b.scalar(
+        "sine.amplitude",
+        fixed_setting(real("rad", 0.0, std::f64::consts::PI)),
+        "sine amplitude: q = offset - amplitude cos(2 pi f t)",
+        |c| c.sine_amplitude_rad,
+        |c, v| c.sine_amplitude_rad = v,
+    );
+    b.scalar(
+        "sine.offset",
+        fixed_setting(real("rad", -std::f64::consts::PI, std::f64::consts::PI)),
+        "sine centre angle",
+        |c| c.sine_offset_rad,
+        |c, v| c.sine_offset_rad = v,
+    );
+    // Axis 1's K_p and K_i defaults are not Table 9's (see DEFAULT_KP).
+    b.override_source("axis[1].kp", Source::Estimate);
+    b.override_source("axis[1].ki", Source::Estimate);
+    b.build()
 }
 
-type Getter = Box<dyn Fn(&ControllerConfig) -> f64>;
-type Setter = Box<dyn Fn(&mut ControllerConfig, f64)>;
-
-struct Parameter {
-    info: ParameterInfo,
-    /// Integer-valued (counts, booleans as 0/1, enumerations as their index).
-    integer: bool,
-    get: Getter,
-    set: Setter,
+/// The rows of one axis (0-based `axis`): gains, LMS factors, learning rate, LMS switch, hold angle.
+fn axis_rows(b: &mut TableBuilder<ControllerConfig>, axis: usize) {
+    // Each per-axis row is declared for one axis at a time so that the FMU keeps its axis-major order.
+    macro_rules! row {
+        ($name:literal, $row:expr, $description:literal, $field:ident) => {
+            row!($name, $row, $description, |c, i| c.$field[i], |c, i, v| c
+                .$field[i] =
+                v)
+        };
+        ($name:literal, $row:expr, $description:literal, $get:expr, $set:expr) => {
+            b.one_axis(
+                concat!("axis[{axis}].", $name),
+                $row,
+                $description,
+                $get,
+                $set,
+                axis,
+            )
+        };
+    }
+    let (lo, hi) = JOINT_LIMITS_DEG[axis];
+    let gain = |unit, max| Row0::real(unit, 0.0, max).tunable().source(Source::Paper);
+    row!(
+        "kp",
+        gain("V/deg", 100.0),
+        "proportional gain K_p of axis {axis} (Eq. 40, Table 9)",
+        kp
+    );
+    row!(
+        "ki",
+        gain("V/(deg.s)", 1000.0),
+        "integral gain K_i of axis {axis} (Eq. 40, Table 9)",
+        ki
+    );
+    row!(
+        "kd",
+        gain("V/deg", 100.0),
+        "derivative gain K_d of axis {axis} (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0",
+        kd
+    );
+    row!(
+        "eta_p",
+        gain("V/deg3", 1.0),
+        "LMS convergence factor of W_p, axis {axis} (Table 5)",
+        eta_p
+    );
+    row!(
+        "eta_i",
+        gain("V/(deg3.s)", 1.0),
+        "LMS convergence factor of W_i, axis {axis} (Table 5)",
+        eta_i
+    );
+    row!(
+        "eta_d",
+        gain("V/deg3", 1.0),
+        "LMS convergence factor of W_d, axis {axis} (Table 5)",
+        eta_d
+    );
+    row!(
+        "learning_rate",
+        gain("V/deg", 10.0),
+        "ILC learning rate L of axis {axis} (Eq. 46, Table 9)",
+        learning_rate
+    );
+    row!(
+        "lms_enabled",
+        Row0::boolean().source(Source::Setting),
+        "1: axis {axis} adapts its gains in LMS-PID mode; 0: it runs the fixed PID",
+        |c, i| flag(c.lms_axes[i]),
+        |c, i, v| c.lms_axes[i] = v != 0.0
+    );
+    row!(
+        "hold_angle",
+        Row0::real("rad", lo.to_radians(), hi.to_radians()).source(Source::Paper),
+        "angle at which the sine trajectory holds axis {axis} when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files",
+        hold_angles_rad
+    );
 }
 
-// One row of the table: a constructor with one argument per column reads like the table it builds.
-#[allow(clippy::too_many_arguments)]
-fn parameter(
-    name: String,
-    unit: &'static str,
-    (min, max): (f64, f64),
-    description: String,
-    structural: bool,
-    integer: bool,
-    get: impl Fn(&ControllerConfig) -> f64 + 'static,
-    set: impl Fn(&mut ControllerConfig, f64) + 'static,
-) -> Parameter {
-    Parameter {
-        info: ParameterInfo {
+fn config_error(e: TableError) -> ConfigError {
+    match e {
+        TableError::Unknown(name) => ConfigError::UnknownParameter(name),
+        TableError::NotNumeric(name) => ConfigError::NotNumeric(name),
+        TableError::NotText(name) => ConfigError::UnknownParameter(name),
+        TableError::Value(e) => value_error(e),
+    }
+}
+
+fn value_error(e: ValueError) -> ConfigError {
+    match e {
+        ValueError::NotFinite { name, value } => ConfigError::NotFinite { name, value },
+        ValueError::OutOfRange {
             name,
-            unit,
+            value,
             min,
             max,
-            description,
-            structural,
+            unit,
+        } => ConfigError::OutOfRange {
+            name,
+            value,
+            min,
+            max,
+            unit,
         },
-        integer,
-        get: Box::new(get),
-        set: Box::new(set),
+        ValueError::NotInteger { name, value } => ConfigError::NotInteger { name, value },
     }
-}
-
-const TUNABLE: bool = false;
-const STRUCTURAL: bool = true;
-const REAL: bool = false;
-const INTEGER: bool = true;
-
-fn bool_value(b: bool) -> f64 {
-    if b { 1.0 } else { 0.0 }
-}
-
-/// The parameter table, in the order of `describe()`.
-fn parameters() -> Vec<Parameter> {
-    let mut table = vec![
-        parameter("mode".into(), "", (0.0, 2.0), "controller: 0 = PID (Eq. 40), 1 = LMS-PID (Eqs. 41-43), 2 = ILC (Eq. 46 on PID)".into(), STRUCTURAL, INTEGER,
-            |c| Mode::ALL.iter().position(|m| *m == c.mode).unwrap_or(0) as f64,
-            |c, v| c.mode = Mode::ALL[v as usize].clone()),
-        parameter("trajectory".into(), "", (0.0, 4.0), "reference: 0 = external, 1 = sine, 2 = rehabilitation 1 (Table 7), 3 = rehabilitation 2 (Table 8), 4 = CSV file".into(), STRUCTURAL, INTEGER,
-            |c| TrajectoryKind::ALL.iter().position(|t| *t == c.trajectory).unwrap_or(0) as f64,
-            |c, v| c.trajectory = TrajectoryKind::ALL[v as usize].clone()),
-        parameter("sample_period".into(), "s", (1e-4, 1.0), "communication step Ts at which the controller is stepped".into(), STRUCTURAL, REAL,
-            |c| c.sample_period_s, |c, v| c.sample_period_s = v),
-        parameter("external.period".into(), "s", (1e-3, 1e5), "trial period when the reference is external".into(), STRUCTURAL, REAL,
-            |c| c.external_period_s, |c, v| c.external_period_s = v),
-    ];
-    for (i, &(lo, hi)) in JOINT_LIMITS_DEG.iter().enumerate() {
-        let axis = i + 1;
-        table.extend([
-            parameter(format!("axis[{axis}].kp"), "V/deg", (0.0, 100.0), format!("proportional gain K_p of axis {axis} (Eq. 40, Table 9)"), TUNABLE, REAL,
-                move |c| c.kp[i], move |c, v| c.kp[i] = v),
-            parameter(format!("axis[{axis}].ki"), "V/(deg.s)", (0.0, 1000.0), format!("integral gain K_i of axis {axis} (Eq. 40, Table 9)"), TUNABLE, REAL,
-                move |c| c.ki[i], move |c, v| c.ki[i] = v),
-            parameter(format!("axis[{axis}].kd"), "V/deg", (0.0, 100.0), format!("derivative gain K_d of axis {axis} (Eq. 40, Table 9); V/deg per sample, or V.s/deg when pid.derivative_per_sample = 0"), TUNABLE, REAL,
-                move |c| c.kd[i], move |c, v| c.kd[i] = v),
-            parameter(format!("axis[{axis}].eta_p"), "V/deg3", (0.0, 1.0), format!("LMS convergence factor of W_p, axis {axis} (Table 5)"), TUNABLE, REAL,
-                move |c| c.eta_p[i], move |c, v| c.eta_p[i] = v),
-            parameter(format!("axis[{axis}].eta_i"), "V/(deg3.s)", (0.0, 1.0), format!("LMS convergence factor of W_i, axis {axis} (Table 5)"), TUNABLE, REAL,
-                move |c| c.eta_i[i], move |c, v| c.eta_i[i] = v),
-            parameter(format!("axis[{axis}].eta_d"), "V/deg3", (0.0, 1.0), format!("LMS convergence factor of W_d, axis {axis} (Table 5)"), TUNABLE, REAL,
-                move |c| c.eta_d[i], move |c, v| c.eta_d[i] = v),
-            parameter(format!("axis[{axis}].learning_rate"), "V/deg", (0.0, 10.0), format!("ILC learning rate L of axis {axis} (Eq. 46, Table 9)"), TUNABLE, REAL,
-                move |c| c.learning_rate[i], move |c, v| c.learning_rate[i] = v),
-            parameter(format!("axis[{axis}].lms_enabled"), "", (0.0, 1.0), format!("1: axis {axis} adapts its gains in LMS-PID mode; 0: it runs the fixed PID"), STRUCTURAL, INTEGER,
-                move |c| bool_value(c.lms_axes[i]), move |c, v| c.lms_axes[i] = v != 0.0),
-            parameter(format!("axis[{axis}].hold_angle"), "rad", (lo.to_radians(), hi.to_radians()), format!("angle at which the sine trajectory holds axis {axis} when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files"), STRUCTURAL, REAL,
-                move |c| c.hold_angles_rad[i], move |c, v| c.hold_angles_rad[i] = v),
-        ]);
-    }
-    table.extend([
-        parameter("ilc.robust".into(), "", (0.0, 1.0), "1: robust ILC u = Q[u + L e(t + lead)]; 0: P-type ILC of Eq. 46".into(), TUNABLE, INTEGER,
-            |c| bool_value(c.ilc_robust), |c, v| c.ilc_robust = v != 0.0),
-        parameter("ilc.lead".into(), "", (0.0, 1000.0), "phase lead of the robust ILC update, samples".into(), TUNABLE, INTEGER,
-            |c| f64::from(c.lead_samples), |c, v| c.lead_samples = v as u32),
-        parameter("ilc.q_cutoff".into(), "Hz", (0.01, 500.0), "cut-off of the zero-phase Butterworth Q filter of the robust ILC (below 1/(2 Ts))".into(), TUNABLE, REAL,
-            |c| c.q_cutoff_hz, |c, v| c.q_cutoff_hz = v),
-        parameter("ilc.max_trials".into(), "", (0.0, 1e6), "learning updates after which the ILC feed-forward is frozen".into(), TUNABLE, INTEGER,
-            |c| f64::from(c.max_learning_trials), |c, v| c.max_learning_trials = v as u32),
-        parameter("ilc.feedforward_limit".into(), "V", (0.0, 10.0), "bound on the magnitude of the learned feed-forward".into(), TUNABLE, REAL,
-            |c| c.feedforward_limit_v, |c, v| c.feedforward_limit_v = v),
-        parameter("ilc.safeguard_tolerance".into(), "", (0.0, 1e6), "robust ILC: a trial whose RMSE exceeds the last accepted one by this fraction is rejected (feed-forward restored, that axis's L halved)".into(), TUNABLE, REAL,
-            |c| c.ilc_safeguard_tolerance, |c, v| c.ilc_safeguard_tolerance = v),
-        parameter("valve.centre".into(), "V", (0.0, 10.0), "u_w: valve voltage of the closed centre (Eqs. 40/41)".into(), TUNABLE, REAL,
-            |c| c.valve_centre_v, |c, v| c.valve_centre_v = v),
-        parameter("valve.u_min".into(), "V", (0.0, 10.0), "lower clamp of the valve voltage".into(), TUNABLE, REAL,
-            |c| c.u_min_v, |c, v| c.u_min_v = v),
-        parameter("valve.u_max".into(), "V", (0.0, 10.0), "upper clamp of the valve voltage".into(), TUNABLE, REAL,
-            |c| c.u_max_v, |c, v| c.u_max_v = v),
-        parameter("pid.derivative_per_sample".into(), "", (0.0, 1.0), "1: derivative term is the per-sample difference e_k - e_(k-1); 0: (e_k - e_(k-1))/Ts".into(), STRUCTURAL, INTEGER,
-            |c| bool_value(c.derivative_per_sample), |c, v| c.derivative_per_sample = v != 0.0),
-        parameter("pid.derivative_cutoff".into(), "Hz", (0.01, 1e4), "cut-off of the first-order low-pass on the derivative".into(), TUNABLE, REAL,
-            |c| c.derivative_cutoff_hz, |c, v| c.derivative_cutoff_hz = v),
-        parameter("lms.w_max_p".into(), "V/deg", (0.0, 100.0), "upper box limit of the LMS weight W_p".into(), TUNABLE, REAL,
-            |c| c.lms_w_max[0], |c, v| c.lms_w_max[0] = v),
-        parameter("lms.w_max_i".into(), "V/(deg.s)", (0.0, 1000.0), "upper box limit of the LMS weight W_i".into(), TUNABLE, REAL,
-            |c| c.lms_w_max[1], |c, v| c.lms_w_max[1] = v),
-        parameter("lms.w_max_d".into(), "V/deg", (0.0, 100.0), "upper box limit of the LMS weight W_d".into(), TUNABLE, REAL,
-            |c| c.lms_w_max[2], |c, v| c.lms_w_max[2] = v),
-        parameter("lms.leakage".into(), "", (0.0, 1.0), "LMS leakage per sample: W <- (1 - leakage) W + eta e X".into(), TUNABLE, REAL,
-            |c| c.lms_leakage, |c, v| c.lms_leakage = v),
-        parameter("sine.axis".into(), "", (1.0, 4.0), "axis (1..4) moved by the sine trajectory".into(), STRUCTURAL, INTEGER,
-            |c| c.sine_axis as f64, |c, v| c.sine_axis = v as usize),
-        parameter("sine.frequency".into(), "Hz", (1e-3, 10.0), "sine frequency (section 3.1: 0.066 Hz), rounded to a whole number of samples per period".into(), STRUCTURAL, REAL,
-            |c| c.sine_frequency_hz, |c, v| c.sine_frequency_hz = v),
-        parameter("sine.amplitude".into(), "rad", (0.0, std::f64::consts::PI), "sine amplitude: q = offset - amplitude cos(2 pi f t)".into(), STRUCTURAL, REAL,
-            |c| c.sine_amplitude_rad, |c, v| c.sine_amplitude_rad = v),
-        parameter("sine.offset".into(), "rad", (-std::f64::consts::PI, std::f64::consts::PI), "sine centre angle".into(), STRUCTURAL, REAL,
-            |c| c.sine_offset_rad, |c, v| c.sine_offset_rad = v),
-    ]);
-    table
 }
 
 impl ControllerConfig {
-    /// Every scalar parameter with its structured name, unit, range and variability.
-    pub fn describe() -> Vec<ParameterInfo> {
-        parameters().into_iter().map(|p| p.info).collect()
+    /// The typed parameter table (built once), in the order of the FMU's parameters.
+    pub fn table() -> &'static ParameterTable<ControllerConfig> {
+        &TABLE
     }
 
-    /// The value of a parameter by its structured name (booleans as 0/1, enumerations as their index).
+    /// The spec of the parameter named `name`.
+    pub fn spec(name: &str) -> Option<&'static ParameterSpec> {
+        TABLE.spec(name)
+    }
+
+    /// The value of a parameter by its structured name (booleans as 0/1, enumerations as their 1-based
+    /// item number); `None` for an unknown name or the String `trajectory_file`.
     pub fn get(&self, name: &str) -> Option<f64> {
-        parameters()
-            .into_iter()
-            .find(|p| p.info.name == name)
-            .map(|p| (p.get)(self))
+        TABLE.get(self, name)
     }
 
     /// Sets a parameter by name after checking its range; a change that makes the configuration
     /// inconsistent is refused and leaves the configuration unchanged.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), ConfigError> {
-        let table = parameters();
-        let p = table
-            .iter()
-            .find(|p| p.info.name == name)
-            .ok_or_else(|| ConfigError::UnknownParameter(name.to_owned()))?;
-        check_value(p, value)?;
         let mut candidate = self.clone();
-        (p.set)(&mut candidate, value);
+        TABLE
+            .set(&mut candidate, name, value)
+            .map_err(config_error)?;
         candidate.validate()?;
         *self = candidate;
         Ok(())
     }
 
+    /// Sets a String parameter (`trajectory_file`) by name.
+    pub fn set_text(&mut self, name: &str, text: &str) -> Result<(), ConfigError> {
+        TABLE.set_text(self, name, text).map_err(config_error)
+    }
+
     /// Whether `name` is structural (`None` for an unknown name).
     pub fn is_structural(name: &str) -> Option<bool> {
-        parameters()
-            .into_iter()
-            .find(|p| p.info.name == name)
-            .map(|p| p.info.structural)
+        TABLE
+            .spec(name)
+            .map(|s| s.variability == Variability::Fixed)
+    }
+
+    /// The number of samples of one trial of the external reference: external.period / sample_period,
+    /// rounded, at least 1; an error naming both values and the limit above [`MAX_TRIAL_SAMPLES`].
+    pub fn external_trial_samples(&self) -> Result<usize, ConfigError> {
+        trial_samples(
+            "external.period",
+            self.external_period_s,
+            self.sample_period_s,
+        )
     }
 
     /// Checks every parameter against its range and the cross-conditions between them.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        for p in parameters() {
-            check_value(&p, (p.get)(self))?;
-        }
+        TABLE.check_all(self).map_err(value_error)?;
         let inconsistent = |m: String| Err(ConfigError::Inconsistent(m));
         if !(self.u_min_v < self.valve_centre_v && self.valve_centre_v < self.u_max_v) {
             return inconsistent(format!(
@@ -375,6 +622,9 @@ impl ControllerConfig {
                 0.5 / self.sample_period_s
             ));
         }
+        if self.trajectory == TrajectoryKind::External {
+            self.external_trial_samples()?;
+        }
         if self.trajectory == TrajectoryKind::File && self.trajectory_file.is_none() {
             return inconsistent("trajectory File needs trajectory_file".into());
         }
@@ -382,22 +632,22 @@ impl ControllerConfig {
     }
 }
 
-fn check_value(p: &Parameter, value: f64) -> Result<(), ConfigError> {
-    let info = &p.info;
-    if !(value.is_finite() && value >= info.min && value <= info.max) {
-        return Err(ConfigError::OutOfRange {
-            name: info.name.clone(),
-            value,
-            min: info.min,
-            max: info.max,
-            unit: info.unit,
-        });
+/// The samples of one trial of `period_s` at `sample_period_s` (rounded, at least 1), refused above
+/// [`MAX_TRIAL_SAMPLES`] with the values and the limit named (issue 9 item 1: 1e5 s at 1e-4 s asked for
+/// 10⁹ samples, a 32 GB allocation that aborted the host).
+pub fn trial_samples(
+    what: &str,
+    period_s: f64,
+    sample_period_s: f64,
+) -> Result<usize, ConfigError> {
+    let samples = (period_s / sample_period_s).round().max(1.0);
+    if samples.is_nan() || samples > MAX_TRIAL_SAMPLES as f64 {
+        return Err(ConfigError::Inconsistent(format!(
+            "{what} = {} s at sample_period = {} s gives {} samples per trial; a trial may hold at most {MAX_TRIAL_SAMPLES} samples",
+            parameter_table::short(period_s),
+            parameter_table::short(sample_period_s),
+            parameter_table::short(samples)
+        )));
     }
-    if p.integer && value.fract() != 0.0 {
-        return Err(ConfigError::NotInteger {
-            name: info.name.clone(),
-            value,
-        });
-    }
-    Ok(())
+    Ok(samples as usize)
 }

@@ -70,7 +70,7 @@ impl ArmController {
                 trajectory::read_csv(file, config.hold_angles_rad, ts)?
             }
             TrajectoryKind::External => {
-                let n = ((config.external_period_s / ts).round() as usize).max(1);
+                let n = config.external_trial_samples()?;
                 JointPath {
                     sample_period_s: ts,
                     samples: vec![config.hold_angles_rad; n],

@@ -18,8 +18,12 @@ pub mod ilc;
 pub mod kinematics;
 pub mod trajectory;
 
-pub use config::{ConfigError, ControllerConfig, Mode, ParameterInfo, TrajectoryKind};
+pub use config::{
+    ConfigError, ControllerConfig, MAX_TRIAL_SAMPLES, MODE_TYPE, Mode, TRAJECTORY_TYPE,
+    TrajectoryKind,
+};
 pub use controller::{ArmController, ControlOutput};
+pub use parameter_table::{ParameterSpec, ParameterTable, Source, Variability};
 pub use trajectory::{JointPath, PathError};
 
 #[cfg(test)]

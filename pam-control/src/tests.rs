@@ -264,8 +264,8 @@ fn default_config_is_valid_and_is_robust_ilc_on_trajectory_1() {
 
 #[test]
 fn describe_get_set_cover_every_parameter() {
-    let info = ControllerConfig::describe();
-    let names: Vec<&str> = info.iter().map(|p| p.name.as_str()).collect();
+    let info: Vec<_> = ControllerConfig::table().specs().collect();
+    let names: Vec<&str> = info.iter().map(|p| p.name.as_ref()).collect();
     for expected in [
         "axis[2].kp",
         "axis[4].learning_rate",
@@ -284,7 +284,10 @@ fn describe_get_set_cover_every_parameter() {
     unique.dedup();
     assert_eq!(unique.len(), names.len(), "duplicate names");
     let mut config = ControllerConfig::default();
-    for p in &info {
+    for p in info
+        .iter()
+        .filter(|p| p.kind != crate::config::Kind::String)
+    {
         let value = config.get(&p.name).unwrap();
         assert!(
             value >= p.min && value <= p.max,
@@ -306,7 +309,7 @@ fn describe_get_set_cover_every_parameter() {
     ));
     assert!(matches!(
         config.set("axis[2].kp", f64::NAN),
-        Err(ConfigError::OutOfRange { .. })
+        Err(ConfigError::NotFinite { .. })
     ));
     assert!(matches!(
         config.set("ilc.lead", 2.5),
@@ -323,8 +326,14 @@ fn describe_get_set_cover_every_parameter() {
         Err(ConfigError::Inconsistent(_))
     ));
     assert_eq!(config, before);
-    config.set("mode", 1.0).unwrap();
+    // Enumerations count from 1, as the FMU's items (regression: the table counted from 0).
+    config.set("mode", 2.0).unwrap();
     assert_eq!(config.mode, Mode::LmsPid);
+    assert!(config.set("mode", 0.0).is_err());
+    config.set("trajectory", 5.0).unwrap_err();
+    config.set_text("trajectory_file", "path.csv").unwrap();
+    config.set("trajectory", 5.0).unwrap();
+    assert_eq!(config.trajectory, TrajectoryKind::File);
 }
 
 #[test]

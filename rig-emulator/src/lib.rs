@@ -26,53 +26,35 @@ use dcp::{
     DcpSlave, DcpSlaveDescription, FaultConfig, OpMode, SlaveHandle, SlaveModel, SlaveSetup,
     SlaveStats, Uuid, Variable,
 };
-use fmi2_export::model_description::Causality;
-use fmi2_export::{Interface, InterfaceBuilder, Values};
+use fmi2_export::Values;
 use pam_arm::{AXES, Plant, PlantParameters};
-use pam_arm_fmi::{PlantVariables, declare_plant_variables, write_outputs};
+use pam_arm_fmi::write_outputs;
 
-/// `dcpSlaveName` of the rig (emulated or real).
-pub const SLAVE_NAME: &str = "pam_arm_rig";
-/// UUID of the emulated rig (a real rig has its own, from its `.dcpx`).
-pub const DEFAULT_UUID: &str = "5a1c0e1e-7a3d-4c2b-9f4e-0a6d2b8c9e11";
-/// Default control port of the rig.
-pub const DEFAULT_PORT: u16 = 28950;
-/// Valve command of the closed centre: no flow in or out of either muscle, V.
-pub const VALVE_CENTRE_V: f64 = 5.0;
-/// The valve's input range, V.
-pub const VALVE_RANGE_V: (f64, f64) = (0.0, 10.0);
+/// The rig contract (identity, port, valve range), written once in `pam_arm_fmi::rig`.
+pub use pam_arm_fmi::rig::{DEFAULT_PORT, DEFAULT_UUID, SLAVE_NAME, VALVE_CENTRE_V, VALVE_RANGE_V};
 
-/// The rig's data exchange, from the plant's variable table.
+/// The rig's data exchange, from the plant's variable table (`pam_arm_fmi::rig::exchange`).
 #[derive(Debug)]
 pub struct PlantIo {
     /// `(name, value reference)` of every input (`valve[1..4].u`), in table order.
     pub inputs: Vec<(String, u64)>,
     /// `(name, value reference)` of every plant output, in table order.
     pub outputs: Vec<(String, u64)>,
-    interface: Interface,
-    variables: PlantVariables,
 }
 
-/// The data the rig exchanges, built once from `pam_arm_fmi::declare_plant_variables`.
+/// The data the rig exchanges, built once from `pam_arm_fmi::rig::exchange`.
 pub fn plant_io() -> &'static PlantIo {
     static IO: OnceLock<PlantIo> = OnceLock::new();
     IO.get_or_init(|| {
-        let mut b = InterfaceBuilder::new(SLAVE_NAME, "plant variables of the rig", "");
-        let variables = declare_plant_variables(&mut b);
-        let interface = b.build();
-        let of = |causality: Causality| {
-            interface
-                .variables()
-                .iter()
-                .filter(|v| v.causality == causality)
-                .map(|v| (v.name.clone(), u64::from(v.value_reference)))
-                .collect::<Vec<_>>()
+        let exchange = pam_arm_fmi::rig::exchange();
+        let wide = |list: &[(String, u32)]| {
+            list.iter()
+                .map(|(name, vr)| (name.clone(), u64::from(*vr)))
+                .collect()
         };
         PlantIo {
-            inputs: of(Causality::Input),
-            outputs: of(Causality::Output),
-            interface,
-            variables,
+            inputs: wide(&exchange.inputs),
+            outputs: wide(&exchange.outputs),
         }
     })
 }
@@ -81,8 +63,9 @@ impl PlantIo {
     /// The output values of a plant, in the order of [`PlantIo::outputs`], written by
     /// `pam_arm_fmi::write_outputs` (the very function of the plant FMU).
     pub fn output_values(&self, plant: &Plant) -> Vec<f64> {
-        let mut values: Values = self.interface.start_values().clone();
-        write_outputs(&mut values, &self.variables, &plant.outputs());
+        let exchange = pam_arm_fmi::rig::exchange();
+        let mut values: Values = exchange.interface.start_values().clone();
+        write_outputs(&mut values, &exchange.variables, &plant.outputs());
         self.outputs
             .iter()
             .map(|(_, vr)| values.reals[*vr as usize])

@@ -1,0 +1,752 @@
+//! One typed parameter table per model (issue 11 item 2).
+//!
+//! A model (the plant's `PlantParameters`, the controller's `ControllerConfig`) builds its
+//! [`ParameterTable`] once (in a `static LazyLock`); every reader takes it from there: the model's own
+//! `get`/`set`/`validate`, the FMU adapters (`pam-arm-fmi`, `fmu-controller`), the C API
+//! (`pam-control-ffi`), the rig contract and `pamsim calibrate`. Nothing about a parameter is written
+//! twice.
+//!
+//! Each row is a [`ParameterSpec`]: name, [`Kind`] (Real, Integer, Boolean, Enumeration, String), unit and
+//! display unit, range, default, [`Variability`] (fixed or tunable), [`Source`] (paper, datasheet,
+//! calculated, estimate, setting) and whether calibration may fit it. The FMU exports the source and the
+//! fittable flag in front of the variable's description, `"[E; fittable] dead volume of ..."`, so that a
+//! tool can list the fittable parameters of any of our FMUs from its modelDescription alone
+//! ([`parse_description_tag`]).
+//!
+//! Values cross the table as `f64`: Booleans as 0/1, Integers as whole numbers, Enumerations as the
+//! 1-based item number the FMU shows (not a 0-based index). Strings have their own accessors.
+#![forbid(unsafe_code)]
+
+use std::borrow::Cow;
+use std::collections::HashMap;
+use std::fmt;
+
+/// The items of an Enumeration type, numbered from 1 in this order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EnumerationType {
+    /// Type name in the modelDescription (`Mode`, `Trajectory`).
+    pub name: &'static str,
+    /// What the type is.
+    pub description: &'static str,
+    /// `(item name, item description)`, item number = position + 1.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumerationType {
+    /// "1 = pid, 2 = lms_pid, 3 = ilc": the items with the numbers the FMU uses.
+    pub fn numbered_items(&self) -> String {
+        self.items
+            .iter()
+            .enumerate()
+            .map(|(i, (name, _))| format!("{} = {name}", i + 1))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// The type of a parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration(&'static EnumerationType),
+    String,
+}
+
+/// When a parameter may change.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Only before initialization (it shapes the initial state, the geometry or the plan).
+    Fixed,
+    /// Also during the simulation.
+    Tunable,
+}
+
+/// Where a parameter's default comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Source {
+    /// \[P] the paper's tables or text.
+    Paper,
+    /// \[F] a datasheet, a standard or a cited source.
+    Datasheet,
+    /// \[C] computed (in the PHYSICS.md prototype study or from other values).
+    Calculated,
+    /// \[E] an estimate: the first candidate for fitting.
+    Estimate,
+    /// \[S] a setting the user chooses (a switch, a seed, a solver or controller setting): no physical truth.
+    Setting,
+}
+
+impl Source {
+    /// The one-letter tag: P, F, C, E, S.
+    pub fn letter(self) -> char {
+        match self {
+            Source::Paper => 'P',
+            Source::Datasheet => 'F',
+            Source::Calculated => 'C',
+            Source::Estimate => 'E',
+            Source::Setting => 'S',
+        }
+    }
+
+    /// The source of a tag letter.
+    pub fn from_letter(letter: char) -> Option<Source> {
+        Some(match letter {
+            'P' => Source::Paper,
+            'F' => Source::Datasheet,
+            'C' => Source::Calculated,
+            'E' => Source::Estimate,
+            'S' => Source::Setting,
+            _ => return None,
+        })
+    }
+}
+
+impl fmt::Display for Source {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[{}]", self.letter())
+    }
+}
+
+/// One parameter as every reader sees it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterSpec {
+    /// FMI structured name, axes numbered 1..4 (`axis[2].pulley_radius`).
+    pub name: Cow<'static, str>,
+    pub kind: Kind,
+    /// Unit symbol; "" for none.
+    pub unit: &'static str,
+    /// The unit people think in (deg for rad, bar for Pa), if another.
+    pub display_unit: Option<&'static str>,
+    /// Smallest accepted value (Enumerations: 1; Strings: unused).
+    pub min: f64,
+    /// Largest accepted value (Enumerations: the number of items).
+    pub max: f64,
+    /// The default (start) value (Strings: see [`ParameterTable::default_text`]).
+    pub default: f64,
+    pub variability: Variability,
+    pub source: Source,
+    /// Whether calibration may fit it (a physical parameter whose default is uncertain).
+    pub fittable: bool,
+    /// What it is (without the source tag).
+    pub description: Cow<'static, str>,
+}
+
+impl ParameterSpec {
+    /// The description with the source and fittable tag in front, as the FMU exports it:
+    /// `[E] text` or `[E; fittable] text` ([`parse_description_tag`] reads it back).
+    pub fn tagged_description(&self) -> String {
+        let fittable = if self.fittable { "; fittable" } else { "" };
+        format!("[{}{fittable}] {}", self.source.letter(), self.description)
+    }
+
+    /// Whether the parameter may change during the simulation.
+    pub fn is_tunable(&self) -> bool {
+        self.variability == Variability::Tunable
+    }
+
+    /// Checks a value against the kind and the range: finite, in [min, max], whole for Integers and
+    /// Enumerations, 0 or 1 for Booleans.
+    pub fn check(&self, value: f64) -> Result<(), ValueError> {
+        let name = self.name.to_string();
+        if !value.is_finite() {
+            return Err(ValueError::NotFinite { name, value });
+        }
+        let (min, max) = match self.kind {
+            Kind::Boolean => (0.0, 1.0),
+            _ => (self.min, self.max),
+        };
+        if value < min || value > max {
+            return Err(ValueError::OutOfRange {
+                name,
+                value,
+                min,
+                max,
+                unit: self.unit,
+            });
+        }
+        let whole = matches!(
+            self.kind,
+            Kind::Integer | Kind::Boolean | Kind::Enumeration(_)
+        );
+        if whole && value.fract() != 0.0 {
+            return Err(ValueError::NotInteger { name, value });
+        }
+        Ok(())
+    }
+}
+
+/// Reads the tag that [`ParameterSpec::tagged_description`] puts in front of a description:
+/// `Some((source, fittable, rest))`, or `None` for an untagged description.
+pub fn parse_description_tag(description: &str) -> Option<(Source, bool, &str)> {
+    let rest = description.strip_prefix('[')?;
+    let (tag, text) = rest.split_once("] ")?;
+    let mut chars = tag.chars();
+    let source = Source::from_letter(chars.next()?)?;
+    let fittable = match chars.as_str() {
+        "" => false,
+        "; fittable" => true,
+        _ => return None,
+    };
+    Some((source, fittable, text))
+}
+
+/// A value a parameter cannot take.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ValueError {
+    #[error("parameter `{name}` = {value} is not finite")]
+    NotFinite { name: String, value: f64 },
+    #[error("parameter `{name}` = {} is outside [{min}, {max}]{}", short(*value), unit_suffix(unit))]
+    OutOfRange {
+        name: String,
+        value: f64,
+        min: f64,
+        max: f64,
+        unit: &'static str,
+    },
+    #[error("parameter `{name}` = {value} must be a whole number")]
+    NotInteger { name: String, value: f64 },
+}
+
+fn unit_suffix(unit: &str) -> String {
+    if unit.is_empty() || unit == "1" {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
+}
+
+/// A number for a message: as Rust prints it, or in scientific notation when that would be long
+/// (1e308 prints as "1e308", not as 309 digits).
+pub fn short(value: f64) -> String {
+    let plain = format!("{value}");
+    if plain.len() > 16 {
+        format!("{value:e}")
+    } else {
+        plain
+    }
+}
+
+/// How a row reads and writes its field of the model's configuration `C`.
+pub enum Access<C> {
+    /// A scalar field.
+    Scalar {
+        get: fn(&C) -> f64,
+        set: fn(&mut C, f64),
+    },
+    /// Element `axis` (0-based) of a per-axis field.
+    Axis {
+        get: fn(&C, usize) -> f64,
+        set: fn(&mut C, usize, f64),
+        axis: usize,
+    },
+    /// A String field.
+    Text {
+        get: fn(&C) -> String,
+        set: fn(&mut C, &str),
+    },
+}
+
+impl<C> Clone for Access<C> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<C> Copy for Access<C> {}
+
+struct Row<C> {
+    spec: ParameterSpec,
+    access: Access<C>,
+}
+
+/// The parameter table of one model, built once.
+pub struct ParameterTable<C: 'static> {
+    rows: Vec<Row<C>>,
+    index: HashMap<String, usize>,
+    default_texts: HashMap<String, String>,
+}
+
+impl<C> fmt::Debug for ParameterTable<C> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list()
+            .entries(self.rows.iter().map(|r| &r.spec))
+            .finish()
+    }
+}
+
+impl<C: 'static> ParameterTable<C> {
+    /// Every parameter, in table order.
+    pub fn specs(&self) -> impl ExactSizeIterator<Item = &ParameterSpec> + '_ {
+        self.rows.iter().map(|r| &r.spec)
+    }
+
+    /// Number of parameters.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// True for an empty table.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// The parameter named `name`.
+    pub fn spec(&self, name: &str) -> Option<&ParameterSpec> {
+        self.index.get(name).map(|&i| &self.rows[i].spec)
+    }
+
+    /// The numeric value of `name` in `config` (`None` for an unknown name or a String).
+    pub fn get(&self, config: &C, name: &str) -> Option<f64> {
+        let row = &self.rows[*self.index.get(name)?];
+        Self::read(row, config)
+    }
+
+    fn read(row: &Row<C>, config: &C) -> Option<f64> {
+        match row.access {
+            Access::Scalar { get, .. } => Some(get(config)),
+            Access::Axis { get, axis, .. } => Some(get(config, axis)),
+            Access::Text { .. } => None,
+        }
+    }
+
+    /// Sets `name` after checking kind and range; on error nothing changes. Cross-parameter checks are
+    /// the model's.
+    pub fn set(&self, config: &mut C, name: &str, value: f64) -> Result<(), TableError> {
+        let row = &self.rows[*self
+            .index
+            .get(name)
+            .ok_or_else(|| TableError::Unknown(name.to_owned()))?];
+        if let Access::Text { .. } = row.access {
+            return Err(TableError::NotNumeric(name.to_owned()));
+        }
+        row.spec.check(value)?;
+        match row.access {
+            Access::Scalar { set, .. } => set(config, value),
+            Access::Axis { set, axis, .. } => set(config, axis, value),
+            Access::Text { .. } => {}
+        }
+        Ok(())
+    }
+
+    /// The text of the String parameter `name`.
+    pub fn get_text(&self, config: &C, name: &str) -> Option<String> {
+        match self.rows[*self.index.get(name)?].access {
+            Access::Text { get, .. } => Some(get(config)),
+            _ => None,
+        }
+    }
+
+    /// Sets the String parameter `name`.
+    pub fn set_text(&self, config: &mut C, name: &str, text: &str) -> Result<(), TableError> {
+        let row = &self.rows[*self
+            .index
+            .get(name)
+            .ok_or_else(|| TableError::Unknown(name.to_owned()))?];
+        match row.access {
+            Access::Text { set, .. } => {
+                set(config, text);
+                Ok(())
+            }
+            _ => Err(TableError::NotText(name.to_owned())),
+        }
+    }
+
+    /// The default text of a String parameter.
+    pub fn default_text(&self, name: &str) -> Option<&str> {
+        self.default_texts.get(name).map(String::as_str)
+    }
+
+    /// Checks every numeric value of `config` against its spec, in table order.
+    pub fn check_all(&self, config: &C) -> Result<(), ValueError> {
+        for row in &self.rows {
+            if let Some(value) = Self::read(row, config) {
+                row.spec.check(value)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Every numeric `(spec, value)` of `config`, in table order.
+    pub fn values<'a>(
+        &'a self,
+        config: &'a C,
+    ) -> impl Iterator<Item = (&'a ParameterSpec, f64)> + 'a {
+        self.rows
+            .iter()
+            .filter_map(move |row| Self::read(row, config).map(|v| (&row.spec, v)))
+    }
+}
+
+/// A refused table operation.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TableError {
+    #[error("unknown parameter `{0}`")]
+    Unknown(String),
+    #[error("parameter `{0}` is a String")]
+    NotNumeric(String),
+    #[error("parameter `{0}` is not a String")]
+    NotText(String),
+    #[error(transparent)]
+    Value(#[from] ValueError),
+}
+
+/// The columns of one row, before the builder fills in name, default and display unit.
+#[derive(Clone, Copy, Debug)]
+pub struct Row0 {
+    pub kind: Kind,
+    pub unit: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub variability: Variability,
+    pub source: Source,
+    pub fittable: bool,
+}
+
+impl Row0 {
+    /// A Real in [min, max] with this unit.
+    pub fn real(unit: &'static str, min: f64, max: f64) -> Row0 {
+        Row0 {
+            kind: Kind::Real,
+            unit,
+            min,
+            max,
+            variability: Variability::Fixed,
+            source: Source::Estimate,
+            fittable: false,
+        }
+    }
+    /// An Integer in [min, max].
+    pub fn integer(min: f64, max: f64) -> Row0 {
+        Row0 {
+            kind: Kind::Integer,
+            ..Row0::real("", min, max)
+        }
+    }
+    /// A Boolean (0/1).
+    pub fn boolean() -> Row0 {
+        Row0 {
+            kind: Kind::Boolean,
+            ..Row0::real("", 0.0, 1.0)
+        }
+    }
+    /// An Enumeration, numbered from 1.
+    pub fn enumeration(ty: &'static EnumerationType) -> Row0 {
+        Row0 {
+            kind: Kind::Enumeration(ty),
+            ..Row0::real("", 1.0, ty.items.len() as f64)
+        }
+    }
+    /// A String.
+    pub fn string() -> Row0 {
+        Row0 {
+            kind: Kind::String,
+            ..Row0::real("", 0.0, 0.0)
+        }
+    }
+    /// Tunable during the simulation.
+    pub fn tunable(mut self) -> Row0 {
+        self.variability = Variability::Tunable;
+        self
+    }
+    /// Where the default comes from.
+    pub fn source(mut self, source: Source) -> Row0 {
+        self.source = source;
+        self
+    }
+    /// Calibration may fit it.
+    pub fn fittable(mut self) -> Row0 {
+        self.fittable = true;
+        self
+    }
+}
+
+/// The display unit people use for a unit: deg for rad, bar for Pa.
+pub fn display_unit_of(unit: &str) -> Option<&'static str> {
+    match unit {
+        "rad" => Some("deg"),
+        "Pa" => Some("bar"),
+        _ => None,
+    }
+}
+
+/// Builds a [`ParameterTable`] row by row; defaults are read from `defaults` through the accessors.
+pub struct TableBuilder<C: 'static> {
+    defaults: C,
+    axes: usize,
+    table: ParameterTable<C>,
+}
+
+impl<C: 'static> TableBuilder<C> {
+    /// A builder reading defaults from `defaults`; per-axis rows get `axes` entries.
+    pub fn new(defaults: C, axes: usize) -> Self {
+        TableBuilder {
+            defaults,
+            axes,
+            table: ParameterTable {
+                rows: Vec::new(),
+                index: HashMap::new(),
+                default_texts: HashMap::new(),
+            },
+        }
+    }
+
+    fn push(&mut self, name: String, row: Row0, description: String, access: Access<C>) {
+        let default = match access {
+            Access::Scalar { get, .. } => get(&self.defaults),
+            Access::Axis { get, axis, .. } => get(&self.defaults, axis),
+            Access::Text { get, .. } => {
+                self.table
+                    .default_texts
+                    .insert(name.clone(), get(&self.defaults));
+                0.0
+            }
+        };
+        let spec = ParameterSpec {
+            name: Cow::Owned(name.clone()),
+            kind: row.kind,
+            unit: row.unit,
+            display_unit: display_unit_of(row.unit),
+            min: row.min,
+            max: row.max,
+            default,
+            variability: row.variability,
+            source: row.source,
+            fittable: row.fittable,
+            description: Cow::Owned(description),
+        };
+        assert!(
+            self.table
+                .index
+                .insert(name.clone(), self.table.rows.len())
+                .is_none(),
+            "parameter `{name}` is declared twice"
+        );
+        self.table.rows.push(Row { spec, access });
+    }
+
+    /// A scalar row.
+    pub fn scalar(
+        &mut self,
+        name: &str,
+        row: Row0,
+        description: &str,
+        get: fn(&C) -> f64,
+        set: fn(&mut C, f64),
+    ) -> &mut Self {
+        self.push(
+            name.into(),
+            row,
+            description.into(),
+            Access::Scalar { get, set },
+        );
+        self
+    }
+
+    /// One row per axis: `{axis}` in `name` and `description` becomes 1..=axes.
+    pub fn per_axis(
+        &mut self,
+        name: &str,
+        row: Row0,
+        description: &str,
+        get: fn(&C, usize) -> f64,
+        set: fn(&mut C, usize, f64),
+    ) -> &mut Self {
+        for axis in 0..self.axes {
+            let number = (axis + 1).to_string();
+            self.push(
+                name.replace("{axis}", &number),
+                row,
+                description.replace("{axis}", &number),
+                Access::Axis { get, set, axis },
+            );
+        }
+        self
+    }
+
+    /// The row of one axis (0-based `axis`): `{axis}` in `name` and `description` becomes axis + 1. For
+    /// tables that list all rows of axis 1, then all rows of axis 2, ...
+    pub fn one_axis(
+        &mut self,
+        name: &str,
+        row: Row0,
+        description: &str,
+        get: fn(&C, usize) -> f64,
+        set: fn(&mut C, usize, f64),
+        axis: usize,
+    ) -> &mut Self {
+        let number = (axis + 1).to_string();
+        self.push(
+            name.replace("{axis}", &number),
+            row,
+            description.replace("{axis}", &number),
+            Access::Axis { get, set, axis },
+        );
+        self
+    }
+
+    /// A String row.
+    pub fn text(
+        &mut self,
+        name: &str,
+        description: &str,
+        source: Source,
+        get: fn(&C) -> String,
+        set: fn(&mut C, &str),
+    ) -> &mut Self {
+        self.push(
+            name.into(),
+            Row0::string().source(source),
+            description.into(),
+            Access::Text { get, set },
+        );
+        self
+    }
+
+    /// Changes the source of one row already declared (e.g. the one axis whose default is not the
+    /// paper's).
+    pub fn override_source(&mut self, name: &str, source: Source) -> &mut Self {
+        let i = *self
+            .table
+            .index
+            .get(name)
+            .unwrap_or_else(|| panic!("no parameter `{name}` to override"));
+        self.table.rows[i].spec.source = source;
+        self
+    }
+
+    /// The finished table.
+    pub fn build(self) -> ParameterTable<C> {
+        self.table
+    }
+}
+
+/// 0/1 of a switch.
+pub fn flag(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Clone, Default)]
+    struct Config {
+        gain: f64,
+        per_axis: [f64; 2],
+        on: bool,
+        name: String,
+    }
+
+    static MODE: EnumerationType = EnumerationType {
+        name: "Mode",
+        description: "",
+        items: &[("a", ""), ("b", ""), ("c", "")],
+    };
+
+    fn table() -> ParameterTable<Config> {
+        let mut b = TableBuilder::new(
+            Config {
+                gain: 2.0,
+                per_axis: [0.1, 0.2],
+                ..Config::default()
+            },
+            2,
+        );
+        b.scalar(
+            "gain",
+            Row0::real("V", 0.0, 10.0).source(Source::Paper).fittable(),
+            "the gain",
+            |c| c.gain,
+            |c, v| c.gain = v,
+        )
+        .per_axis(
+            "axis[{axis}].x",
+            Row0::real("rad", -1.0, 1.0).tunable(),
+            "x of axis {axis}",
+            |c, i| c.per_axis[i],
+            |c, i, v| c.per_axis[i] = v,
+        )
+        .scalar(
+            "on",
+            Row0::boolean(),
+            "switch",
+            |c| flag(c.on),
+            |c, v| c.on = v != 0.0,
+        )
+        .scalar("mode", Row0::enumeration(&MODE), "mode", |_| 1.0, |_, _| {})
+        .text(
+            "file",
+            "a file",
+            Source::Setting,
+            |c| c.name.clone(),
+            |c, t| c.name = t.into(),
+        );
+        b.build()
+    }
+
+    #[test]
+    fn rows_defaults_and_access() {
+        let t = table();
+        assert_eq!(t.len(), 6);
+        let x2 = t.spec("axis[2].x").unwrap();
+        assert_eq!((x2.default, x2.display_unit), (0.2, Some("deg")));
+        assert_eq!(x2.description, "x of axis 2");
+        let mut c = Config::default();
+        t.set(&mut c, "axis[2].x", 0.5).unwrap();
+        assert_eq!(c.per_axis, [0.0, 0.5]);
+        assert_eq!(t.get(&c, "axis[2].x"), Some(0.5));
+        t.set_text(&mut c, "file", "p.csv").unwrap();
+        assert_eq!(t.get_text(&c, "file").as_deref(), Some("p.csv"));
+        assert!(matches!(
+            t.set(&mut c, "file", 1.0),
+            Err(TableError::NotNumeric(_))
+        ));
+        assert!(matches!(
+            t.set(&mut c, "nope", 1.0),
+            Err(TableError::Unknown(_))
+        ));
+    }
+
+    #[test]
+    fn checks_kind_and_range_and_leaves_the_value() {
+        let t = table();
+        let mut c = Config::default();
+        let e = t.set(&mut c, "gain", 1e308).unwrap_err().to_string();
+        assert_eq!(e, "parameter `gain` = 1e308 is outside [0, 10] V");
+        assert_eq!(c.gain, 0.0);
+        assert!(t.set(&mut c, "on", 0.5).is_err());
+        assert!(t.set(&mut c, "on", 2.0).is_err());
+        assert!(t.set(&mut c, "mode", 4.0).is_err());
+        assert!(t.set(&mut c, "mode", 0.0).is_err());
+        t.set(&mut c, "mode", 3.0).unwrap();
+        assert!(t.set(&mut c, "gain", f64::NAN).is_err());
+    }
+
+    #[test]
+    fn description_tag_round_trips() {
+        let t = table();
+        let gain = t.spec("gain").unwrap().tagged_description();
+        assert_eq!(gain, "[P; fittable] the gain");
+        assert_eq!(
+            parse_description_tag(&gain),
+            Some((Source::Paper, true, "the gain"))
+        );
+        let x = t.spec("axis[1].x").unwrap().tagged_description();
+        assert_eq!(
+            parse_description_tag(&x),
+            Some((Source::Estimate, false, "x of axis 1"))
+        );
+        assert_eq!(parse_description_tag("plain text"), None);
+        assert_eq!(parse_description_tag("[Q] text"), None);
+        assert_eq!(MODE.numbered_items(), "1 = a, 2 = b, 3 = c");
+    }
+
+    #[test]
+    #[should_panic(expected = "declared twice")]
+    fn duplicate_names_are_a_bug() {
+        let mut b = TableBuilder::new(Config::default(), 1);
+        b.scalar("g", Row0::boolean(), "", |_| 0.0, |_, _| {});
+        b.scalar("g", Row0::boolean(), "", |_| 0.0, |_, _| {});
+    }
+}
