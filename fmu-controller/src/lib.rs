@@ -22,7 +22,10 @@ use fmi2_export::{
     Values,
 };
 use pam_arm_fmi::table::{ParameterVar, declare_table, numeric_value, text_value};
-use pam_control::{ArmController, ControlOutput, ControllerConfig};
+use pam_control::{
+    ANGLE_INPUT_LIMIT_RAD, ArmController, ControlOutput, ControllerConfig, TrajectoryKind,
+    usable_angle,
+};
 use pam_kinematics::JOINTS;
 use serde::{Deserialize, Serialize};
 
@@ -269,11 +272,38 @@ impl CoSimModel for ControllerModel {
         values: &mut Values,
         _time: f64,
         _step: f64,
-        _context: &Context,
+        context: &Context,
     ) -> Result<(), ModelError> {
         let vars = &interface().1;
         let measured = vars.measured.map(|v| values.real(v));
         let external = vars.external_reference.map(|v| values.real(v));
+        let external_in_use = self.controller.config().trajectory == TrajectoryKind::External;
+        for i in 0..JOINTS {
+            let inputs = [
+                ("joint", measured[i], true),
+                ("external_reference", external[i], external_in_use),
+            ];
+            for (name, value, used) in inputs {
+                if used && usable_angle(value) != Some(value) {
+                    let action = if value.is_finite() {
+                        format!(
+                            "saturated to {}{ANGLE_INPUT_LIMIT_RAD} rad",
+                            if value < 0.0 { "-" } else { "" }
+                        )
+                    } else {
+                        "ignored on this step (no control action from it)".to_owned()
+                    };
+                    context.log(
+                        "logStatusWarning",
+                        format!(
+                            "{name}[{}].angle = {} rad is outside ±{ANGLE_INPUT_LIMIT_RAD} rad: {action}",
+                            i + 1,
+                            pam_control::short(value)
+                        ),
+                    );
+                }
+            }
+        }
         let out = self.controller.step(measured, external);
         self.write(values, &out);
         Ok(())

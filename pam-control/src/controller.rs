@@ -9,6 +9,20 @@ use crate::feedback::{
 use crate::ilc::{IlcMemory, IlcSettings};
 use crate::trajectory::{self, JointPath};
 
+/// The largest angle the controller takes as a measurement or an external reference, rad (one turn;
+/// the joints move within Table 1's −10..100°). A finite input beyond it is saturated to ±this limit, so
+/// the error in degrees and everything computed from it stay finite (issue 9 item 6: an input of 1e308
+/// made the valve command NaN for good).
+pub const ANGLE_INPUT_LIMIT_RAD: f64 = std::f64::consts::TAU;
+
+/// An angle input as the controller uses it: `None` if it is not finite (no control action from it),
+/// otherwise saturated to ±[`ANGLE_INPUT_LIMIT_RAD`].
+pub fn usable_angle(angle_rad: f64) -> Option<f64> {
+    angle_rad
+        .is_finite()
+        .then(|| angle_rad.clamp(-ANGLE_INPUT_LIMIT_RAD, ANGLE_INPUT_LIMIT_RAD))
+}
+
 /// The feedback law of one axis.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum AxisFeedback {
@@ -114,22 +128,25 @@ impl ArmController {
     }
 
     /// One control period. `measured_rad` is the joint angle at the start of the step; a non-finite
-    /// measurement is treated as zero error on that axis (no control action, nothing learned from it) so
-    /// the state never becomes NaN. `external_reference_rad` is read only with `TrajectoryKind::External`.
+    /// measurement is treated as zero error on that axis (no control action, nothing learned from it) and
+    /// a finite one beyond ±[`ANGLE_INPUT_LIMIT_RAD`] is saturated there, so the state never becomes NaN
+    /// or infinite. `external_reference_rad` is read only with `TrajectoryKind::External`, with the same
+    /// treatment. The valve commands are always finite and inside u_min..u_max.
     pub fn step(
         &mut self,
         measured_rad: [f64; JOINTS],
         external_reference_rad: [f64; JOINTS],
     ) -> ControlOutput {
         let k = self.sample_in_trial;
+        let planned = self.path.at(k);
         let reference_rad = if self.config.trajectory == TrajectoryKind::External {
-            external_reference_rad
+            // A reference that cannot be used holds the nominal posture of that axis.
+            std::array::from_fn(|i| usable_angle(external_reference_rad[i]).unwrap_or(planned[i]))
         } else {
-            self.path.at(k)
+            planned
         };
         let error_rad: [f64; JOINTS] = std::array::from_fn(|i| {
-            let e = reference_rad[i] - measured_rad[i];
-            if e.is_finite() { e } else { 0.0 }
+            usable_angle(measured_rad[i]).map_or(0.0, |q| reference_rad[i] - q)
         });
         let error_deg = error_rad.map(f64::to_degrees);
         let feedforward = self
@@ -145,7 +162,7 @@ impl ArmController {
             cutoff_hz: self.config.derivative_cutoff_hz,
         };
         let c = &self.config;
-        let valve_u = std::array::from_fn(|i| {
+        let valve_u: [f64; JOINTS] = std::array::from_fn(|i| {
             let context = AxisContext {
                 bias_v: c.valve_centre_v + feedforward[i],
                 limits: &limits,
@@ -170,6 +187,14 @@ impl ArmController {
                     };
                     lms.control(error_deg[i], &gains, &context)
                 }
+            }
+        });
+        // Belt and braces: a command that is not finite (it cannot be, with finite errors) is centred.
+        let valve_u = valve_u.map(|u| {
+            if u.is_finite() {
+                u
+            } else {
+                self.config.valve_centre_v
             }
         });
         if let Some(ilc) = &mut self.ilc {

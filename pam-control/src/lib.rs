@@ -22,8 +22,8 @@ pub use config::{
     ConfigError, ControllerConfig, MAX_TRIAL_SAMPLES, MODE_TYPE, Mode, TRAJECTORY_TYPE,
     TrajectoryKind,
 };
-pub use controller::{ArmController, ControlOutput};
-pub use parameter_table::{ParameterSpec, ParameterTable, Source, Variability};
+pub use controller::{ANGLE_INPUT_LIMIT_RAD, ArmController, ControlOutput, usable_angle};
+pub use parameter_table::{ParameterSpec, ParameterTable, Source, Variability, short};
 pub use trajectory::{JointPath, PathError};
 
 #[cfg(test)]

@@ -17,6 +17,10 @@ pub const REHABILITATION_1_INITIAL_DEG: [f64; JOINTS] = [11.0, 33.0, 17.5, 79.0]
 pub const REHABILITATION_2_INITIAL_DEG: [f64; JOINTS] = [0.0, 39.0, 0.0, 57.0];
 /// Largest IK residual accepted for a Cartesian sample, m.
 pub const IK_TOLERANCE_M: f64 = 1e-6;
+/// Largest trajectory file accepted, bytes (64 MiB: about two million joint samples, five hours at
+/// 10 ms). A bigger file, or one that is not a regular file (a FIFO, a device such as /dev/zero, a
+/// directory), is refused before it is read (issue 9 item 4).
+pub const MAX_TRAJECTORY_FILE_BYTES: u64 = 64 << 20;
 
 /// A planned joint path, replayed cyclically.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -283,10 +287,13 @@ pub fn parse_csv(
                 } else if names == ["x_m", "y_m", "z_m"] {
                     header = Some((3, true));
                 } else {
+                    // The line itself is not echoed: the file may be anything (issue 9 item 12: naming
+                    // /etc/passwd printed its first line).
                     return Err(csv_error(
                         line,
                         format!(
-                            "header `{trimmed}` is neither `q1_deg,q2_deg,q3_deg,q4_deg` nor `x_m,y_m,z_m`"
+                            "the first line that is not blank or a # comment is not a header: expected `q1_deg,q2_deg,q3_deg,q4_deg` or `x_m,y_m,z_m`, found {} comma-separated field(s)",
+                            fields.len()
                         ),
                     ));
                 }
@@ -303,7 +310,11 @@ pub fn parse_csv(
                     let value: f64 = field.parse().map_err(|_| {
                         csv_error(
                             line,
-                            format!("column {}: `{field}` is not a number", column + 1),
+                            format!(
+                                "column {}: `{}` is not a number",
+                                column + 1,
+                                excerpt(field)
+                            ),
                         )
                     })?;
                     if !value.is_finite() {
@@ -313,6 +324,16 @@ pub fn parse_csv(
                         ));
                     }
                     values.push(value);
+                }
+                if rows.len() == crate::config::MAX_TRIAL_SAMPLES {
+                    return Err(csv_error(
+                        line,
+                        format!(
+                            "more than {} samples: a trial may hold at most {} samples",
+                            crate::config::MAX_TRIAL_SAMPLES,
+                            crate::config::MAX_TRIAL_SAMPLES
+                        ),
+                    ));
                 }
                 rows.push((line, values));
             }
@@ -361,16 +382,88 @@ pub fn parse_csv(
     })
 }
 
-/// Reads and parses a CSV path file (see [`parse_csv`]).
+/// At most 24 characters of a field, for a message.
+fn excerpt(field: &str) -> String {
+    if field.chars().count() > 24 {
+        format!("{}...", field.chars().take(24).collect::<String>())
+    } else {
+        field.to_owned()
+    }
+}
+
+/// What kind of file system object a non-regular file is, for a message.
+fn file_kind(file_type: std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if file_type.is_fifo() {
+            return "a FIFO";
+        }
+        if file_type.is_char_device() {
+            return "a character device";
+        }
+        if file_type.is_block_device() {
+            return "a block device";
+        }
+        if file_type.is_socket() {
+            return "a socket";
+        }
+    }
+    if file_type.is_dir() {
+        "a directory"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// Reads and parses a CSV path file (see [`parse_csv`]). The file must be a regular file of at most
+/// [`MAX_TRAJECTORY_FILE_BYTES`]: FIFOs and devices are refused before they are opened, so nothing
+/// blocks or reads without end.
 pub fn read_csv(
     path: &Path,
     ik_initial_rad: [f64; JOINTS],
     sample_period_s: f64,
 ) -> Result<JointPath, PathError> {
+    use std::io::Read;
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| PathError::Io {
+    let io = |message: String| PathError::Io {
         file: file.clone(),
-        message: e.to_string(),
+        message,
+    };
+    let check = |meta: &std::fs::Metadata| {
+        if !meta.is_file() {
+            return Err(io(format!(
+                "is {}; a trajectory file must be a regular file",
+                file_kind(meta.file_type())
+            )));
+        }
+        if meta.len() > MAX_TRAJECTORY_FILE_BYTES {
+            return Err(io(format!(
+                "is {} bytes; a trajectory file may hold at most {MAX_TRAJECTORY_FILE_BYTES} bytes",
+                meta.len()
+            )));
+        }
+        Ok(())
+    };
+    check(&std::fs::metadata(path).map_err(|e| io(e.to_string()))?)?;
+    let handle = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+    // The object opened is the one checked (not swapped for a FIFO in between).
+    check(&handle.metadata().map_err(|e| io(e.to_string()))?)?;
+    let mut bytes = Vec::new();
+    handle
+        .take(MAX_TRAJECTORY_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io(e.to_string()))?;
+    if bytes.len() as u64 > MAX_TRAJECTORY_FILE_BYTES {
+        return Err(io(format!(
+            "grew beyond {MAX_TRAJECTORY_FILE_BYTES} bytes while it was read"
+        )));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        io(format!(
+            "is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
     })?;
     parse_csv(&text, &file, ik_initial_rad, sample_period_s)
 }
