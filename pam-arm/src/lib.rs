@@ -9,11 +9,14 @@
 //! * [`dynamics`]: M(q), Coriolis and gravity from the shared D-H chain (`pam_kinematics`).
 //! * [`hysteresis`]: switchable Bouc-Wen hysteresis on the muscle force (off by default).
 //! * [`sensors`]: encoder quantization, pressure-sensor noise from a seeded SplitMix64.
+//! * [`disturbances`]: the non-repeatable disturbances of the real arm (valve dead band and hysteresis,
+//!   supply ripple and droop, muscle drift, the wearer's torque, reset error), seeded, off by default.
 //! * [`Plant`]: the whole arm, integrated with fixed-substep RK4 inside a stability bound.
 //!
 //! Knows nothing of FMI. See README.md for the equations, the parameter table and the integrator choice.
 #![forbid(unsafe_code)]
 
+pub mod disturbances;
 pub mod dynamics;
 pub mod hysteresis;
 pub mod muscle;

@@ -121,6 +121,32 @@ pub struct PlantParameters {
     pub angle_noise_std_rad: f64,
     /// Largest integrator substep, s (the step is also bounded by the stability limit). 0.5 ms \[E].
     pub max_substep_s: f64,
+    // The non-repeatable disturbances (module `disturbances`, its table of equations); every level 0:
+    // off in the datasheet set.
+    /// Half-width b of the valve spool's dead band around u_w, V. 0 (off) \[E].
+    pub valve_dead_band_v: f64,
+    /// Width w of the valve's hysteresis (play) loop, V. 0 (off) \[E].
+    pub valve_hysteresis_v: f64,
+    /// Amplitude A of the supply-pressure ripple, Pa. 0 (off) \[E].
+    pub supply_ripple_amplitude_pa: f64,
+    /// Frequency f of the supply-pressure ripple, Hz. 4 Hz \[E].
+    pub supply_ripple_frequency_hz: f64,
+    /// Line resistance R of the supply: droop per unit supply mass flow, Pa/(kg/s). 0 (off) \[E].
+    pub supply_droop_resistance_pa_s_kg: f64,
+    /// Stationary standard deviation of the drift of the gas temperature, K. 0 (off) \[E].
+    pub drift_temperature_std_k: f64,
+    /// Stationary standard deviation of the drift (creep) of each axis's rest contraction. 0 (off) \[E].
+    pub drift_contraction_std: f64,
+    /// Correlation time τ of the drifts, s. 300 s \[E].
+    pub drift_time_constant_s: f64,
+    /// Stationary standard deviation of the wearer's interaction torque per axis, N·m. 0 (off) \[E].
+    pub wearer_torque_std_n_m: f64,
+    /// Bandwidth f_c of the wearer's interaction torque, Hz. 0.5 Hz \[E].
+    pub wearer_bandwidth_hz: f64,
+    /// Standard deviation of the start-of-trial error of the initial angles, rad. 0 (off) \[E].
+    pub reset_angle_error_std_rad: f64,
+    /// Seed of the disturbance generators (independent of `noise_seed`).
+    pub disturbance_seed: u64,
 }
 
 impl Default for PlantParameters {
@@ -173,6 +199,18 @@ impl Default for PlantParameters {
             pressure_noise_std_pa: 3000.0,
             angle_noise_std_rad: 0.02f64.to_radians(),
             max_substep_s: 5.0e-4,
+            valve_dead_band_v: 0.0,
+            valve_hysteresis_v: 0.0,
+            supply_ripple_amplitude_pa: 0.0,
+            supply_ripple_frequency_hz: 4.0,
+            supply_droop_resistance_pa_s_kg: 0.0,
+            drift_temperature_std_k: 0.0,
+            drift_contraction_std: 0.0,
+            drift_time_constant_s: 300.0,
+            wearer_torque_std_n_m: 0.0,
+            wearer_bandwidth_hz: 0.5,
+            reset_angle_error_std_rad: 0.0,
+            disturbance_seed: 2022,
         }
     }
 }
@@ -543,6 +581,92 @@ fn build_table() -> ParameterTable<PlantParameters> {
         "seed of the sensor-noise generator",
         |p| p.noise_seed as f64,
         |p, v| p.noise_seed = v as u64,
+    );
+    // The disturbances (module `disturbances`): all off (level 0) in the datasheet set.
+    let disturbance = |unit, max| Row0::real(unit, 0.0, max).tunable().fittable();
+    b.scalar(
+        "valve.dead_band",
+        disturbance("V", 2.0),
+        "half-width of the valve spool's dead band around the centre voltage: no spool motion for |u - u_w| below it",
+        |p| p.valve_dead_band_v,
+        |p, v| p.valve_dead_band_v = v,
+    );
+    b.scalar(
+        "valve.hysteresis",
+        disturbance("V", 2.0),
+        "width of the valve's hysteresis (play) loop on the command",
+        |p| p.valve_hysteresis_v,
+        |p, v| p.valve_hysteresis_v = v,
+    );
+    b.scalar(
+        "supply.ripple_amplitude",
+        disturbance("Pa", 1.0e5),
+        "amplitude of the supply-pressure ripple (seeded phase)",
+        |p| p.supply_ripple_amplitude_pa,
+        |p, v| p.supply_ripple_amplitude_pa = v,
+    );
+    b.scalar(
+        "supply.ripple_frequency",
+        Row0::real("Hz", 0.01, 1000.0).tunable(),
+        "frequency of the supply-pressure ripple",
+        |p| p.supply_ripple_frequency_hz,
+        |p, v| p.supply_ripple_frequency_hz = v,
+    );
+    b.scalar(
+        "supply.droop_resistance",
+        disturbance("Pa.s/kg", 1.0e9),
+        "supply droop per unit supply mass flow (line resistance), from the previous step's flow",
+        |p| p.supply_droop_resistance_pa_s_kg,
+        |p, v| p.supply_droop_resistance_pa_s_kg = v,
+    );
+    b.scalar(
+        "drift.temperature_std",
+        disturbance("K", 20.0),
+        "stationary standard deviation of the slow drift of the gas temperature (warm-up between trials)",
+        |p| p.drift_temperature_std_k,
+        |p, v| p.drift_temperature_std_k = v,
+    );
+    b.scalar(
+        "drift.contraction_std",
+        disturbance("1", 0.01),
+        "stationary standard deviation of the slow drift (creep) of each axis's rest contraction",
+        |p| p.drift_contraction_std,
+        |p, v| p.drift_contraction_std = v,
+    );
+    b.scalar(
+        "drift.time_constant",
+        Row0::real("s", 1.0, 1.0e5).tunable(),
+        "correlation time of the muscle drifts (Ornstein-Uhlenbeck)",
+        |p| p.drift_time_constant_s,
+        |p, v| p.drift_time_constant_s = v,
+    );
+    b.scalar(
+        "wearer.torque_std",
+        disturbance("N.m", 20.0),
+        "stationary standard deviation of the wearer's random interaction torque on each joint",
+        |p| p.wearer_torque_std_n_m,
+        |p, v| p.wearer_torque_std_n_m = v,
+    );
+    b.scalar(
+        "wearer.bandwidth",
+        Row0::real("Hz", 0.01, 10.0).tunable(),
+        "bandwidth of the wearer's interaction torque (first-order filtered noise)",
+        |p| p.wearer_bandwidth_hz,
+        |p, v| p.wearer_bandwidth_hz = v,
+    );
+    b.scalar(
+        "reset.angle_error_std",
+        Row0::real("rad", 0.0, 0.05).fittable(),
+        "standard deviation of the start-of-trial error of the initial angles (drawn at instantiate/reset)",
+        |p| p.reset_angle_error_std_rad,
+        |p, v| p.reset_angle_error_std_rad = v,
+    );
+    b.scalar(
+        "disturbance.seed",
+        Row0::integer(0.0, f64::from(i32::MAX)).source(Source::Setting),
+        "seed of the disturbance generators (independent of noise_seed)",
+        |p| p.disturbance_seed as f64,
+        |p, v| p.disturbance_seed = v as u64,
     );
     b.build()
 }
