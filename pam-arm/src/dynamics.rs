@@ -16,8 +16,10 @@
 //! points (a strapped human arm segment). The masses of links 1 and 2 sit on the shoulder axes: they carry no
 //! gravity torque and their inertia is part of the per-axis rotor inertia (pulley, bracket) \[E].
 
-use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
-use pam_kinematics::{JOINTS, joint_frames};
+#[cfg(test)]
+use nalgebra::Matrix3;
+use nalgebra::{Matrix4, Vector3, Vector4};
+use pam_kinematics::{A4_M, D3_M, JOINTS, joint_frames};
 
 /// Standard gravity, m/s²; the world frame has z up, so gravity is (0, 0, −G).
 pub const GRAVITY_M_S2: f64 = 9.81;
@@ -35,7 +37,9 @@ pub struct ArmMasses {
     pub rotor_kg_m2: [f64; JOINTS],
 }
 
-/// One rigid body of the chain.
+/// One rigid body of the chain, with its full inertia tensor (the general form the tests check the
+/// specialised sums against).
+#[cfg(test)]
 struct Body {
     /// Index of the joint whose link carries the body (joints 0..=link move it).
     link: usize,
@@ -45,12 +49,14 @@ struct Body {
 }
 
 /// The arm's kinematic snapshot: axes, origins, bodies.
+#[cfg(test)]
 struct Snapshot {
     axes: [Vector3<f64>; JOINTS],
     origins: [Vector3<f64>; JOINTS + 1],
     bodies: [Body; 4],
 }
 
+#[cfg(test)]
 fn rod_inertia(mass: f64, from: Vector3<f64>, to: Vector3<f64>) -> Matrix3<f64> {
     let d = to - from;
     let length = d.norm();
@@ -61,6 +67,7 @@ fn rod_inertia(mass: f64, from: Vector3<f64>, to: Vector3<f64>) -> Matrix3<f64> 
     (Matrix3::identity() - e * e.transpose()) * (mass * length * length / 12.0)
 }
 
+#[cfg(test)]
 fn snapshot(q: &[f64; JOINTS], masses: &ArmMasses) -> Snapshot {
     let (joints, tip) = joint_frames(q);
     let axes = joints.map(|j| j.axis);
@@ -108,54 +115,94 @@ fn snapshot(q: &[f64; JOINTS], masses: &ArmMasses) -> Snapshot {
     }
 }
 
+/// A thin rod (or a point mass, `rod_coefficient` = 0) of the chain: I = c(1 − e eᵀ) about its centre.
+struct Rod {
+    /// Index of the joint whose link carries the body (joints 0..=link move it).
+    link: usize,
+    mass: f64,
+    com: Vector3<f64>,
+    /// Unit vector along the rod.
+    direction: Vector3<f64>,
+    /// c = m L²/12 of the rod (its inertia across itself about the centre), kg·m².
+    rod_coefficient: f64,
+}
+
+impl Rod {
+    /// I w for the rod's world-frame inertia tensor.
+    fn inertia_times(&self, w: &Vector3<f64>) -> Vector3<f64> {
+        (w - self.direction * self.direction.dot(w)) * self.rod_coefficient
+    }
+}
+
 /// The joint-space dynamics at (q, q̇): the mass matrix M(q) and the bias h = C(q, q̇)q̇ + g(q), N·m.
+///
+/// The same Kane sums as the module header, specialised to the two bodies that move (the upper arm with
+/// its load, the forearm with its load; a point load on a rod's centre adds only to the rod's mass) and to
+/// the rod inertia I = c(1 − e eᵀ), so that no 3×3 tensor is formed: this runs in every right-hand side.
 pub fn mass_matrix_and_bias(
     q: &[f64; JOINTS],
     qdot: &[f64; JOINTS],
     masses: &ArmMasses,
 ) -> (Matrix4<f64>, Vector4<f64>) {
-    let snap = snapshot(q, masses);
+    let (joints, tip) = joint_frames(q);
+    let axes = joints.map(|j| j.axis);
+    let shoulder = joints[2].origin;
+    let elbow = joints[3].origin;
+    let upper = elbow - shoulder;
+    let fore = tip - elbow;
+    let bodies = [
+        Rod {
+            link: 2,
+            mass: masses.link_kg[2] + masses.load_upper_arm_kg,
+            com: shoulder + upper * 0.5,
+            direction: upper / D3_M,
+            rod_coefficient: masses.link_kg[2] * D3_M * D3_M / 12.0,
+        },
+        Rod {
+            link: 3,
+            mass: masses.link_kg[3] + masses.load_forearm_kg,
+            com: elbow + fore * 0.5,
+            direction: fore / A4_M,
+            rod_coefficient: masses.link_kg[3] * A4_M * A4_M / 12.0,
+        },
+    ];
     // Outward recursion: angular velocity / bias angular acceleration of each link, bias acceleration of
     // each joint origin (a point on both the link before and the link after it).
     let mut omega = [Vector3::zeros(); JOINTS];
     let mut alpha = [Vector3::zeros(); JOINTS];
-    let mut origin_acc = [Vector3::zeros(); JOINTS + 1];
+    let mut origin_acc = [Vector3::zeros(); JOINTS];
     let mut w_prev = Vector3::zeros();
     let mut a_prev = Vector3::zeros();
     for i in 0..JOINTS {
-        omega[i] = w_prev + snap.axes[i] * qdot[i];
-        alpha[i] = a_prev + w_prev.cross(&snap.axes[i]) * qdot[i];
-        let d = snap.origins[i + 1] - snap.origins[i];
-        origin_acc[i + 1] =
-            origin_acc[i] + alpha[i].cross(&d) + omega[i].cross(&omega[i].cross(&d));
+        omega[i] = w_prev + axes[i] * qdot[i];
+        alpha[i] = a_prev + w_prev.cross(&axes[i]) * qdot[i];
+        if i + 1 < JOINTS {
+            let d = joints[i + 1].origin - joints[i].origin;
+            origin_acc[i + 1] =
+                origin_acc[i] + alpha[i].cross(&d) + omega[i].cross(&omega[i].cross(&d));
+        }
         w_prev = omega[i];
         a_prev = alpha[i];
     }
     let gravity = Vector3::new(0.0, 0.0, -GRAVITY_M_S2);
     let mut mass = Matrix4::from_diagonal(&Vector4::from(masses.rotor_kg_m2));
     let mut bias = Vector4::zeros();
-    for body in &snap.bodies {
+    for body in &bodies {
         if body.mass == 0.0 {
             continue;
         }
         let l = body.link;
-        let jv: [Vector3<f64>; JOINTS] = std::array::from_fn(|j| {
-            if j <= l {
-                snap.axes[j].cross(&(body.com - snap.origins[j]))
-            } else {
-                Vector3::zeros()
-            }
-        });
-        let r = body.com - snap.origins[l];
+        let jv: [Vector3<f64>; JOINTS] =
+            std::array::from_fn(|j| axes[j].cross(&(body.com - joints[j].origin)));
+        let r = body.com - joints[l].origin;
         let acc = origin_acc[l] + alpha[l].cross(&r) + omega[l].cross(&omega[l].cross(&r));
-        let force = body.mass * (acc - gravity);
-        let iw = body.inertia * omega[l];
-        let moment = body.inertia * alpha[l] + omega[l].cross(&iw);
-        let iz: [Vector3<f64>; JOINTS] = std::array::from_fn(|j| body.inertia * snap.axes[j]);
+        let force = (acc - gravity) * body.mass;
+        let moment = body.inertia_times(&alpha[l]) + omega[l].cross(&body.inertia_times(&omega[l]));
+        let iz: [Vector3<f64>; JOINTS] = std::array::from_fn(|j| body.inertia_times(&axes[j]));
         for j in 0..=l {
-            bias[j] += jv[j].dot(&force) + snap.axes[j].dot(&moment);
+            bias[j] += jv[j].dot(&force) + axes[j].dot(&moment);
             for k in 0..=j {
-                let m = body.mass * jv[j].dot(&jv[k]) + snap.axes[j].dot(&iz[k]);
+                let m = body.mass * jv[j].dot(&jv[k]) + axes[j].dot(&iz[k]);
                 mass[(j, k)] += m;
                 if k != j {
                     mass[(k, j)] += m;
@@ -181,11 +228,11 @@ pub fn kinetic_energy(q: &[f64; JOINTS], qdot: &[f64; JOINTS], masses: &ArmMasse
 
 /// Gravitational potential energy Σ m g z_com (zero at the shoulder height), J.
 pub fn potential_energy(q: &[f64; JOINTS], masses: &ArmMasses) -> f64 {
-    snapshot(q, masses)
-        .bodies
-        .iter()
-        .map(|b| b.mass * GRAVITY_M_S2 * b.com.z)
-        .sum()
+    let (joints, tip) = joint_frames(q);
+    let (shoulder, elbow) = (joints[2].origin, joints[3].origin);
+    let upper = masses.link_kg[2] + masses.load_upper_arm_kg;
+    let fore = masses.link_kg[3] + masses.load_forearm_kg;
+    GRAVITY_M_S2 * (upper * 0.5 * (shoulder.z + elbow.z) + fore * 0.5 * (elbow.z + tip.z))
 }
 
 #[cfg(test)]
@@ -260,6 +307,33 @@ mod tests {
                 coriolis[k]
             );
         }
+    }
+
+    #[test]
+    fn mass_matrix_equals_the_general_body_sum() {
+        // M = Σ m J_vᵀJ_v + J_ωᵀ I J_ω + rotor, with the full 3×3 tensors of `snapshot` (loads as separate
+        // point bodies): the specialised two-rod sum must agree.
+        let m = masses();
+        let q = [0.3, 0.8, -0.1, 1.2];
+        let snap = snapshot(&q, &m);
+        let mut general = Matrix4::from_diagonal(&Vector4::from(m.rotor_kg_m2));
+        for body in &snap.bodies {
+            for j in 0..=body.link {
+                for k in 0..=body.link {
+                    let jv = |i: usize| snap.axes[i].cross(&(body.com - snap.origins[i]));
+                    general[(j, k)] += body.mass * jv(j).dot(&jv(k))
+                        + snap.axes[j].dot(&(body.inertia * snap.axes[k]));
+                }
+            }
+        }
+        let (fast, _) = mass_matrix_and_bias(&q, &[0.0; 4], &m);
+        assert!((fast - general).norm() < 1e-14, "{fast} vs {general}");
+        let potential: f64 = snap
+            .bodies
+            .iter()
+            .map(|b| b.mass * GRAVITY_M_S2 * b.com.z)
+            .sum();
+        assert!((potential_energy(&q, &m) - potential).abs() < 1e-14);
     }
 
     #[test]

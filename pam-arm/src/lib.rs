@@ -9,7 +9,8 @@
 //! * [`dynamics`]: M(q), Coriolis and gravity from the shared D-H chain (`pam_kinematics`).
 //! * [`hysteresis`]: switchable Bouc-Wen hysteresis on the muscle force (off by default).
 //! * [`sensors`]: encoder quantization, pressure-sensor noise from a seeded SplitMix64.
-//! * [`Plant`]: the whole arm, integrated with fixed-substep RK4 inside a stability bound.
+//! * [`Plant`]: the whole arm, integrated by an error-controlled Dormand-Prince 5(4) pair with the spool lag
+//!   solved exactly (the former fixed-substep RK4 kept as the reference, [`Integrator::FixedRk4`]).
 //!
 //! Knows nothing of FMI. See README.md for the equations, the parameter table and the integrator choice.
 #![forbid(unsafe_code)]
@@ -24,8 +25,9 @@ pub mod sensors;
 
 pub use parameters::{ParameterInfo, PlantParameters};
 pub use plant::{
-    Plant, PlantOutputs, RK4_STABLE_RADIUS, StiffnessBound, end_stop_torque, friction_torque,
-    gauge_pressure_for_force, return_spring_force,
+    Integrator, IntegratorStats, Plant, PlantOutputs, RK4_STABLE_RADIUS, SolverSettings,
+    StepControl, StiffnessBound, end_stop_torque, friction_torque, gauge_pressure_for_force,
+    return_spring_force,
 };
 
 /// Number of axes (joints) of the arm.
@@ -87,4 +89,20 @@ pub enum PlantError {
     /// The state became non-finite (it is left as it was before the call).
     #[error("the state became non-finite during the step starting at t = {time} s")]
     Diverged { time: f64 },
+    /// The adaptive integrator could not meet its tolerances even with a vanishing step (the state is left
+    /// as it was before the call).
+    #[error(
+        "the integrator's step fell to {step_s} s (limit 1e-14 of the step) in the step starting at t = {time} s"
+    )]
+    StepSizeUnderflow { time: f64, step_s: f64 },
+    /// An external joint torque is NaN or infinite.
+    #[error("external torque on axis {axis} = {value} N·m is not finite")]
+    NonFiniteTorque { axis: usize, value: f64 },
+    /// A solver setting outside its range.
+    #[error("solver setting `{name}` = {value} {limit}")]
+    InvalidSolverSetting {
+        name: &'static str,
+        value: f64,
+        limit: &'static str,
+    },
 }

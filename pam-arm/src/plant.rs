@@ -1,18 +1,22 @@
 //! The plant: state, equations of motion of the whole arm, integrator, outputs.
 
-use crate::dynamics::{ArmMasses, kinetic_energy, mass_matrix_and_bias, potential_energy};
-use crate::hysteresis::{bouc_wen_rate, hysteresis_factor};
+mod integrator;
+mod model;
+
+use crate::dynamics::{kinetic_energy, potential_energy};
 use crate::muscle::{
-    MAX_STRETCH, MuscleConstants, chamber_volume, chamber_volume_rate, contraction_a,
-    contraction_b, muscle_force, pneumatic_force, rest_volume_m3,
+    MAX_STRETCH, MuscleConstants, chamber_volume, pneumatic_force, rest_volume_m3,
 };
 use crate::pneumatics::{
-    GasConstants, chamber_in_out, iso6358_flow_function, pressure_rate, spool_rate,
-    spool_set_point, static_chamber_pressure, valve_mass_flow, valve_path_conductances,
+    iso6358_flow_function, spool_set_point, static_chamber_pressure, valve_path_conductances,
 };
 use crate::sensors::{SplitMix64, encoder_reading};
 use crate::{AXES, ParameterError, PlantError, PlantParameters};
-use nalgebra::Vector4;
+use integrator::{HeldInputs, SpoolLag, advance_adaptive, advance_fixed_rk4};
+pub use integrator::{Integrator, IntegratorStats, SolverSettings, StepControl};
+use model::{
+    ANGLE, AxisForces, HYSTERESIS_A, HYSTERESIS_B, Model, PRESSURE_A, PRESSURE_B, VELOCITY, Vector,
+};
 use pam_kinematics::forward_kinematics;
 use serde::{Deserialize, Serialize};
 
@@ -56,122 +60,49 @@ impl State {
         ]
     }
 
-    /// self + h·rate, component-wise.
-    fn plus(&self, rate: &State, h: f64) -> State {
-        let f = |a: &[f64; AXES], b: &[f64; AXES]| std::array::from_fn(|i| a[i] + h * b[i]);
-        State {
-            angle: f(&self.angle, &rate.angle),
-            velocity: f(&self.velocity, &rate.velocity),
-            pressure_a: f(&self.pressure_a, &rate.pressure_a),
-            pressure_b: f(&self.pressure_b, &rate.pressure_b),
-            spool: f(&self.spool, &rate.spool),
-            hysteresis_a: f(&self.hysteresis_a, &rate.hysteresis_a),
-            hysteresis_b: f(&self.hysteresis_b, &rate.hysteresis_b),
-        }
-    }
-
     fn is_finite(&self) -> bool {
         self.fields()
             .iter()
             .all(|f| f.iter().all(|v| v.is_finite()))
     }
-}
 
-/// Everything the equations need, derived once per `advance` from the parameters.
-#[derive(Clone, Copy, Debug)]
-struct Model {
-    muscle: MuscleConstants,
-    gas: GasConstants,
-    masses: ArmMasses,
-    supply_pa: f64,
-    atmosphere_pa: f64,
-    mid_angle: [f64; AXES],
-    hysteresis: bool,
-}
+    /// The integrated part (everything but the spools), in the layout of `model`.
+    fn vector(&self) -> Vector {
+        let mut y = [0.0; model::N];
+        for (offset, part) in [
+            (ANGLE, &self.angle),
+            (VELOCITY, &self.velocity),
+            (PRESSURE_A, &self.pressure_a),
+            (PRESSURE_B, &self.pressure_b),
+            (HYSTERESIS_A, &self.hysteresis_a),
+            (HYSTERESIS_B, &self.hysteresis_b),
+        ] {
+            y[offset..offset + AXES].copy_from_slice(part);
+        }
+        y
+    }
 
-impl Model {
-    fn new(p: &PlantParameters) -> Self {
-        Self {
-            muscle: p.muscle_constants(),
-            gas: GasConstants {
-                gas_constant: p.gas_constant_j_kg_k,
-                temperature_k: p.gas_temperature_k,
-                alpha_in: p.polytropic_in,
-                alpha_out: p.polytropic_out,
-                alpha: p.polytropic_volume,
-                reference_density: p.reference_density_kg_m3,
-                reference_temperature_k: p.reference_temperature_k,
-                critical_ratio: p.valve_critical_ratio,
-                laminar_ratio: p.valve_laminar_ratio,
-            },
-            masses: ArmMasses {
-                link_kg: p.link_mass_kg,
-                load_upper_arm_kg: p.load_upper_arm_kg,
-                load_forearm_kg: p.load_forearm_kg,
-                rotor_kg_m2: p.rotor_inertia_kg_m2,
-            },
-            supply_pa: p.supply_pressure_absolute_pa(),
-            atmosphere_pa: p.atmospheric_pressure_pa,
-            mid_angle: p.mid_range_angle_rad(),
-            hysteresis: p.hysteresis,
+    fn from_vector(y: &Vector, spool: [f64; AXES]) -> State {
+        let part = |offset: usize| std::array::from_fn(|i| y[offset + i]);
+        State {
+            angle: part(ANGLE),
+            velocity: part(VELOCITY),
+            pressure_a: part(PRESSURE_A),
+            pressure_b: part(PRESSURE_B),
+            spool,
+            hysteresis_a: part(HYSTERESIS_A),
+            hysteresis_b: part(HYSTERESIS_B),
         }
     }
-}
 
-/// The muscle side of one axis at one state.
-#[derive(Clone, Copy, Debug)]
-struct AxisForces {
-    contraction_a: f64,
-    contraction_b: f64,
-    force_a: f64,
-    /// Muscle b's tension (axis 1: the return spring's, reported separately).
-    force_b: f64,
-    /// r(F_a − F_b) (axis 1: r(F_a − F_spring)), N·m.
-    torque: f64,
-}
-
-fn axis_forces(m: &Model, p: &PlantParameters, s: &State, i: usize) -> AxisForces {
-    let (r, length) = (p.pulley_radius_m[i], p.muscle_length_m[i]);
-    let q = s.angle[i];
-    let kappa_a = contraction_a(q, m.mid_angle[i], p.mid_range_contraction[i], r, length);
-    let kappa_b = contraction_b(q, m.mid_angle[i], p.mid_range_contraction[i], r, length);
-    let (factor_a, factor_b) = if m.hysteresis {
-        (
-            hysteresis_factor(s.hysteresis_a[i], p.hysteresis_half_width),
-            hysteresis_factor(s.hysteresis_b[i], p.hysteresis_half_width),
+    /// The muscle side of axis `i`.
+    fn axis_forces(&self, m: &Model, i: usize) -> AxisForces {
+        m.axis_forces(
+            i,
+            self.angle[i],
+            (self.pressure_a[i], self.pressure_b[i]),
+            (self.hysteresis_a[i], self.hysteresis_b[i]),
         )
-    } else {
-        (1.0, 1.0)
-    };
-    let force_a = muscle_force(
-        &m.muscle,
-        s.pressure_a[i] - m.atmosphere_pa,
-        kappa_a,
-        factor_a,
-    );
-    if i == 0 {
-        let spring = return_spring_force(p, q);
-        AxisForces {
-            contraction_a: kappa_a,
-            contraction_b: 0.0,
-            force_a,
-            force_b: 0.0,
-            torque: r * (force_a - spring),
-        }
-    } else {
-        let force_b = muscle_force(
-            &m.muscle,
-            s.pressure_b[i] - m.atmosphere_pa,
-            kappa_b,
-            factor_b,
-        );
-        AxisForces {
-            contraction_a: kappa_a,
-            contraction_b: kappa_b,
-            force_a,
-            force_b,
-            torque: r * (force_a - force_b),
-        }
     }
 }
 
@@ -208,106 +139,6 @@ pub fn end_stop_torque(
     } else {
         0.0
     }
-}
-
-/// The right-hand side of the whole plant: ẏ = f(y, x_cmd).
-fn derivative(m: &Model, p: &PlantParameters, s: &State, set_point: &[f64; AXES]) -> State {
-    let mut rate = State {
-        angle: s.velocity,
-        velocity: [0.0; AXES],
-        pressure_a: [0.0; AXES],
-        pressure_b: [0.0; AXES],
-        spool: [0.0; AXES],
-        hysteresis_a: [0.0; AXES],
-        hysteresis_b: [0.0; AXES],
-    };
-    let mut torque = [0.0; AXES];
-    for i in 0..AXES {
-        let (r, length) = (p.pulley_radius_m[i], p.muscle_length_m[i]);
-        let v = s.velocity[i];
-        let forces = axis_forces(m, p, s, i);
-        torque[i] = forces.torque
-            + friction_torque(
-                p.viscous_friction_n_m_s[i],
-                p.coulomb_friction_n_m[i],
-                p.friction_smoothing_rad_s,
-                v,
-            )
-            + end_stop_torque(
-                s.angle[i],
-                v,
-                p.angle_min_rad[i],
-                p.angle_max_rad[i],
-                p.end_stop_stiffness_n_m_rad,
-                p.end_stop_damping_n_m_s,
-            );
-
-        rate.spool[i] = spool_rate(s.spool[i], set_point[i], p.valve_time_constant_s);
-        let (fill_a, fill_b) = valve_path_conductances(
-            s.spool[i],
-            p.valve_sonic_conductance,
-            p.valve_leakage_conductance,
-        );
-        // Muscle a: κ̇_a = r q̇ / Lₙ; fed through fill_a, vented through fill_b.
-        let kappa_rate = r * v / length;
-        let (m_in, m_out) = chamber_in_out(
-            valve_mass_flow(fill_a, m.supply_pa, s.pressure_a[i], &m.gas),
-            valve_mass_flow(fill_b, s.pressure_a[i], m.atmosphere_pa, &m.gas),
-        );
-        let volume = chamber_volume(
-            &m.muscle,
-            length,
-            p.muscle_dead_volume_m3,
-            forces.contraction_a,
-        );
-        let volume_rate = chamber_volume_rate(&m.muscle, length, forces.contraction_a, kappa_rate);
-        rate.pressure_a[i] =
-            pressure_rate(s.pressure_a[i], volume, volume_rate, m_in, m_out, &m.gas);
-        if m.hysteresis {
-            let breakaway = p.hysteresis_breakaway_strain * length;
-            rate.hysteresis_a[i] = bouc_wen_rate(s.hysteresis_a[i], -r * v, breakaway);
-            if i > 0 {
-                rate.hysteresis_b[i] = bouc_wen_rate(s.hysteresis_b[i], r * v, breakaway);
-            }
-        }
-        if i > 0 {
-            // Muscle b: κ̇_b = −r q̇ / Lₙ; fed through fill_b, vented through fill_a.
-            let (m_in, m_out) = chamber_in_out(
-                valve_mass_flow(fill_b, m.supply_pa, s.pressure_b[i], &m.gas),
-                valve_mass_flow(fill_a, s.pressure_b[i], m.atmosphere_pa, &m.gas),
-            );
-            let volume = chamber_volume(
-                &m.muscle,
-                length,
-                p.muscle_dead_volume_m3,
-                forces.contraction_b,
-            );
-            let volume_rate =
-                chamber_volume_rate(&m.muscle, length, forces.contraction_b, -kappa_rate);
-            rate.pressure_b[i] =
-                pressure_rate(s.pressure_b[i], volume, volume_rate, m_in, m_out, &m.gas);
-        }
-    }
-    let (mass, bias) = mass_matrix_and_bias(&s.angle, &s.velocity, &m.masses);
-    let rhs = Vector4::from(torque) - bias;
-    let acceleration = match mass.cholesky() {
-        Some(cholesky) => cholesky.solve(&rhs),
-        None => Vector4::repeat(f64::NAN),
-    };
-    rate.velocity = acceleration.into();
-    rate
-}
-
-/// One classical RK4 step of length h with the valve set points held (zero-order hold of the input).
-fn rk4_step(m: &Model, p: &PlantParameters, s: &State, set_point: &[f64; AXES], h: f64) -> State {
-    let k1 = derivative(m, p, s, set_point);
-    let k2 = derivative(m, p, &s.plus(&k1, 0.5 * h), set_point);
-    let k3 = derivative(m, p, &s.plus(&k2, 0.5 * h), set_point);
-    let k4 = derivative(m, p, &s.plus(&k3, h), set_point);
-    s.plus(&k1, h / 6.0)
-        .plus(&k2, h / 3.0)
-        .plus(&k3, h / 3.0)
-        .plus(&k4, h / 6.0)
 }
 
 /// An upper bound on |λ| of the plant's linearisation (frozen coefficients) anywhere in the joint range,
@@ -440,6 +271,15 @@ pub struct Plant {
     sensor_angle: [f64; AXES],
     holding_valve_u: [f64; AXES],
     substep_limit_s: f64,
+    solver: SolverSettings,
+    step_control: StepControl,
+    /// External joint torque added to the right-hand side (disturbances), N·m; held until changed.
+    external_torque_n_m: [f64; AXES],
+    /// The constants of the equations, rebuilt from `params` (not saved: derived).
+    #[serde(skip)]
+    model: Option<Model>,
+    #[serde(skip)]
+    stats: IntegratorStats,
 }
 
 impl Plant {
@@ -488,6 +328,11 @@ impl Plant {
             sensor_angle: [0.0; AXES],
             holding_valve_u,
             substep_limit_s,
+            solver: SolverSettings::default(),
+            step_control: StepControl::default(),
+            external_torque_n_m: [0.0; AXES],
+            model: Some(m),
+            stats: IntegratorStats::default(),
         };
         plant.sample_sensors();
         Ok(plant)
@@ -520,8 +365,59 @@ impl Plant {
         self.substep_limit_s = StiffnessBound::of(&params)
             .stable_step_s()
             .min(params.max_substep_s);
+        self.model = Some(Model::new(&params));
         self.params = params;
         Ok(())
+    }
+
+    /// The integrator and its tolerances.
+    pub fn solver_settings(&self) -> &SolverSettings {
+        &self.solver
+    }
+
+    /// Choose the integrator and its tolerances (e.g. [`Integrator::FixedRk4`] as a reference). Invalid
+    /// settings are refused with nothing changed. The step controller's memory is cleared.
+    pub fn set_solver_settings(&mut self, settings: SolverSettings) -> Result<(), PlantError> {
+        settings.validate()?;
+        self.solver = settings;
+        self.step_control = StepControl::default();
+        Ok(())
+    }
+
+    /// Work counters of the adaptive integrator (evaluations, accepted and rejected steps) since the plant
+    /// was built or restored.
+    pub fn integrator_stats(&self) -> IntegratorStats {
+        self.stats
+    }
+
+    /// The step-size controller's memory (the step it proposes next, the last error norm).
+    pub fn step_control(&self) -> StepControl {
+        self.step_control
+    }
+
+    /// Set the external joint torque, N·m per axis (a disturbance acting on the joints, added to the
+    /// muscle, friction and end-stop torques). It acts from the next [`advance`](Self::advance) on, constant
+    /// over each call, until it is set again; zero by default. A non-finite value is refused with nothing
+    /// changed.
+    pub fn set_external_torque(&mut self, torque_n_m: [f64; AXES]) -> Result<(), PlantError> {
+        if let Some(axis) = torque_n_m.iter().position(|t| !t.is_finite()) {
+            return Err(PlantError::NonFiniteTorque {
+                axis: axis + 1,
+                value: torque_n_m[axis],
+            });
+        }
+        self.external_torque_n_m = torque_n_m;
+        Ok(())
+    }
+
+    /// The external joint torque in effect, N·m.
+    pub fn external_torque(&self) -> [f64; AXES] {
+        self.external_torque_n_m
+    }
+
+    /// The model constants (cached; rebuilt after deserialization).
+    fn model(&self) -> Model {
+        self.model.unwrap_or_else(|| Model::new(&self.params))
     }
 
     /// The valve voltages that hold the initial state at rest (computed by [`new`](Self::new)), V.
@@ -529,8 +425,8 @@ impl Plant {
         self.holding_valve_u
     }
 
-    /// The internal substep used by [`advance`](Self::advance), s (at most `max_substep_s`, and within the
-    /// RK4 stability bound of [`StiffnessBound`]).
+    /// The substep of the reference integrator [`Integrator::FixedRk4`], s (at most `max_substep_s`, and
+    /// within the RK4 stability bound of [`StiffnessBound`]). The adaptive integrator chooses its own.
     pub fn substep_limit_s(&self) -> f64 {
         self.substep_limit_s
     }
@@ -538,9 +434,12 @@ impl Plant {
     /// Advance by `dt` seconds with the valve voltages `valve_u` held constant (zero-order hold).
     ///
     /// Voltages are clamped to 0..10 V by the valve (its input stage saturates); a non-finite voltage or a
-    /// `dt` that is not finite and positive is refused with nothing changed. The step is split into equal RK4
-    /// substeps no longer than [`substep_limit_s`](Self::substep_limit_s). Deterministic: the same state and
-    /// inputs give the same result bit for bit. If the state turns non-finite it is left as before the call.
+    /// `dt` that is not finite and positive is refused with nothing changed. The spool lag is solved exactly
+    /// and the rest of the state by the error-controlled Dormand-Prince 5(4) pair (README "Integrator"), or
+    /// by the reference RK4 in substeps of [`substep_limit_s`](Self::substep_limit_s) when
+    /// [`Integrator::FixedRk4`] is chosen. The external torque of
+    /// [`set_external_torque`](Self::set_external_torque) acts throughout. Deterministic: the same state
+    /// and inputs give the same result bit for bit. On an error the state is left as before the call.
     pub fn advance(&mut self, valve_u: [f64; AXES], dt: f64) -> Result<(), PlantError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(PlantError::InvalidStep { dt });
@@ -551,24 +450,56 @@ impl Plant {
                 value: valve_u[axis],
             });
         }
-        let steps = (dt / self.substep_limit_s).ceil().max(1.0);
-        if steps > 1.0e9 {
-            return Err(PlantError::StepTooLong {
-                dt,
-                max: 1.0e9 * self.substep_limit_s,
-            });
-        }
-        let h = dt / steps;
-        let m = Model::new(&self.params);
-        let set_point = valve_u.map(|u| spool_set_point(u, self.params.valve_centre_voltage));
-        let mut s = self.state;
-        for _ in 0..steps as u64 {
-            s = rk4_step(&m, &self.params, &s, &set_point, h);
-        }
+        let m = match self.model {
+            Some(m) => m,
+            None => *self.model.insert(Model::new(&self.params)),
+        };
+        let spool = SpoolLag {
+            start: self.state.spool,
+            set_point: valve_u.map(|u| spool_set_point(u, self.params.valve_centre_voltage)),
+            time_constant_s: m.valve_time_constant_s,
+        };
+        let y = self.state.vector();
+        let (y, spool_end, control) = match self.solver.integrator {
+            Integrator::Adaptive => {
+                let mut control = self.step_control;
+                let y = advance_adaptive(
+                    &m,
+                    &self.solver,
+                    &mut control,
+                    &mut self.stats,
+                    &y,
+                    &HeldInputs {
+                        spool,
+                        external_n_m: self.external_torque_n_m,
+                    },
+                    dt,
+                )
+                .map_err(|step_s| PlantError::StepSizeUnderflow {
+                    time: self.time,
+                    step_s,
+                })?;
+                (y, spool.at(dt), control)
+            }
+            Integrator::FixedRk4 => {
+                let steps = (dt / self.substep_limit_s).ceil().max(1.0);
+                if steps > 1.0e9 {
+                    return Err(PlantError::StepTooLong {
+                        dt,
+                        max: 1.0e9 * self.substep_limit_s,
+                    });
+                }
+                let (y, spool_end) =
+                    advance_fixed_rk4(&m, &y, &spool, &self.external_torque_n_m, dt, steps as u64);
+                (y, spool_end, self.step_control)
+            }
+        };
+        let s = State::from_vector(&y, spool_end);
         if !s.is_finite() {
             return Err(PlantError::Diverged { time: self.time });
         }
         self.state = s;
+        self.step_control = control;
         self.time += dt;
         self.sample_sensors();
         Ok(())
@@ -607,10 +538,9 @@ impl Plant {
 
     /// The outputs at the current time.
     pub fn outputs(&self) -> PlantOutputs {
-        let m = Model::new(&self.params);
+        let m = self.model();
         let s = &self.state;
-        let forces: [AxisForces; AXES] =
-            std::array::from_fn(|i| axis_forces(&m, &self.params, s, i));
+        let forces: [AxisForces; AXES] = std::array::from_fn(|i| s.axis_forces(&m, i));
         let tip = forward_kinematics(&s.angle);
         PlantOutputs {
             joint_angle_rad: s.angle,
@@ -623,8 +553,8 @@ impl Plant {
                     s.pressure_b[i]
                 }
             }),
-            force_a_n: forces.map(|f| f.force_a),
-            force_b_n: forces.map(|f| f.force_b),
+            force_a_n: forces.map(|f| f.a.tension_n),
+            force_b_n: forces.map(|f| f.b.tension_n),
             sensor_angle_rad: self.sensor_angle,
             tip_m: [tip.x, tip.y, tip.z],
             sensor_pressure_a_pa: self.sensor_pressure_a,
@@ -639,7 +569,7 @@ impl Plant {
 
     /// Kinetic plus gravitational energy of the arm (links and loads), J.
     pub fn mechanical_energy(&self) -> f64 {
-        let m = Model::new(&self.params);
+        let m = self.model();
         kinetic_energy(&self.state.angle, &self.state.velocity, &m.masses)
             + potential_energy(&self.state.angle, &m.masses)
     }
@@ -649,7 +579,7 @@ impl Plant {
     /// and the end stops. With sealed chambers and no hysteresis, `mechanical_energy() + stored_energy()`
     /// can only fall (friction); the tests check that.
     pub fn stored_energy(&self) -> f64 {
-        let m = Model::new(&self.params);
+        let m = self.model();
         let p = &self.params;
         let s = &self.state;
         let alpha = p.polytropic_volume;
@@ -663,21 +593,21 @@ impl Plant {
         };
         let mut energy = 0.0;
         for i in 0..AXES {
-            let f = axis_forces(&m, p, s, i);
+            let f = s.axis_forces(&m, i);
             let length = p.muscle_length_m[i];
             let passive =
                 |kappa: f64| 0.5 * p.muscle_passive_stiffness_n * length * kappa.min(0.0).powi(2);
             energy += gas(
                 s.pressure_a[i],
-                chamber_volume(&m.muscle, length, p.muscle_dead_volume_m3, f.contraction_a),
+                chamber_volume(&m.muscle, length, p.muscle_dead_volume_m3, f.a.contraction),
             );
-            energy += passive(f.contraction_a);
+            energy += passive(f.a.contraction);
             if i > 0 {
                 energy += gas(
                     s.pressure_b[i],
-                    chamber_volume(&m.muscle, length, p.muscle_dead_volume_m3, f.contraction_b),
+                    chamber_volume(&m.muscle, length, p.muscle_dead_volume_m3, f.b.contraction),
                 );
-                energy += passive(f.contraction_b);
+                energy += passive(f.b.contraction);
             } else {
                 let travel = p.pulley_radius_m[0] * (s.angle[0] - p.angle_min_rad[0]);
                 energy +=
@@ -704,7 +634,7 @@ fn equilibrium_axis(
         let mut trial = *s;
         trial.pressure_a[i] = pa;
         trial.pressure_b[i] = pb;
-        axis_forces(m, p, &trial, i).torque
+        trial.axis_forces(m, i).torque
     };
     let (supply, atmosphere) = (m.supply_pa, m.atmosphere_pa);
     let cannot_hold = |min: f64, max: f64| ParameterError::CannotHold {

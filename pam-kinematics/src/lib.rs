@@ -130,32 +130,56 @@ pub struct JointFrame {
     pub axis: Vector3<f64>,
 }
 
+/// sin α and cos α of Table 2's twists (±90°, 0) as exact numbers: `f64::sin_cos(FRAC_PI_2)` gives a
+/// cosine of 6·10⁻¹⁷ instead of 0, and recomputing it on every call is what made the chain slow.
+const DH_TWIST_SIN_COS: [(f64, f64); JOINTS] = [(1.0, 0.0), (-1.0, 0.0), (1.0, 0.0), (0.0, 1.0)];
+
 /// The four joint axes and the tip, in the world frame, for joint angles `q` (rad).
 ///
 /// The returned `tip` equals [`forward_kinematics`]. Distal link i spans from `joints[i].origin` to
 /// `joints[i+1].origin` (or to the tip for link 4); links 1 and 2 have zero length (the shoulder is a
 /// spherical joint), link 3 is the upper arm (d₃) and link 4 the forearm (a₄).
+///
+/// This is Eq. 2 as a chain of 3×3 rotations and translations (one `sin_cos` per joint, the twists exact),
+/// the plant's hot path (every right-hand-side evaluation); [`base_frames`] is the 4×4 form it is tested
+/// against.
 pub fn joint_frames(q: &[f64; JOINTS]) -> ([JointFrame; JOINTS], Vector3<f64>) {
-    let frames = base_frames(q);
-    let r = base_to_world();
-    let joints = std::array::from_fn(|i| {
-        let t = &frames[i];
-        let origin = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
-        let z = Vector3::new(t[(0, 2)], t[(1, 2)], t[(2, 2)]);
-        JointFrame {
-            origin: r * origin,
-            axis: r * (JOINT_SIGN * z),
-        }
-    });
-    let t4 = &frames[JOINTS];
-    let tip = r * Vector3::new(t4[(0, 3)], t4[(1, 3)], t4[(2, 3)]);
-    (joints, tip)
+    let theta = dh_angles(q);
+    // Base-frame rotation columns (x, y, z) and origin of frame i, starting at frame 0.
+    let mut x = Vector3::new(1.0, 0.0, 0.0);
+    let mut y = Vector3::new(0.0, 1.0, 0.0);
+    let mut z = Vector3::new(0.0, 0.0, 1.0);
+    let mut origin = Vector3::zeros();
+    // world = (x₀, z₀, −y₀)
+    let world = |v: Vector3<f64>| Vector3::new(v.x, v.z, -v.y);
+    let mut joints = [JointFrame {
+        origin: Vector3::zeros(),
+        axis: Vector3::zeros(),
+    }; JOINTS];
+    for i in 0..JOINTS {
+        joints[i] = JointFrame {
+            origin: world(origin),
+            axis: world(JOINT_SIGN * z),
+        };
+        let row = &DH_TABLE[i];
+        let (st, ct) = theta[i].sin_cos();
+        let (sa, ca) = DH_TWIST_SIN_COS[i];
+        // ^{i-1}A_i = Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α) (Eq. 1).
+        let x_new = x * ct + y * st;
+        let y_rot = y * ct - x * st;
+        let y_new = y_rot * ca + z * sa;
+        let z_new = z * ca - y_rot * sa;
+        origin += z * row.d + x_new * row.a;
+        x = x_new;
+        y = y_new;
+        z = z_new;
+    }
+    (joints, world(origin))
 }
 
 /// Eq. 7 with the frame convention above: the tip (end of the forearm) in the world frame, m.
 pub fn forward_kinematics(q: &[f64; JOINTS]) -> Vector3<f64> {
-    let t = base_frames(q)[JOINTS];
-    base_to_world() * Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)])
+    joint_frames(q).1
 }
 
 /// Eq. 12: the 3x4 position Jacobian ∂p_world/∂q, from J_v,i = axis_i × (p_tip − origin_i).
@@ -230,6 +254,35 @@ mod tests {
             err2 < 0.005,
             "trajectory 2 start misses by {err2} m: {tip2}"
         );
+    }
+
+    #[test]
+    fn fast_chain_equals_the_4x4_product() {
+        for q_deg in [
+            [0.0, 0.0, 0.0, 0.0],
+            [11.0, 33.0, 17.5, 79.0],
+            [40.0, -7.0, 12.0, 3.0],
+            [-5.0, 100.0, -10.0, 100.0],
+        ] {
+            let q = deg_to_rad(&q_deg);
+            let frames = base_frames(&q);
+            let r = base_to_world();
+            let (joints, tip) = joint_frames(&q);
+            for (i, joint) in joints.iter().enumerate() {
+                let t = &frames[i];
+                let origin = r * Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
+                let axis = r * (JOINT_SIGN * Vector3::new(t[(0, 2)], t[(1, 2)], t[(2, 2)]));
+                assert!(
+                    (joint.origin - origin).norm() < 1e-15,
+                    "{q_deg:?} joint {i}"
+                );
+                assert!((joint.axis - axis).norm() < 1e-15, "{q_deg:?} joint {i}");
+            }
+            let t = &frames[JOINTS];
+            let product_tip = r * Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
+            assert!((tip - product_tip).norm() < 1e-15, "{q_deg:?}");
+            assert_eq!(tip, forward_kinematics(&q));
+        }
     }
 
     #[test]

@@ -1,4 +1,5 @@
 use super::*;
+use crate::muscle::contraction_a;
 
 const HOLD_STEP_S: f64 = 0.01;
 
@@ -233,51 +234,199 @@ fn sealed_chambers_and_friction_do_not_create_energy() {
     assert!(moved > 1.0, "the arm hardly moved ({moved}°)");
 }
 
-fn valve_step_trajectory(max_substep: f64, seconds: f64) -> Vec<[f64; AXES]> {
-    let params = PlantParameters {
-        max_substep_s: max_substep,
-        ..PlantParameters::default()
-    };
-    let mut plant = Plant::new(params).unwrap();
-    let mut u = plant.holding_valve_inputs();
-    u[3] = 7.0;
-    u[1] = 4.0;
-    let mut out = Vec::new();
-    run(&mut plant, u, seconds, |p| {
-        out.push(p.outputs().joint_angle_rad)
-    });
-    out
+/// A plant integrating with the reference RK4 in substeps of h/`divisor` (h: the default substep limit).
+pub(crate) fn reference_plant(params: &PlantParameters, divisor: f64) -> Plant {
+    let h = Plant::new(params.clone()).unwrap().substep_limit_s();
+    let mut plant = Plant::new(PlantParameters {
+        max_substep_s: h / divisor,
+        ..params.clone()
+    })
+    .unwrap();
+    plant
+        .set_solver_settings(SolverSettings {
+            integrator: Integrator::FixedRk4,
+            ..SolverSettings::default()
+        })
+        .unwrap();
+    plant
 }
 
-fn integrator_error(divisor: f64, seconds: f64) -> f64 {
-    let h = Plant::new(PlantParameters::default())
-        .unwrap()
-        .substep_limit_s();
-    let coarse = valve_step_trajectory(h, seconds);
-    let fine = valve_step_trajectory(h / divisor, seconds);
-    let error = coarse
-        .iter()
-        .zip(&fine)
-        .map(|(a, b)| max_deg(a, b))
-        .fold(0.0, f64::max);
+/// The largest joint-angle difference (rad) between the default adaptive integrator and the reference RK4
+/// at h/`divisor`, with the valve voltages held at `u` for `seconds`.
+fn error_against_reference(
+    params: &PlantParameters,
+    u: [f64; AXES],
+    seconds: f64,
+    divisor: f64,
+) -> f64 {
+    let mut fast = Plant::new(params.clone()).unwrap();
+    let mut reference = reference_plant(params, divisor);
+    let mut worst = 0.0_f64;
+    for _ in 0..(seconds / HOLD_STEP_S).round() as usize {
+        fast.advance(u, HOLD_STEP_S).unwrap();
+        reference.advance(u, HOLD_STEP_S).unwrap();
+        let (a, b) = (
+            fast.outputs().joint_angle_rad,
+            reference.outputs().joint_angle_rad,
+        );
+        worst = (0..AXES).map(|i| (a[i] - b[i]).abs()).fold(worst, f64::max);
+    }
+    let stats = fast.integrator_stats();
     eprintln!(
-        "RK4 h = {h:.3e} s vs h/{divisor} over {seconds} s: max angle difference {error:.3e}°"
+        "adaptive vs RK4 h/{divisor} over {seconds} s: max angle difference {worst:.3e} rad; \
+         {:.2} evaluations, {:.2} steps, {:.3} rejections per 10 ms",
+        stats.evaluations as f64 / (seconds / HOLD_STEP_S),
+        stats.accepted as f64 / (seconds / HOLD_STEP_S),
+        stats.rejected as f64 / (seconds / HOLD_STEP_S),
     );
-    error
+    worst
 }
+
+/// Issue 12's valve-step test: axis 4 to 7 V, axis 2 to 4 V from rest.
+fn valve_step() -> (PlantParameters, [f64; AXES]) {
+    let params = PlantParameters::default();
+    let mut u = Plant::new(params.clone()).unwrap().holding_valve_inputs();
+    u[3] = 7.0;
+    u[1] = 4.0;
+    (params, u)
+}
+
+/// Issue 12's end-stop test: axes 3 and 4 start 2° and 5° below their upper limits and are driven into
+/// them with the valves fully open.
+fn end_stop_contact() -> (PlantParameters, [f64; AXES]) {
+    let params = PlantParameters {
+        initial_angles_rad: [11.0_f64, 33.0, 18.0, 95.0].map(f64::to_radians),
+        ..PlantParameters::default()
+    };
+    let mut u = Plant::new(params.clone()).unwrap().holding_valve_inputs();
+    u[2] = 10.0;
+    u[3] = 10.0;
+    (params, u)
+}
+
+/// Issue 12 asks for ≤ 1e-6 rad against an h/100 reference.
+const ANGLE_ERROR_LIMIT_RAD: f64 = 1e-6;
 
 #[test]
 fn integrator_converges_on_a_valve_step() {
-    // Debug-friendly: the production step against a 4× finer one (RK4: the fine error is 256× smaller).
-    let error = integrator_error(4.0, 0.5);
-    assert!(error < 0.01, "max angle difference {error}°");
+    // Debug-friendly: against the reference RK4 at h/4 (its own error is 256× below that at h, which is
+    // 5·10⁻¹¹ rad on this test).
+    let (params, u) = valve_step();
+    let error = error_against_reference(&params, u, 0.5, 4.0);
+    assert!(
+        error < ANGLE_ERROR_LIMIT_RAD,
+        "max angle difference {error} rad"
+    );
 }
 
 #[test]
 #[cfg_attr(debug_assertions, ignore = "100× finer reference: run with --release")]
-fn integrator_matches_a_tight_reference_over_two_seconds() {
-    let error = integrator_error(100.0, 2.0);
-    assert!(error < 0.01, "max angle difference {error}°");
+fn integrator_matches_a_tight_reference_on_a_valve_step() {
+    let (params, u) = valve_step();
+    let error = error_against_reference(&params, u, 1.0, 100.0);
+    assert!(
+        error < ANGLE_ERROR_LIMIT_RAD,
+        "max angle difference {error} rad"
+    );
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "100× finer reference: run with --release")]
+fn integrator_matches_a_tight_reference_on_end_stop_contact() {
+    let (params, u) = end_stop_contact();
+    let mut probe = Plant::new(params.clone()).unwrap();
+    let limits = params.angle_max_rad;
+    let mut contact = false;
+    for _ in 0..50 {
+        probe.advance(u, HOLD_STEP_S).unwrap();
+        let q = probe.outputs().joint_angle_rad;
+        contact |= q[2] > limits[2] && q[3] > limits[3];
+    }
+    assert!(contact, "both axes must be in their stops within 0.5 s");
+    let error = error_against_reference(&params, u, 0.5, 100.0);
+    assert!(
+        error < ANGLE_ERROR_LIMIT_RAD,
+        "max angle difference {error} rad"
+    );
+}
+
+#[test]
+fn spool_lag_is_solved_exactly() {
+    // The reference RK4 integrates τ ẋ = x_cmd − x; the adaptive integrator uses the closed form.
+    let (params, mut u) = valve_step();
+    u[0] = 9.0;
+    let mut fast = Plant::new(params.clone()).unwrap();
+    let mut reference = reference_plant(&params, 4.0);
+    let start = fast.state.spool;
+    fast.advance(u, 0.003).unwrap();
+    reference.advance(u, 0.003).unwrap();
+    let tau = params.valve_time_constant_s;
+    for i in 0..AXES {
+        let target = spool_set_point(u[i], params.valve_centre_voltage);
+        let exact = target + (start[i] - target) * (-0.003 / tau).exp();
+        assert_eq!(fast.state.spool[i], exact);
+        // RK4's own error on this linear lag: about (h/τ)⁵/120 per substep, 2·10⁻⁷ here.
+        let gap = (reference.state.spool[i] - exact).abs();
+        assert!(gap < 1e-6, "axis {}: {gap}", i + 1);
+    }
+}
+
+#[test]
+fn integrator_state_is_saved_and_restored() {
+    // The step controller's memory is part of the plant state: a restored plant takes the same steps.
+    let (params, u) = valve_step();
+    let mut plant = Plant::new(params).unwrap();
+    run(&mut plant, u, 0.05, |_| {});
+    let control = plant.step_control();
+    assert!(control.next_step_s > 0.0);
+    let mut copy: Plant = serde_json::from_str(&serde_json::to_string(&plant).unwrap()).unwrap();
+    assert_eq!(copy.step_control(), control);
+    for _ in 0..10 {
+        plant.advance(u, HOLD_STEP_S).unwrap();
+        copy.advance(u, HOLD_STEP_S).unwrap();
+        assert_eq!(
+            plant.state.vector().map(f64::to_bits),
+            copy.state.vector().map(f64::to_bits)
+        );
+    }
+}
+
+#[test]
+fn external_torque_acts_on_the_joints() {
+    let params = PlantParameters::default();
+    let mut pushed = Plant::new(params.clone()).unwrap();
+    let hold = pushed.holding_valve_inputs();
+    assert_eq!(pushed.external_torque(), [0.0; AXES]);
+    pushed.set_external_torque([0.0, 0.0, 0.0, 0.5]).unwrap();
+    let mut still = Plant::new(params).unwrap();
+    run(&mut pushed, hold, 0.2, |_| {});
+    run(&mut still, hold, 0.2, |_| {});
+    let (q_pushed, q_still) = (
+        pushed.outputs().joint_angle_rad,
+        still.outputs().joint_angle_rad,
+    );
+    assert!(
+        q_pushed[3] > q_still[3] + 1e-4,
+        "{q_pushed:?} vs {q_still:?}"
+    );
+    let err = pushed
+        .set_external_torque([0.0, f64::INFINITY, 0.0, 0.0])
+        .unwrap_err();
+    assert!(err.to_string().contains("axis 2"), "{err}");
+    assert_eq!(pushed.external_torque(), [0.0, 0.0, 0.0, 0.5]);
+}
+
+#[test]
+fn bad_solver_settings_are_refused() {
+    let mut plant = Plant::new(PlantParameters::default()).unwrap();
+    let err = plant
+        .set_solver_settings(SolverSettings {
+            angle_tolerance_rad: -1.0,
+            ..SolverSettings::default()
+        })
+        .unwrap_err();
+    assert!(err.to_string().contains("angle_tolerance_rad"), "{err}");
+    assert_eq!(plant.solver_settings(), &SolverSettings::default());
 }
 
 #[test]
@@ -473,8 +622,8 @@ fn hysteresis_makes_force_depend_on_direction() {
     let mut static_state = plant.state;
     static_state.hysteresis_a = [0.0; AXES];
     let m = Model::new(&plant.params);
-    let with = axis_forces(&m, &plant.params, &plant.state, 3).force_a;
-    let without = axis_forces(&m, &plant.params, &static_state, 3).force_a;
+    let with = plant.state.axis_forces(&m, 3).a.tension_n;
+    let without = static_state.axis_forces(&m, 3).a.tension_n;
     assert!(
         (with / without - (1.0 + 0.05 * za)).abs() < 1e-12,
         "{with} vs {without}"

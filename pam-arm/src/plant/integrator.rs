@@ -1,0 +1,400 @@
+//! Integrators of the plant over one communication step with the valve voltages held.
+//!
+//! * [`Integrator::Adaptive`] (the default): the spool's first-order lag solved exactly over the step
+//!   (the voltage is held, so x(t) = x_cmd + (x₀ − x_cmd)e^(−t/τ_v)), and the rest of the state by the
+//!   Dormand-Prince 5(4) pair with Hairer's PI step-size control (DOPRI5: safety 0.9, β = 0.04, step
+//!   ratio in [0.2, 10]) in a mixed absolute/relative max-norm. The proposed next step is carried from
+//!   one `advance` to the next (and saved with the plant), so the step stays as long as free motion
+//!   allows instead of being set by the stiffest mode the arm could meet.
+//! * [`Integrator::FixedRk4`]: the former integrator, classical RK4 on the whole state (spool included)
+//!   in equal substeps inside the stability bound; kept as the reference for the accuracy tests.
+//!
+//! Both are deterministic: a fixed sequence of floating-point operations, no threads, no clock.
+
+use super::model::{Model, N, Vector};
+use crate::{AXES, PlantError};
+use serde::{Deserialize, Serialize};
+
+/// Which integrator `Plant::advance` uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Integrator {
+    /// Error-controlled Dormand-Prince 5(4) with the exact spool lag (the default).
+    Adaptive,
+    /// Fixed-substep classical RK4 with substeps ≤ min(`solver.max_substep`, stability bound): the reference.
+    FixedRk4,
+}
+
+/// Settings of the plant's integrator. The tolerances are absolute, per kind of state, plus one relative
+/// tolerance; a step is accepted when every component's error estimate is within atol + rtol·|y|.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolverSettings {
+    pub integrator: Integrator,
+    /// Absolute tolerance on the joint angles, rad.
+    pub angle_tolerance_rad: f64,
+    /// Absolute tolerance on the joint velocities, rad/s.
+    pub velocity_tolerance_rad_s: f64,
+    /// Absolute tolerance on the chamber pressures, Pa.
+    pub pressure_tolerance_pa: f64,
+    /// Absolute tolerance on the Bouc-Wen states (dimensionless).
+    pub hysteresis_tolerance: f64,
+    /// Relative tolerance on every component.
+    pub relative_tolerance: f64,
+    /// Longest step of the adaptive integrator, s (the communication step bounds it too).
+    pub max_step_s: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        Self {
+            integrator: Integrator::Adaptive,
+            angle_tolerance_rad: 1e-9,
+            velocity_tolerance_rad_s: 1e-7,
+            pressure_tolerance_pa: 1e-2,
+            hysteresis_tolerance: 1e-7,
+            relative_tolerance: 1e-9,
+            max_step_s: 0.05,
+        }
+    }
+}
+
+impl SolverSettings {
+    /// Refuses tolerances and steps that are not finite and positive, naming the value.
+    pub fn validate(&self) -> Result<(), PlantError> {
+        for (name, value) in [
+            ("angle_tolerance_rad", self.angle_tolerance_rad),
+            ("velocity_tolerance_rad_s", self.velocity_tolerance_rad_s),
+            ("pressure_tolerance_pa", self.pressure_tolerance_pa),
+            ("hysteresis_tolerance", self.hysteresis_tolerance),
+            ("max_step_s", self.max_step_s),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(PlantError::InvalidSolverSetting {
+                    name,
+                    value,
+                    limit: "must be finite and > 0",
+                });
+            }
+        }
+        if !(self.relative_tolerance.is_finite() && self.relative_tolerance >= 0.0) {
+            return Err(PlantError::InvalidSolverSetting {
+                name: "relative_tolerance",
+                value: self.relative_tolerance,
+                limit: "must be finite and >= 0",
+            });
+        }
+        Ok(())
+    }
+
+    fn absolute_tolerances(&self) -> Vector {
+        std::array::from_fn(|k| match k / AXES {
+            0 => self.angle_tolerance_rad,
+            1 => self.velocity_tolerance_rad_s,
+            2 | 3 => self.pressure_tolerance_pa,
+            _ => self.hysteresis_tolerance,
+        })
+    }
+}
+
+/// The step-size controller's memory, carried across `advance` calls (part of the saved plant state, so a
+/// restored run takes the very same steps).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StepControl {
+    /// The step the controller proposes next, s (0: not yet chosen).
+    pub next_step_s: f64,
+    /// The error norm of the last accepted step (Hairer's `facold`, ≥ 10⁻⁴).
+    pub previous_error: f64,
+}
+
+impl Default for StepControl {
+    fn default() -> Self {
+        Self {
+            next_step_s: 0.0,
+            previous_error: 1e-4,
+        }
+    }
+}
+
+/// Work counters of the adaptive integrator since the plant was built (not saved with the state).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct IntegratorStats {
+    /// Right-hand-side evaluations.
+    pub evaluations: u64,
+    /// Accepted steps.
+    pub accepted: u64,
+    /// Rejected steps.
+    pub rejected: u64,
+}
+
+/// First step when the controller has no history, s: short against every time constant of the plant (the
+/// valve's 2 ms lag), the controller lengthens it by up to 10× per step.
+const FIRST_STEP_S: f64 = 1e-4;
+/// Most steps (accepted or rejected) in one `advance` before it gives up.
+const MAX_STEPS_PER_ADVANCE: u32 = 1_000_000;
+
+// Dormand & Prince (1980), the coefficients of Hairer's DOPRI5.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+const SAFETY: f64 = 0.9;
+const BETA: f64 = 0.04;
+const EXPONENT: f64 = 0.2 - BETA * 0.75;
+const MIN_RATIO: f64 = 0.2;
+const MAX_RATIO: f64 = 10.0;
+
+/// y + h Σ aᵢ kᵢ.
+fn combine<const K: usize>(y: &Vector, h: f64, terms: [(f64, &Vector); K]) -> Vector {
+    std::array::from_fn(|n| {
+        let mut sum = 0.0;
+        for (a, k) in &terms {
+            sum += a * k[n];
+        }
+        y[n] + h * sum
+    })
+}
+
+/// The spool lag solved exactly: x(t) = x_cmd + (x₀ − x_cmd) e^(−t/τ_v) (PHYSICS.md 2b, τ_v ẋ = x_cmd − x).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct SpoolLag {
+    pub start: [f64; AXES],
+    pub set_point: [f64; AXES],
+    pub time_constant_s: f64,
+}
+
+/// What is held over one `advance`: the valves' set points (as the spool lag) and the external torque.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct HeldInputs {
+    pub spool: SpoolLag,
+    pub external_n_m: [f64; AXES],
+}
+
+impl SpoolLag {
+    pub fn at(&self, t: f64) -> [f64; AXES] {
+        let decay = (-t / self.time_constant_s).exp();
+        std::array::from_fn(|i| self.set_point[i] + (self.start[i] - self.set_point[i]) * decay)
+    }
+
+    /// The times in (0, dt) at which a spool passes the centre, ascending (at most one per axis: the lag is
+    /// monotone). There the valve's path conductances C_max·max(±x, 0) have a kink (PHYSICS.md 2b path
+    /// table), so the right-hand side is not smooth in time; the integrator ends a step on each of them.
+    /// x(t*) = 0 ⇔ t* = τ_v ln(1 − x₀/x_cmd), for x₀ and x_cmd of opposite signs.
+    pub fn centre_crossings(&self, dt: f64) -> ([f64; AXES], usize) {
+        let mut times = [0.0; AXES];
+        let mut count = 0;
+        for i in 0..AXES {
+            let (x0, target) = (self.start[i], self.set_point[i]);
+            if x0 * target < 0.0 {
+                let t = self.time_constant_s * (1.0 - x0 / target).ln();
+                if t > 0.0 && t < dt {
+                    // Insertion keeps the list sorted (and the order deterministic).
+                    let mut k = count;
+                    while k > 0 && times[k - 1] > t {
+                        times[k] = times[k - 1];
+                        k -= 1;
+                    }
+                    times[k] = t;
+                    count += 1;
+                }
+            }
+        }
+        (times, count)
+    }
+}
+
+/// Integrates y over [0, dt] with the adaptive pair; returns y(dt), or the step size at which it gave up
+/// (the error estimate stayed non-finite or too large down to 10⁻¹⁴ dt). `control` is updated in place.
+pub(super) fn advance_adaptive(
+    model: &Model,
+    settings: &SolverSettings,
+    control: &mut StepControl,
+    stats: &mut IntegratorStats,
+    y0: &Vector,
+    inputs: &HeldInputs,
+    dt: f64,
+) -> Result<Vector, f64> {
+    let (spool, external) = (&inputs.spool, &inputs.external_n_m);
+    let evaluations = std::cell::Cell::new(0_u64);
+    let f = |t: f64, y: &Vector| {
+        evaluations.set(evaluations.get() + 1);
+        model.derivative(y, &spool.at(t), external)
+    };
+    let atol = settings.absolute_tolerances();
+    let rtol = settings.relative_tolerance;
+    let max_step = settings.max_step_s;
+    let mut h = if control.next_step_s > 0.0 {
+        control.next_step_s
+    } else {
+        FIRST_STEP_S
+    }
+    .min(max_step);
+    let mut t = 0.0;
+    let mut y = *y0;
+    let mut k1 = f(0.0, &y);
+    let mut rejected = false;
+    let (crossings, count) = spool.centre_crossings(dt);
+    let mut steps = 0_u32;
+    for end in crossings[..count].iter().copied().chain([dt]) {
+        loop {
+            steps += 1;
+            if steps > MAX_STEPS_PER_ADVANCE {
+                return Err(h);
+            }
+            let remaining = end - t;
+            // Land on the segment's end exactly; stretch by up to 1 % rather than leave a sliver.
+            let last = h * 1.01 >= remaining;
+            let step = if last { remaining } else { h };
+            let k2 = f(t + C2 * step, &combine(&y, step, [(A21, &k1)]));
+            let k3 = f(t + C3 * step, &combine(&y, step, [(A31, &k1), (A32, &k2)]));
+            let k4 = f(
+                t + C4 * step,
+                &combine(&y, step, [(A41, &k1), (A42, &k2), (A43, &k3)]),
+            );
+            let k5 = f(
+                t + C5 * step,
+                &combine(&y, step, [(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+            );
+            let t_new = if last { end } else { t + step };
+            let k6 = f(
+                t_new,
+                &combine(
+                    &y,
+                    step,
+                    [(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+                ),
+            );
+            let y_new = combine(
+                &y,
+                step,
+                [(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+            );
+            let k7 = f(t_new, &y_new);
+            let mut error = 0.0_f64;
+            for n in 0..N {
+                let estimate = step
+                    * (E1 * k1[n] + E3 * k3[n] + E4 * k4[n] + E5 * k5[n] + E6 * k6[n] + E7 * k7[n]);
+                let scale = atol[n] + rtol * y[n].abs().max(y_new[n].abs());
+                // NaN compares false: a non-finite estimate is an infinite error.
+                let ratio = (estimate / scale).abs();
+                error = if ratio.is_nan() {
+                    f64::INFINITY
+                } else {
+                    error.max(ratio)
+                };
+            }
+            let grow = error.powf(EXPONENT);
+            if error <= 1.0 {
+                let factor = (grow / control.previous_error.powf(BETA) / SAFETY)
+                    .clamp(1.0 / MAX_RATIO, 1.0 / MIN_RATIO);
+                let mut proposal = step / factor;
+                if rejected {
+                    proposal = proposal.min(step);
+                }
+                // A last step shortened to land on the end says nothing against the step it replaced.
+                if last && step < h && !rejected {
+                    proposal = proposal.max(h);
+                }
+                control.previous_error = error.max(1e-4);
+                stats.accepted += 1;
+                h = proposal.min(max_step);
+                rejected = false;
+                y = y_new;
+                // First same as last: the right-hand side is continuous at a segment's end too.
+                k1 = k7;
+                t = t_new;
+                if last {
+                    break;
+                }
+            } else {
+                let shrink = if error.is_finite() {
+                    (grow / SAFETY).min(1.0 / MIN_RATIO)
+                } else {
+                    1.0 / MIN_RATIO
+                };
+                h = step / shrink;
+                rejected = true;
+                stats.rejected += 1;
+                if h.is_nan() || h <= dt * 1e-14 {
+                    return Err(h);
+                }
+            }
+        }
+    }
+    control.next_step_s = h;
+    stats.evaluations += evaluations.get();
+    Ok(y)
+}
+
+/// The extended state of the reference integrator: y and the spool positions.
+type Extended = [f64; N + AXES];
+
+/// Integrates y and the spool ODE over [0, dt] in `substeps` equal classical RK4 steps (the former
+/// integrator, kept as the reference).
+pub(super) fn advance_fixed_rk4(
+    model: &Model,
+    y0: &Vector,
+    spool: &SpoolLag,
+    external: &[f64; AXES],
+    dt: f64,
+    substeps: u64,
+) -> (Vector, [f64; AXES]) {
+    let f = |z: &Extended| -> Extended {
+        let y: Vector = std::array::from_fn(|n| z[n]);
+        let x: [f64; AXES] = std::array::from_fn(|i| z[N + i]);
+        let rate = model.derivative(&y, &x, external);
+        std::array::from_fn(|n| {
+            if n < N {
+                rate[n]
+            } else {
+                let i = n - N;
+                (spool.set_point[i] - z[n]) / spool.time_constant_s
+            }
+        })
+    };
+    let plus = |z: &Extended, k: &Extended, h: f64| -> Extended {
+        std::array::from_fn(|n| z[n] + h * k[n])
+    };
+    let h = dt / substeps as f64;
+    let mut z: Extended = std::array::from_fn(|n| if n < N { y0[n] } else { spool.start[n - N] });
+    for _ in 0..substeps {
+        let k1 = f(&z);
+        let k2 = f(&plus(&z, &k1, 0.5 * h));
+        let k3 = f(&plus(&z, &k2, 0.5 * h));
+        let k4 = f(&plus(&z, &k3, h));
+        z = plus(
+            &plus(&plus(&plus(&z, &k1, h / 6.0), &k2, h / 3.0), &k3, h / 3.0),
+            &k4,
+            h / 6.0,
+        );
+    }
+    (
+        std::array::from_fn(|n| z[n]),
+        std::array::from_fn(|i| z[N + i]),
+    )
+}
