@@ -499,8 +499,8 @@ mod tests {
                 ..p.clone()
             };
             let q = Disturbances::new(&p).initial_angles_rad(&p);
-            for i in 0..AXES {
-                assert!(q[i] >= p.angle_min_rad[i] && q[i] <= p.angle_max_rad[i]);
+            for (i, angle) in q.iter().enumerate().take(AXES) {
+                assert!(*angle >= p.angle_min_rad[i] && *angle <= p.angle_max_rad[i]);
             }
         }
     }
