@@ -92,7 +92,8 @@ impl Results {
 
     /// Reads a CSV with a header of (optionally quoted) names and numeric values; the first column is time.
     pub fn read_csv(path: &Path) -> Result<Results> {
-        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+        // A regular file only (a FIFO would block the read forever, issue 9 item 4).
+        let file = crate::importer::archive::open_regular_file(path)?;
         let mut lines = std::io::BufReader::new(file).lines();
         let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
         let header = lines

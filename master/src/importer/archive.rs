@@ -63,14 +63,20 @@ pub fn remove_all_temp_folders() {
     }
 }
 
-/// Opens `path` for reading if it is a regular file. Opened without blocking (O_NONBLOCK), so that
+/// Opens `path` (an archive, a system or parameter file, an input CSV) for reading if it is a
+/// regular file. Opened without blocking (O_NONBLOCK), so that
 /// a FIFO is refused rather than waited on; a folder, FIFO, device or socket gets an error that says
 /// what it is.
 pub fn open_regular_file(path: &Path) -> Result<fs::File, Error> {
     use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
-    let refuse = |what: &str| Error::Archive {
-        path: path.to_path_buf(),
-        reason: format!("is {what}, not an archive file"),
+    let refuse = |what: &str| {
+        Error::io(
+            path,
+            std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!("is {what}, not a regular file"),
+            ),
+        )
     };
     let metadata = fs::metadata(path).map_err(|e| Error::io(path, e))?;
     let kind = metadata.file_type();
@@ -94,7 +100,7 @@ pub fn open_regular_file(path: &Path) -> Result<fs::File, Error> {
     // The path may have been replaced between the two looks: decide on the opened file.
     let opened = file.metadata().map_err(|e| Error::io(path, e))?;
     if !opened.is_file() {
-        return Err(refuse("not a regular file"));
+        return Err(refuse("something else"));
     }
     Ok(file)
 }

@@ -376,7 +376,14 @@ pub(super) fn open(path: &Path) -> Result<SystemFile> {
     let read_source = |source: &str| -> Result<String> {
         let relative = crate::importer::archive::safe_entry_path(source).map_err(Error::System)?;
         let file = base.join(relative);
-        std::fs::read_to_string(&file).map_err(|e| entry_error(source, e))
+        let mut text = String::new();
+        // A regular file only: a FIFO named as a parameter file would block the read forever.
+        use std::io::Read;
+        crate::importer::archive::open_regular_file(&file)
+            .map_err(|e| Error::System(format!("{}: {source}: {e}", path.display())))?
+            .read_to_string(&mut text)
+            .map_err(|e| entry_error(source, e))?;
+        Ok(text)
     };
     let (system, mut problems) =
         read_ssd_text_with_problems(&xml, &read_source).map_err(|e| match e {

@@ -196,7 +196,19 @@ fn info_on_a_fifo_or_a_folder_says_what_it_is() {
         None,
         Duration::from_secs(10),
     );
-    assert_exits_cleanly(&info, 4, "is a FIFO (named pipe), not an archive file");
+    assert_exits_cleanly(&info, 4, "is a FIFO (named pipe), not a regular file");
+    let gain = test_fmu("gain");
+    let input = pamsim_within(
+        &[
+            "run",
+            gain.to_str().unwrap(),
+            "--input",
+            fifo.to_str().unwrap(),
+        ],
+        None,
+        Duration::from_secs(10),
+    );
+    assert_exits_cleanly(&input, 4, "FIFO");
     let run = pamsim_within(
         &["run", fifo.to_str().unwrap()],
         None,
