@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{2b9c2b93-27c1-5ad8-bdff-22ddb333f27b}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{c6b5d6ef-8bc1-abc1-d229-bed581734b43}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_plant" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -65,6 +65,10 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Pa.s/kg"/>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, steps and other events of the instance"/>
@@ -401,6 +405,42 @@
     </ScalarVariable>
     <ScalarVariable name="noise_seed" valueReference="0" description="[S] seed of the sensor-noise generator" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1592598562"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve.dead_band" valueReference="106" description="[E; fittable] half-width of the valve spool's dead band around the centre voltage: no spool motion while the command is closer than this to it" causality="parameter" variability="tunable">
+      <Real unit="V" min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve.hysteresis" valueReference="107" description="[E; fittable] width of the valve's hysteresis (play) loop on the command" causality="parameter" variability="tunable">
+      <Real unit="V" min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.ripple_amplitude" valueReference="108" description="[E; fittable] amplitude of the supply-pressure ripple (seeded phase)" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.ripple_frequency" valueReference="109" description="[E] frequency of the supply-pressure ripple" causality="parameter" variability="tunable">
+      <Real unit="Hz" min="0.01" max="1000" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.droop_resistance" valueReference="110" description="[E; fittable] supply droop per unit supply mass flow (line resistance), from the previous step's flow" causality="parameter" variability="tunable">
+      <Real unit="Pa.s/kg" min="0" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drift.temperature_std" valueReference="111" description="[E; fittable] stationary standard deviation of the slow drift of the gas temperature (warm-up between trials)" causality="parameter" variability="tunable">
+      <Real unit="K" min="0" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drift.contraction_std" valueReference="112" description="[E; fittable] stationary standard deviation of the slow drift (creep) of each axis's rest contraction" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drift.time_constant" valueReference="113" description="[E] correlation time of the muscle drifts (Ornstein-Uhlenbeck)" causality="parameter" variability="tunable">
+      <Real unit="s" min="1" max="100000" start="300"/>
+    </ScalarVariable>
+    <ScalarVariable name="wearer.torque_std" valueReference="114" description="[E; fittable] stationary standard deviation of the wearer's random interaction torque on each joint" causality="parameter" variability="tunable">
+      <Real unit="N.m" min="0" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wearer.bandwidth" valueReference="115" description="[E] bandwidth of the wearer's interaction torque (first-order filtered noise)" causality="parameter" variability="tunable">
+      <Real unit="Hz" min="0.01" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="reset.angle_error_std" valueReference="116" description="[E; fittable] standard deviation of the start-of-trial error of the initial angles (drawn at instantiate/reset)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.05" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance.seed" valueReference="1" description="[S] seed of the disturbance generators (independent of noise_seed)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2147483647" start="2022"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{8ab39c35-b8f0-a1da-d85f-eb003929ec03}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{4ee9688d-28b1-1a92-89b6-137cb6a23782}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_rig" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -65,6 +65,10 @@
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Pa.s/kg"/>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="RigMode" description="how doStep is synchronised with the rig">
@@ -416,31 +420,67 @@
     <ScalarVariable name="noise_seed" valueReference="0" description="[S] seed of the sensor-noise generator" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1592598562"/>
     </ScalarVariable>
+    <ScalarVariable name="valve.dead_band" valueReference="106" description="[E; fittable] half-width of the valve spool's dead band around the centre voltage: no spool motion while the command is closer than this to it" causality="parameter" variability="tunable">
+      <Real unit="V" min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve.hysteresis" valueReference="107" description="[E; fittable] width of the valve's hysteresis (play) loop on the command" causality="parameter" variability="tunable">
+      <Real unit="V" min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.ripple_amplitude" valueReference="108" description="[E; fittable] amplitude of the supply-pressure ripple (seeded phase)" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.ripple_frequency" valueReference="109" description="[E] frequency of the supply-pressure ripple" causality="parameter" variability="tunable">
+      <Real unit="Hz" min="0.01" max="1000" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="supply.droop_resistance" valueReference="110" description="[E; fittable] supply droop per unit supply mass flow (line resistance), from the previous step's flow" causality="parameter" variability="tunable">
+      <Real unit="Pa.s/kg" min="0" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drift.temperature_std" valueReference="111" description="[E; fittable] stationary standard deviation of the slow drift of the gas temperature (warm-up between trials)" causality="parameter" variability="tunable">
+      <Real unit="K" min="0" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drift.contraction_std" valueReference="112" description="[E; fittable] stationary standard deviation of the slow drift (creep) of each axis's rest contraction" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="drift.time_constant" valueReference="113" description="[E] correlation time of the muscle drifts (Ornstein-Uhlenbeck)" causality="parameter" variability="tunable">
+      <Real unit="s" min="1" max="100000" start="300"/>
+    </ScalarVariable>
+    <ScalarVariable name="wearer.torque_std" valueReference="114" description="[E; fittable] stationary standard deviation of the wearer's random interaction torque on each joint" causality="parameter" variability="tunable">
+      <Real unit="N.m" min="0" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wearer.bandwidth" valueReference="115" description="[E] bandwidth of the wearer's interaction torque (first-order filtered noise)" causality="parameter" variability="tunable">
+      <Real unit="Hz" min="0.01" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="reset.angle_error_std" valueReference="116" description="[E; fittable] standard deviation of the start-of-trial error of the initial angles (drawn at instantiate/reset)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.05" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance.seed" valueReference="1" description="[S] seed of the disturbance generators (independent of noise_seed)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2147483647" start="2022"/>
+    </ScalarVariable>
     <ScalarVariable name="rig.address" valueReference="0" description="IPv4 address:port of the rig's DCP control endpoint (its .dcpx, TransportProtocols/UDP_IPv4/Control)" causality="parameter" variability="fixed">
       <String start="127.0.0.1:28950"/>
     </ScalarVariable>
     <ScalarVariable name="rig.uuid" valueReference="1" description="uuid of the rig's DCP slave description (.dcpx); STC_register carries it" causality="parameter" variability="fixed">
       <String start="5a1c0e1e-7a3d-4c2b-9f4e-0a6d2b8c9e11"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.mode" valueReference="1" description="lock-step (DCP NRT) or soft real time (DCP SRT)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rig.mode" valueReference="2" description="lock-step (DCP NRT) or soft real time (DCP SRT)" causality="parameter" variability="fixed">
       <Enumeration declaredType="RigMode" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.timeout" valueReference="106" description="longest wait for an answer of the rig; a step never blocks longer than this" causality="parameter" variability="fixed">
+    <ScalarVariable name="rig.timeout" valueReference="117" description="longest wait for an answer of the rig; a step never blocks longer than this" causality="parameter" variability="fixed">
       <Real unit="s" min="0.01" max="60" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.period" valueReference="107" description="the rig's cycle in soft real time, and the step announced in CFG_steps (a multiple of 1 ms)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rig.period" valueReference="118" description="the rig's cycle in soft real time, and the step announced in CFG_steps (a multiple of 1 ms)" causality="parameter" variability="fixed">
       <Real unit="s" min="0.001" max="10" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.on_link_loss" valueReference="2" description="error: a lost link is fmi2Error; hold_last: outputs are held and rig.link_ok turns false" causality="parameter" variability="fixed">
+    <ScalarVariable name="rig.on_link_loss" valueReference="3" description="error: a lost link is fmi2Error; hold_last: outputs are held and rig.link_ok turns false" causality="parameter" variability="fixed">
       <Enumeration declaredType="LinkLoss" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.lateness" valueReference="108" description="soft real time: how late (wall clock) this doStep was called against t; 0 in lock-step" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="rig.lateness" valueReference="119" description="soft real time: how late (wall clock) this doStep was called against t; 0 in lock-step" causality="output" variability="discrete" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.max_lateness" valueReference="109" description="largest rig.lateness so far" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="rig.max_lateness" valueReference="120" description="largest rig.lateness so far" causality="output" variability="discrete" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rig.late_steps" valueReference="3" description="soft real time: steps called more than 10 % of h late" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="rig.late_steps" valueReference="4" description="soft real time: steps called more than 10 % of h late" causality="output" variability="discrete" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="rig.link_ok" valueReference="2" description="false once the link to the rig is lost (rig.on_link_loss = hold_last)" causality="output" variability="discrete" initial="exact">
@@ -478,10 +518,10 @@
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5"/>

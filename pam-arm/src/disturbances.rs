@@ -499,9 +499,138 @@ mod tests {
                 ..p.clone()
             };
             let q = Disturbances::new(&p).initial_angles_rad(&p);
-            for i in 0..AXES {
-                assert!(q[i] >= p.angle_min_rad[i] && q[i] <= p.angle_max_rad[i]);
+            for (i, q) in q.iter().enumerate() {
+                assert!(*q >= p.angle_min_rad[i] && *q <= p.angle_max_rad[i]);
             }
+        }
+    }
+
+    // The disturbances in the plant.
+    use crate::Plant;
+
+    fn run(p: &PlantParameters, u: impl Fn(usize) -> [f64; AXES], steps: usize) -> Vec<u64> {
+        let mut plant = Plant::new(p.clone()).unwrap();
+        let mut bits = Vec::new();
+        for k in 0..steps {
+            plant.advance(u(k), 0.01).unwrap();
+            let out = plant.outputs();
+            bits.extend(out.joint_angle_rad.map(f64::to_bits));
+            bits.extend(out.pressure_a_pa.map(f64::to_bits));
+            bits.extend(out.pressure_b_pa.map(f64::to_bits));
+        }
+        bits
+    }
+
+    fn step_input(hold: [f64; AXES]) -> impl Fn(usize) -> [f64; AXES] {
+        move |k| {
+            let mut u = hold;
+            if k >= 5 {
+                u[2] += 1.0;
+                u[3] -= 0.8;
+            }
+            u
+        }
+    }
+
+    #[test]
+    fn all_off_the_seed_and_the_shapes_change_no_bit() {
+        let p = PlantParameters::default();
+        let hold = Plant::new(p.clone()).unwrap().holding_valve_inputs();
+        let moved = with(|q| {
+            q.disturbance_seed = 99;
+            q.supply_ripple_frequency_hz = 17.0;
+            q.drift_time_constant_s = 5.0;
+            q.wearer_bandwidth_hz = 3.0;
+        });
+        assert_eq!(
+            Plant::new(moved.clone()).unwrap().holding_valve_inputs(),
+            hold
+        );
+        assert_eq!(
+            run(&p, step_input(hold), 30),
+            run(&moved, step_input(hold), 30)
+        );
+    }
+
+    #[test]
+    fn dead_band_holds_the_spool_in_the_plant() {
+        // Without leakage the holding command is the centre and a centred spool seals the chambers.
+        let sealed = with(|p| p.valve_leakage_conductance = 0.0);
+        let banded = PlantParameters {
+            valve_dead_band_v: 0.5,
+            ..sealed.clone()
+        };
+        let hold = Plant::new(banded.clone()).unwrap().holding_valve_inputs();
+        assert_eq!(hold, [5.0; AXES]);
+        let inside = |_: usize| [5.45, 4.55, 5.3, 4.7];
+        let centred = |_: usize| [5.0; AXES];
+        assert_eq!(run(&banded, inside, 20), run(&banded, centred, 20));
+        assert_ne!(run(&sealed, inside, 20), run(&sealed, centred, 20));
+    }
+
+    #[test]
+    fn every_disturbance_acts_and_a_saved_plant_continues_bit_for_bit() {
+        let p = PlantParameters::default();
+        let hold = Plant::new(p.clone()).unwrap().holding_valve_inputs();
+        let quiet = run(&p, step_input(hold), 20);
+        let on: [fn(&mut PlantParameters); 6] = [
+            |p| p.valve_hysteresis_v = 0.3,
+            |p| p.supply_ripple_amplitude_pa = 3.0e4,
+            |p| p.supply_droop_resistance_pa_s_kg = 2.0e7,
+            |p| p.drift_contraction_std = 0.003,
+            |p| p.wearer_torque_std_n_m = 1.0,
+            |p| p.reset_angle_error_std_rad = 0.01,
+        ];
+        for (k, switch) in on.iter().enumerate() {
+            let disturbed = with(switch);
+            let hold = Plant::new(disturbed.clone())
+                .unwrap()
+                .holding_valve_inputs();
+            assert_ne!(
+                run(&disturbed, step_input(hold), 20),
+                quiet,
+                "disturbance {k}"
+            );
+        }
+        let all = with(|p| on.iter().for_each(|switch| switch(p)));
+        let mut plant = Plant::new(all).unwrap();
+        let hold = plant.holding_valve_inputs();
+        for k in 0..10 {
+            plant.advance(step_input(hold)(k), 0.01).unwrap();
+        }
+        let saved = serde_json::to_string(&plant).unwrap();
+        let mut restored: Plant = serde_json::from_str(&saved).unwrap();
+        for k in 10..30 {
+            plant.advance(step_input(hold)(k), 0.01).unwrap();
+            restored.advance(step_input(hold)(k), 0.01).unwrap();
+            assert_eq!(
+                format!("{:?}", plant.outputs()),
+                format!("{:?}", restored.outputs()),
+                "step {k}"
+            );
+        }
+        assert_ne!(plant.disturbances().interaction_torque_n_m(), [0.0; AXES]);
+    }
+
+    #[test]
+    fn the_reset_error_moves_the_start_and_the_arm_rests_there() {
+        let p = with(|p| p.reset_angle_error_std_rad = 0.01);
+        let mut plant = Plant::new(p.clone()).unwrap();
+        let start = plant.outputs().joint_angle_rad;
+        assert_ne!(start, p.initial_angles_rad);
+        let hold = plant.holding_valve_inputs();
+        for _ in 0..50 {
+            plant.advance(hold, 0.01).unwrap();
+        }
+        let moved = plant.outputs().joint_angle_rad;
+        for i in 0..AXES {
+            assert!(
+                (moved[i] - start[i]).abs() < 1e-4,
+                "axis {}: {} -> {}",
+                i + 1,
+                start[i],
+                moved[i]
+            );
         }
     }
 }

@@ -587,7 +587,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     b.scalar(
         "valve.dead_band",
         disturbance("V", 2.0),
-        "half-width of the valve spool's dead band around the centre voltage: no spool motion for |u - u_w| below it",
+        "half-width of the valve spool's dead band around the centre voltage: no spool motion while the command is closer than this to it",
         |p| p.valve_dead_band_v,
         |p, v| p.valve_dead_band_v = v,
     );

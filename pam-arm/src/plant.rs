@@ -3,6 +3,7 @@
 mod integrator;
 mod model;
 
+use crate::disturbances::{Disturbances, supply_mass_flow};
 use crate::dynamics::{kinetic_energy, potential_energy};
 use crate::muscle::{
     MAX_STRETCH, MuscleConstants, chamber_volume, pneumatic_force, rest_volume_m3,
@@ -275,6 +276,8 @@ pub struct Plant {
     step_control: StepControl,
     /// External joint torque added to the right-hand side (disturbances), N·m; held until changed.
     external_torque_n_m: [f64; AXES],
+    /// The non-repeatable disturbances (`crate::disturbances`), saved with the state.
+    disturbances: Disturbances,
     /// The constants of the equations, rebuilt from `params` (not saved: derived).
     #[serde(skip)]
     model: Option<Model>,
@@ -295,8 +298,9 @@ impl Plant {
     /// (axis 1: the pressure that balances spring and gravity), and the holding input is u_w.
     pub fn new(params: PlantParameters) -> Result<Plant, ParameterError> {
         params.validate()?;
-        let m = Model::new(&params);
-        let q0 = params.initial_angles_rad;
+        let disturbances = Disturbances::new(&params);
+        let m = model_with_drift(&params, &disturbances);
+        let q0 = disturbances.initial_angles_rad(&params);
         let gravity = crate::dynamics::gravity_torques(&q0, &m.masses);
         let mut state = State {
             angle: q0,
@@ -315,6 +319,8 @@ impl Plant {
             state.pressure_b[i] = pb;
             holding_valve_u[i] = params.valve_centre_voltage + 5.0 * spool;
         }
+        let mut disturbances = disturbances;
+        let holding_valve_u = disturbances.hold(&params, holding_valve_u);
         let substep_limit_s = StiffnessBound::of(&params)
             .stable_step_s()
             .min(params.max_substep_s);
@@ -331,6 +337,7 @@ impl Plant {
             solver: SolverSettings::default(),
             step_control: StepControl::default(),
             external_torque_n_m: [0.0; AXES],
+            disturbances,
             model: Some(m),
             stats: IntegratorStats::default(),
         };
@@ -365,7 +372,7 @@ impl Plant {
         self.substep_limit_s = StiffnessBound::of(&params)
             .stable_step_s()
             .min(params.max_substep_s);
-        self.model = Some(Model::new(&params));
+        self.model = Some(model_with_drift(&params, &self.disturbances));
         self.params = params;
         Ok(())
     }
@@ -417,7 +424,13 @@ impl Plant {
 
     /// The model constants (cached; rebuilt after deserialization).
     fn model(&self) -> Model {
-        self.model.unwrap_or_else(|| Model::new(&self.params))
+        self.model
+            .unwrap_or_else(|| model_with_drift(&self.params, &self.disturbances))
+    }
+
+    /// The state of the non-repeatable disturbances (wearer's torque, drift, ...).
+    pub fn disturbances(&self) -> &Disturbances {
+        &self.disturbances
     }
 
     /// The valve voltages that hold the initial state at rest (computed by [`new`](Self::new)), V.
@@ -450,13 +463,23 @@ impl Plant {
                 value: valve_u[axis],
             });
         }
-        let m = match self.model {
-            Some(m) => m,
-            None => *self.model.insert(Model::new(&self.params)),
+        // The disturbances held over this call (README "Disturbances"); all off: the inputs unchanged.
+        let mut disturbances = self.disturbances;
+        let held = disturbances.step(&self.params, valve_u, self.time, dt);
+        let model = match (disturbances.drifted_parameters(&self.params), self.model) {
+            (Some(drifted), _) => Model::new(&drifted),
+            (None, Some(m)) => m,
+            (None, None) => *self.model.insert(Model::new(&self.params)),
         };
+        let mut m = model;
+        m.supply_pa += held.supply_offset_pa;
+        let external: [f64; AXES] =
+            std::array::from_fn(|i| self.external_torque_n_m[i] + held.interaction_torque_n_m[i]);
         let spool = SpoolLag {
             start: self.state.spool,
-            set_point: valve_u.map(|u| spool_set_point(u, self.params.valve_centre_voltage)),
+            set_point: held
+                .valve_u
+                .map(|u| spool_set_point(u, self.params.valve_centre_voltage)),
             time_constant_s: m.valve_time_constant_s,
         };
         let y = self.state.vector();
@@ -471,7 +494,7 @@ impl Plant {
                     &y,
                     &HeldInputs {
                         spool,
-                        external_n_m: self.external_torque_n_m,
+                        external_n_m: external,
                     },
                     dt,
                 )
@@ -489,8 +512,7 @@ impl Plant {
                         max: 1.0e9 * self.substep_limit_s,
                     });
                 }
-                let (y, spool_end) =
-                    advance_fixed_rk4(&m, &y, &spool, &self.external_torque_n_m, dt, steps as u64);
+                let (y, spool_end) = advance_fixed_rk4(&m, &y, &spool, &external, dt, steps as u64);
                 (y, spool_end, self.step_control)
             }
         };
@@ -498,6 +520,18 @@ impl Plant {
         if !s.is_finite() {
             return Err(PlantError::Diverged { time: self.time });
         }
+        if Disturbances::needs_supply_flow(&self.params) {
+            disturbances.record_supply_flow(supply_mass_flow(
+                &self.params,
+                &model.gas,
+                model.supply_pa,
+                &s.spool,
+                &s.pressure_a,
+                &s.pressure_b,
+            ));
+        }
+        self.disturbances = disturbances;
+        self.model = Some(model);
         self.state = s;
         self.step_control = control;
         self.time += dt;
@@ -619,6 +653,14 @@ impl Plant {
             energy += 0.5 * p.end_stop_stiffness_n_m_rad * depth * depth;
         }
         energy
+    }
+}
+
+/// The equations' constants: from the parameters, drifted while the muscle drift is on.
+fn model_with_drift(params: &PlantParameters, disturbances: &Disturbances) -> Model {
+    match disturbances.drifted_parameters(params) {
+        Some(drifted) => Model::new(&drifted),
+        None => Model::new(params),
     }
 }
 
