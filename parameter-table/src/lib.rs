@@ -192,6 +192,22 @@ pub fn parse_description_tag(description: &str) -> Option<(Source, bool, &str)> 
     Some((source, fittable, text))
 }
 
+/// The fittable parameters among `(name, description)` pairs read from a modelDescription, with their
+/// sources, in the order given: what `pamsim calibrate` can offer for any FMU of this project.
+pub fn fittable_parameters<'a>(
+    variables: impl IntoIterator<Item = (&'a str, &'a str)>,
+) -> Vec<(&'a str, Source)> {
+    variables
+        .into_iter()
+        .filter_map(
+            |(name, description)| match parse_description_tag(description) {
+                Some((source, true, _)) => Some((name, source)),
+                _ => None,
+            },
+        )
+        .collect()
+}
+
 /// A value a parameter cannot take.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ValueError {
@@ -738,6 +754,12 @@ mod tests {
             Some((Source::Estimate, false, "x of axis 1"))
         );
         assert_eq!(parse_description_tag("plain text"), None);
+        let described: Vec<(String, String)> = t
+            .specs()
+            .map(|s| (s.name.to_string(), s.tagged_description()))
+            .collect();
+        let fittable = fittable_parameters(described.iter().map(|(n, d)| (n.as_str(), d.as_str())));
+        assert_eq!(fittable, [("gain", Source::Paper)]);
         assert_eq!(parse_description_tag("[Q] text"), None);
         assert_eq!(MODE.numbered_items(), "1 = a, 2 = b, 3 = c");
     }
