@@ -13,8 +13,8 @@ use crate::muscle::{MAX_STRETCH, MuscleConstants};
 use crate::{AXES, ParameterError};
 use pam_kinematics::JOINT_LIMITS_DEG;
 use parameter_table::{
-    ParameterSpec, ParameterTable, Row0, Source, TableBuilder, TableError, ValueError, Variability,
-    flag,
+    Columns, ParameterSpec, ParameterTable, Source, TableBuilder, TableError, ValueError,
+    Variability, flag,
 };
 use serde::{Deserialize, Serialize};
 
@@ -223,7 +223,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     let mut b = TableBuilder::new(PlantParameters::default(), AXES);
     b.scalar(
         "supply_pressure",
-        Row0::real("Pa", 0.0, 6.0e5)
+        Columns::real("Pa", 0.0, 6.0e5)
             .tunable()
             .source(Source::Estimate)
             .fittable(),
@@ -233,84 +233,88 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "atmospheric_pressure",
-        Row0::real("Pa", 5.0e4, 1.2e5).source(Source::Estimate),
+        Columns::real("Pa", 5.0e4, 1.2e5).source(Source::Estimate),
         "atmospheric pressure, absolute",
         |p| p.atmospheric_pressure_pa,
         |p, v| p.atmospheric_pressure_pa = v,
     );
     b.scalar(
         "gas.gas_constant",
-        Row0::real("J/(kg.K)", 200.0, 400.0).source(Source::Datasheet),
+        Columns::real("J/(kg.K)", 200.0, 400.0).source(Source::Datasheet),
         "specific gas constant of air",
         |p| p.gas_constant_j_kg_k,
         |p, v| p.gas_constant_j_kg_k = v,
     );
     b.scalar(
         "gas.temperature",
-        Row0::real("K", 250.0, 350.0).source(Source::Estimate),
+        Columns::real("K", 250.0, 350.0).source(Source::Estimate),
         "gas temperature",
         |p| p.gas_temperature_k,
         |p, v| p.gas_temperature_k = v,
     );
     b.scalar(
         "gas.polytropic_in",
-        Row0::real("1", 1.0, 1.4).source(Source::Datasheet),
+        Columns::real("1", 1.0, 1.4).source(Source::Datasheet),
         "polytropic exponent of inflow (Richer-Hurmuzlu)",
         |p| p.polytropic_in,
         |p, v| p.polytropic_in = v,
     );
     b.scalar(
         "gas.polytropic_out",
-        Row0::real("1", 1.0, 1.4).source(Source::Datasheet),
+        Columns::real("1", 1.0, 1.4).source(Source::Datasheet),
         "polytropic exponent of outflow (Richer-Hurmuzlu)",
         |p| p.polytropic_out,
         |p, v| p.polytropic_out = v,
     );
     b.scalar(
         "gas.polytropic_volume",
-        Row0::real("1", 1.0, 1.4).source(Source::Datasheet),
+        Columns::real("1", 1.0, 1.4).source(Source::Datasheet),
         "polytropic exponent of the volume-change term",
         |p| p.polytropic_volume,
         |p, v| p.polytropic_volume = v,
     );
     b.scalar(
         "gas.reference_density",
-        Row0::real("kg/m3", 1.0, 1.4).source(Source::Datasheet),
+        Columns::real("kg/m3", 1.0, 1.4).source(Source::Datasheet),
         "ISO 6358 reference density",
         |p| p.reference_density_kg_m3,
         |p, v| p.reference_density_kg_m3 = v,
     );
     b.scalar(
         "gas.reference_temperature",
-        Row0::real("K", 250.0, 350.0).source(Source::Datasheet),
+        Columns::real("K", 250.0, 350.0).source(Source::Datasheet),
         "ISO 6358 reference temperature",
         |p| p.reference_temperature_k,
         |p, v| p.reference_temperature_k = v,
     );
     b.scalar(
         "load.upper_arm",
-        Row0::real("kg", 0.0, 5.0).tunable().source(Source::Paper),
+        Columns::real("kg", 0.0, 5.0)
+            .tunable()
+            .source(Source::Paper),
         "load on the upper arm (point mass at mid upper arm)",
         |p| p.load_upper_arm_kg,
         |p, v| p.load_upper_arm_kg = v,
     );
     b.scalar(
         "load.forearm",
-        Row0::real("kg", 0.0, 5.0).tunable().source(Source::Paper),
+        Columns::real("kg", 0.0, 5.0)
+            .tunable()
+            .source(Source::Paper),
         "load on the forearm (point mass at mid forearm)",
         |p| p.load_forearm_kg,
         |p, v| p.load_forearm_kg = v,
     );
     b.scalar(
         "muscle.inner_radius",
-        Row0::real("m", 0.004, 0.03).source(Source::Paper),
+        Columns::real("m", 0.004, 0.03).source(Source::Paper),
         "inner radius r0 of the muscles",
         |p| p.muscle_inner_radius_m,
         |p, v| p.muscle_inner_radius_m = v,
     );
     b.scalar(
         "muscle.braid_angle",
-        Row0::real("rad", 0.2, 0.9)
+        Columns::real("rad", 0.2, 0.9)
             .source(Source::Calculated)
             .fittable(),
         "rest braid angle alpha0 (Tondu-Lopez fit)",
@@ -319,7 +323,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "muscle.correction_k",
-        Row0::real("1", 1.0, 2.0)
+        Columns::real("1", 1.0, 2.0)
             .source(Source::Calculated)
             .fittable(),
         "Tondu-Lopez correction factor k",
@@ -328,7 +332,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "muscle.dead_volume",
-        Row0::real("m3", 1.0e-7, 1.0e-3)
+        Columns::real("m3", 1.0e-7, 1.0e-3)
             .source(Source::Estimate)
             .fittable(),
         "dead volume of each muscle chamber (tubing, fittings)",
@@ -337,7 +341,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "muscle.passive_stiffness",
-        Row0::real("N", 0.0, 1.0e6)
+        Columns::real("N", 0.0, 1.0e6)
             .source(Source::Estimate)
             .fittable(),
         "passive stiffness when stretched, per unit strain",
@@ -346,7 +350,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "muscle.hysteresis_half_width",
-        Row0::real("1", 0.0, 0.3)
+        Columns::real("1", 0.0, 0.3)
             .source(Source::Estimate)
             .fittable(),
         "hysteresis loop half-width, fraction of the static force",
@@ -355,7 +359,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "muscle.hysteresis_breakaway",
-        Row0::real("1", 1.0e-4, 0.05)
+        Columns::real("1", 1.0e-4, 0.05)
             .source(Source::Estimate)
             .fittable(),
         "hysteresis break-away displacement, fraction of the muscle length",
@@ -364,7 +368,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "friction.smoothing_velocity",
-        Row0::real("rad/s", 1.0e-3, 1.0)
+        Columns::real("rad/s", 1.0e-3, 1.0)
             .source(Source::Estimate)
             .fittable(),
         "velocity scale of the tanh-smoothed Coulomb friction",
@@ -373,21 +377,21 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "end_stop.stiffness",
-        Row0::real("N.m/rad", 1.0e2, 1.0e5).source(Source::Estimate),
+        Columns::real("N.m/rad", 1.0e2, 1.0e5).source(Source::Estimate),
         "end-stop stiffness",
         |p| p.end_stop_stiffness_n_m_rad,
         |p, v| p.end_stop_stiffness_n_m_rad = v,
     );
     b.scalar(
         "end_stop.damping",
-        Row0::real("N.m.s/rad", 0.0, 100.0).source(Source::Estimate),
+        Columns::real("N.m.s/rad", 0.0, 100.0).source(Source::Estimate),
         "end-stop damping",
         |p| p.end_stop_damping_n_m_s,
         |p, v| p.end_stop_damping_n_m_s = v,
     );
     b.scalar(
         "valve.sonic_conductance",
-        Row0::real("m3/(s.Pa)", 1.0e-11, 1.0e-7)
+        Columns::real("m3/(s.Pa)", 1.0e-11, 1.0e-7)
             .source(Source::Calculated)
             .fittable(),
         "sonic conductance of a fully open valve path",
@@ -396,7 +400,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "valve.leakage_conductance",
-        Row0::real("m3/(s.Pa)", 0.0, 1.0e-8)
+        Columns::real("m3/(s.Pa)", 0.0, 1.0e-8)
             .source(Source::Datasheet)
             .fittable(),
         "leakage conductance of every valve path",
@@ -405,21 +409,21 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "valve.critical_ratio",
-        Row0::real("1", 0.1, 0.6).source(Source::Paper),
+        Columns::real("1", 0.1, 0.6).source(Source::Paper),
         "ISO 6358 critical pressure ratio b_cr",
         |p| p.valve_critical_ratio,
         |p, v| p.valve_critical_ratio = v,
     );
     b.scalar(
         "valve.laminar_ratio",
-        Row0::real("1", 0.9, 0.9999).source(Source::Datasheet),
+        Columns::real("1", 0.9, 0.9999).source(Source::Datasheet),
         "start of the laminar flow branch b_lam",
         |p| p.valve_laminar_ratio,
         |p, v| p.valve_laminar_ratio = v,
     );
     b.scalar(
         "valve.time_constant",
-        Row0::real("s", 1.0e-4, 0.05)
+        Columns::real("s", 1.0e-4, 0.05)
             .source(Source::Estimate)
             .fittable(),
         "spool time constant",
@@ -428,14 +432,16 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "valve.centre_voltage",
-        Row0::real("V", 4.0, 6.0).source(Source::Paper).fittable(),
+        Columns::real("V", 4.0, 6.0)
+            .source(Source::Paper)
+            .fittable(),
         "valve centre (closed) voltage u_w",
         |p| p.valve_centre_voltage,
         |p, v| p.valve_centre_voltage = v,
     );
     b.scalar(
         "spring.stiffness",
-        Row0::real("N/m", 0.0, 1.0e5)
+        Columns::real("N/m", 0.0, 1.0e5)
             .source(Source::Estimate)
             .fittable(),
         "axis-1 return-spring rate per unit cable travel",
@@ -444,7 +450,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "spring.preload",
-        Row0::real("N", 0.0, 2000.0)
+        Columns::real("N", 0.0, 2000.0)
             .source(Source::Estimate)
             .fittable(),
         "axis-1 return-spring preload at the lower joint limit",
@@ -453,14 +459,14 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "sensor.encoder_counts",
-        Row0::real("1", 100.0, 1.0e7).source(Source::Estimate),
+        Columns::real("1", 100.0, 1.0e7).source(Source::Estimate),
         "encoder counts per revolution",
         |p| p.encoder_counts_per_rev,
         |p, v| p.encoder_counts_per_rev = v,
     );
     b.scalar(
         "sensor.pressure_noise_std",
-        Row0::real("Pa", 0.0, 1.0e5)
+        Columns::real("Pa", 0.0, 1.0e5)
             .tunable()
             .source(Source::Estimate),
         "standard deviation of the pressure-sensor noise",
@@ -469,42 +475,42 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "sensor.angle_noise_std",
-        Row0::real("rad", 0.0, 0.01).tunable().source(Source::Estimate),
+        Columns::real("rad", 0.0, 0.01).tunable().source(Source::Estimate),
         "standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization",
         |p| p.angle_noise_std_rad,
         |p, v| p.angle_noise_std_rad = v,
     );
     b.scalar(
         "solver.max_substep",
-        Row0::real("s", 1.0e-6, 2.0e-3).source(Source::Estimate),
+        Columns::real("s", 1.0e-6, 2.0e-3).source(Source::Estimate),
         "largest integrator substep (also bounded by the stability limit)",
         |p| p.max_substep_s,
         |p, v| p.max_substep_s = v,
     );
     b.per_axis(
         "axis[{axis}].initial_angle",
-        Row0::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
+        Columns::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
         "initial joint angle, axis {axis}",
         |p, i| p.initial_angles_rad[i],
         |p, i, v| p.initial_angles_rad[i] = v,
     );
     b.per_axis(
         "axis[{axis}].pulley_radius",
-        Row0::real("m", 0.005, 0.2).source(Source::Paper),
+        Columns::real("m", 0.005, 0.2).source(Source::Paper),
         "pulley radius, axis {axis}",
         |p, i| p.pulley_radius_m[i],
         |p, i, v| p.pulley_radius_m[i] = v,
     );
     b.per_axis(
         "axis[{axis}].muscle_length",
-        Row0::real("m", 0.05, 3.0).source(Source::Paper),
+        Columns::real("m", 0.05, 3.0).source(Source::Paper),
         "nominal muscle length, axis {axis}",
         |p, i| p.muscle_length_m[i],
         |p, i, v| p.muscle_length_m[i] = v,
     );
     b.per_axis(
         "axis[{axis}].mid_range_contraction",
-        Row0::real("1", 0.0, 0.25)
+        Columns::real("1", 0.0, 0.25)
             .source(Source::Calculated)
             .fittable(),
         "muscle contraction at the mid-range angle (pretension), axis {axis}",
@@ -513,14 +519,14 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.per_axis(
         "axis[{axis}].link_mass",
-        Row0::real("kg", 0.0, 20.0).source(Source::Paper),
+        Columns::real("kg", 0.0, 20.0).source(Source::Paper),
         "link mass, axis {axis}",
         |p, i| p.link_mass_kg[i],
         |p, i, v| p.link_mass_kg[i] = v,
     );
     b.per_axis(
         "axis[{axis}].rotor_inertia",
-        Row0::real("kg.m2", 1.0e-4, 1.0)
+        Columns::real("kg.m2", 1.0e-4, 1.0)
             .source(Source::Estimate)
             .fittable(),
         "inertia about the joint axis not carried by the links, axis {axis}",
@@ -529,7 +535,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.per_axis(
         "axis[{axis}].viscous_friction",
-        Row0::real("N.m.s/rad", 0.0, 10.0)
+        Columns::real("N.m.s/rad", 0.0, 10.0)
             .tunable()
             .source(Source::Estimate)
             .fittable(),
@@ -539,7 +545,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.per_axis(
         "axis[{axis}].coulomb_friction",
-        Row0::real("N.m", 0.0, 10.0)
+        Columns::real("N.m", 0.0, 10.0)
             .tunable()
             .source(Source::Estimate)
             .fittable(),
@@ -549,41 +555,41 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.per_axis(
         "axis[{axis}].angle_min",
-        Row0::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
+        Columns::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
         "lower joint limit (end stop), axis {axis}",
         |p, i| p.angle_min_rad[i],
         |p, i, v| p.angle_min_rad[i] = v,
     );
     b.per_axis(
         "axis[{axis}].angle_max",
-        Row0::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
+        Columns::real("rad", -std::f64::consts::PI, std::f64::consts::PI).source(Source::Paper),
         "upper joint limit (end stop), axis {axis}",
         |p, i| p.angle_max_rad[i],
         |p, i, v| p.angle_max_rad[i] = v,
     );
     b.scalar(
         "hysteresis",
-        Row0::boolean().source(Source::Setting),
+        Columns::boolean().source(Source::Setting),
         "switch of the Bouc-Wen muscle hysteresis model",
         |p| flag(p.hysteresis),
         |p, v| p.hysteresis = v != 0.0,
     );
     b.scalar(
         "sensor_noise",
-        Row0::boolean().source(Source::Setting),
+        Columns::boolean().source(Source::Setting),
         "switch of the sensor noise (pressure sensors, encoder coupling jitter)",
         |p| flag(p.sensor_noise),
         |p, v| p.sensor_noise = v != 0.0,
     );
     b.scalar(
         "noise_seed",
-        Row0::integer(0.0, f64::from(i32::MAX)).source(Source::Setting),
+        Columns::integer(0.0, f64::from(i32::MAX)).source(Source::Setting),
         "seed of the sensor-noise generator",
         |p| p.noise_seed as f64,
         |p, v| p.noise_seed = v as u64,
     );
     // The disturbances (module `disturbances`): all off (level 0) in the datasheet set.
-    let disturbance = |unit, max| Row0::real(unit, 0.0, max).tunable().fittable();
+    let disturbance = |unit, max| Columns::real(unit, 0.0, max).tunable().fittable();
     b.scalar(
         "valve.dead_band",
         disturbance("V", 2.0),
@@ -607,7 +613,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "supply.ripple_frequency",
-        Row0::real("Hz", 0.01, 1000.0).tunable(),
+        Columns::real("Hz", 0.01, 1000.0).tunable(),
         "frequency of the supply-pressure ripple",
         |p| p.supply_ripple_frequency_hz,
         |p, v| p.supply_ripple_frequency_hz = v,
@@ -635,7 +641,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "drift.time_constant",
-        Row0::real("s", 1.0, 1.0e5).tunable(),
+        Columns::real("s", 1.0, 1.0e5).tunable(),
         "correlation time of the muscle drifts (Ornstein-Uhlenbeck)",
         |p| p.drift_time_constant_s,
         |p, v| p.drift_time_constant_s = v,
@@ -649,21 +655,21 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "wearer.bandwidth",
-        Row0::real("Hz", 0.01, 10.0).tunable(),
+        Columns::real("Hz", 0.01, 10.0).tunable(),
         "bandwidth of the wearer's interaction torque (first-order filtered noise)",
         |p| p.wearer_bandwidth_hz,
         |p, v| p.wearer_bandwidth_hz = v,
     );
     b.scalar(
         "reset.angle_error_std",
-        Row0::real("rad", 0.0, 0.05).fittable(),
+        Columns::real("rad", 0.0, 0.05).fittable(),
         "standard deviation of the start-of-trial error of the initial angles (drawn at instantiate/reset)",
         |p| p.reset_angle_error_std_rad,
         |p, v| p.reset_angle_error_std_rad = v,
     );
     b.scalar(
         "disturbance.seed",
-        Row0::integer(0.0, f64::from(i32::MAX)).source(Source::Setting),
+        Columns::integer(0.0, f64::from(i32::MAX)).source(Source::Setting),
         "seed of the disturbance generators (independent of noise_seed)",
         |p| p.disturbance_seed as f64,
         |p, v| p.disturbance_seed = v as u64,

@@ -10,7 +10,7 @@ use std::sync::LazyLock;
 
 pub use parameter_table::Kind;
 use parameter_table::{
-    EnumerationType, ParameterSpec, ParameterTable, Row0, Source, TableBuilder, TableError,
+    Columns, EnumerationType, ParameterSpec, ParameterTable, Source, TableBuilder, TableError,
     ValueError, Variability, flag,
 };
 
@@ -253,9 +253,9 @@ static TABLE: LazyLock<ParameterTable<ControllerConfig>> = LazyLock::new(build_t
 
 /// The parameter table, in the order of the FMU's parameters.
 fn build_table() -> ParameterTable<ControllerConfig> {
-    let real = Row0::real;
-    let fixed_setting = |row: Row0| row.source(Source::Setting);
-    let tunable_setting = |row: Row0| row.tunable().source(Source::Setting);
+    let real = Columns::real;
+    let fixed_setting = |row: Columns| row.source(Source::Setting);
+    let tunable_setting = |row: Columns| row.tunable().source(Source::Setting);
     let mut b = TableBuilder::new(ControllerConfig::default(), JOINTS);
     b.text(
         "trajectory_file",
@@ -271,7 +271,7 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     );
     b.scalar(
         "mode",
-        fixed_setting(Row0::enumeration(&MODE_TYPE)),
+        fixed_setting(Columns::enumeration(&MODE_TYPE)),
         &format!(
             "controller: {} (Eq. 40; Eqs. 41-43; Eq. 46 on the PID)",
             MODE_TYPE.numbered_items()
@@ -281,7 +281,7 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     );
     b.scalar(
         "trajectory",
-        fixed_setting(Row0::enumeration(&TRAJECTORY_TYPE)),
+        fixed_setting(Columns::enumeration(&TRAJECTORY_TYPE)),
         &format!(
             "reference: {} (rehabilitation 1: Table 7, rehabilitation 2: Table 8)",
             TRAJECTORY_TYPE.numbered_items()
@@ -309,14 +309,14 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     }
     b.scalar(
         "ilc.robust",
-        tunable_setting(Row0::boolean()),
+        tunable_setting(Columns::boolean()),
         "1: robust ILC u = Q[u + L e(t + lead)]; 0: P-type ILC of Eq. 46",
         |c| flag(c.ilc_robust),
         |c, v| c.ilc_robust = v != 0.0,
     );
     b.scalar(
         "ilc.lead",
-        tunable_setting(Row0::integer(0.0, 1000.0)),
+        tunable_setting(Columns::integer(0.0, 1000.0)),
         "phase lead of the robust ILC update, samples",
         |c| f64::from(c.lead_samples),
         |c, v| c.lead_samples = v as u32,
@@ -330,7 +330,7 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     );
     b.scalar(
         "ilc.max_trials",
-        tunable_setting(Row0::integer(0.0, 1e6)),
+        tunable_setting(Columns::integer(0.0, 1e6)),
         "learning updates after which the ILC feed-forward is frozen",
         |c| f64::from(c.max_learning_trials),
         |c, v| c.max_learning_trials = v as u32,
@@ -372,7 +372,7 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     );
     b.scalar(
         "pid.derivative_per_sample",
-        fixed_setting(Row0::boolean()),
+        fixed_setting(Columns::boolean()),
         "1: derivative term is the per-sample difference e_k - e_(k-1); 0: (e_k - e_(k-1))/Ts",
         |c| flag(c.derivative_per_sample),
         |c, v| c.derivative_per_sample = v != 0.0,
@@ -414,7 +414,7 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     );
     b.scalar(
         "sine.axis",
-        fixed_setting(Row0::integer(1.0, 4.0)),
+        fixed_setting(Columns::integer(1.0, 4.0)),
         "axis (1..4) moved by the sine trajectory",
         |c| c.sine_axis as f64,
         |c, v| c.sine_axis = v as usize,
@@ -467,7 +467,11 @@ fn axis_rows(b: &mut TableBuilder<ControllerConfig>, axis: usize) {
         };
     }
     let (lo, hi) = JOINT_LIMITS_DEG[axis];
-    let gain = |unit, max| Row0::real(unit, 0.0, max).tunable().source(Source::Paper);
+    let gain = |unit, max| {
+        Columns::real(unit, 0.0, max)
+            .tunable()
+            .source(Source::Paper)
+    };
     row!(
         "kp",
         gain("V/deg", 100.0),
@@ -512,14 +516,14 @@ fn axis_rows(b: &mut TableBuilder<ControllerConfig>, axis: usize) {
     );
     row!(
         "lms_enabled",
-        Row0::boolean().source(Source::Setting),
+        Columns::boolean().source(Source::Setting),
         "1: axis {axis} adapts its gains in LMS-PID mode; 0: it runs the fixed PID",
         |c, i| flag(c.lms_axes[i]),
         |c, i, v| c.lms_axes[i] = v != 0.0
     );
     row!(
         "hold_angle",
-        Row0::real("rad", lo.to_radians(), hi.to_radians()).source(Source::Paper),
+        Columns::real("rad", lo.to_radians(), hi.to_radians()).source(Source::Paper),
         "angle at which the sine trajectory holds axis {axis} when it is not the sine axis; nominal posture for external references and IK seed for Cartesian files",
         hold_angles_rad
     );

@@ -409,7 +409,7 @@ pub enum TableError {
 
 /// The columns of one row, before the builder fills in name, default and display unit.
 #[derive(Clone, Copy, Debug)]
-pub struct Row0 {
+pub struct Columns {
     pub kind: Kind,
     pub unit: &'static str,
     pub min: f64,
@@ -419,10 +419,10 @@ pub struct Row0 {
     pub fittable: bool,
 }
 
-impl Row0 {
+impl Columns {
     /// A Real in [min, max] with this unit.
-    pub fn real(unit: &'static str, min: f64, max: f64) -> Row0 {
-        Row0 {
+    pub fn real(unit: &'static str, min: f64, max: f64) -> Columns {
+        Columns {
             kind: Kind::Real,
             unit,
             min,
@@ -433,45 +433,45 @@ impl Row0 {
         }
     }
     /// An Integer in [min, max].
-    pub fn integer(min: f64, max: f64) -> Row0 {
-        Row0 {
+    pub fn integer(min: f64, max: f64) -> Columns {
+        Columns {
             kind: Kind::Integer,
-            ..Row0::real("", min, max)
+            ..Columns::real("", min, max)
         }
     }
     /// A Boolean (0/1).
-    pub fn boolean() -> Row0 {
-        Row0 {
+    pub fn boolean() -> Columns {
+        Columns {
             kind: Kind::Boolean,
-            ..Row0::real("", 0.0, 1.0)
+            ..Columns::real("", 0.0, 1.0)
         }
     }
     /// An Enumeration, numbered from 1.
-    pub fn enumeration(ty: &'static EnumerationType) -> Row0 {
-        Row0 {
+    pub fn enumeration(ty: &'static EnumerationType) -> Columns {
+        Columns {
             kind: Kind::Enumeration(ty),
-            ..Row0::real("", 1.0, ty.items.len() as f64)
+            ..Columns::real("", 1.0, ty.items.len() as f64)
         }
     }
     /// A String.
-    pub fn string() -> Row0 {
-        Row0 {
+    pub fn string() -> Columns {
+        Columns {
             kind: Kind::String,
-            ..Row0::real("", 0.0, 0.0)
+            ..Columns::real("", 0.0, 0.0)
         }
     }
     /// Tunable during the simulation.
-    pub fn tunable(mut self) -> Row0 {
+    pub fn tunable(mut self) -> Columns {
         self.variability = Variability::Tunable;
         self
     }
     /// Where the default comes from.
-    pub fn source(mut self, source: Source) -> Row0 {
+    pub fn source(mut self, source: Source) -> Columns {
         self.source = source;
         self
     }
     /// Calibration may fit it.
-    pub fn fittable(mut self) -> Row0 {
+    pub fn fittable(mut self) -> Columns {
         self.fittable = true;
         self
     }
@@ -507,7 +507,7 @@ impl<C: 'static> TableBuilder<C> {
         }
     }
 
-    fn push(&mut self, name: String, row: Row0, description: String, access: Access<C>) {
+    fn push(&mut self, name: String, row: Columns, description: String, access: Access<C>) {
         let default = match access {
             Access::Scalar { get, .. } => get(&self.defaults),
             Access::Axis { get, axis, .. } => get(&self.defaults, axis),
@@ -545,7 +545,7 @@ impl<C: 'static> TableBuilder<C> {
     pub fn scalar(
         &mut self,
         name: &str,
-        row: Row0,
+        row: Columns,
         description: &str,
         get: fn(&C) -> f64,
         set: fn(&mut C, f64),
@@ -563,7 +563,7 @@ impl<C: 'static> TableBuilder<C> {
     pub fn per_axis(
         &mut self,
         name: &str,
-        row: Row0,
+        row: Columns,
         description: &str,
         get: fn(&C, usize) -> f64,
         set: fn(&mut C, usize, f64),
@@ -585,7 +585,7 @@ impl<C: 'static> TableBuilder<C> {
     pub fn one_axis(
         &mut self,
         name: &str,
-        row: Row0,
+        row: Columns,
         description: &str,
         get: fn(&C, usize) -> f64,
         set: fn(&mut C, usize, f64),
@@ -612,7 +612,7 @@ impl<C: 'static> TableBuilder<C> {
     ) -> &mut Self {
         self.push(
             name.into(),
-            Row0::string().source(source),
+            Columns::string().source(source),
             description.into(),
             Access::Text { get, set },
         );
@@ -671,26 +671,34 @@ mod tests {
         );
         b.scalar(
             "gain",
-            Row0::real("V", 0.0, 10.0).source(Source::Paper).fittable(),
+            Columns::real("V", 0.0, 10.0)
+                .source(Source::Paper)
+                .fittable(),
             "the gain",
             |c| c.gain,
             |c, v| c.gain = v,
         )
         .per_axis(
             "axis[{axis}].x",
-            Row0::real("rad", -1.0, 1.0).tunable(),
+            Columns::real("rad", -1.0, 1.0).tunable(),
             "x of axis {axis}",
             |c, i| c.per_axis[i],
             |c, i, v| c.per_axis[i] = v,
         )
         .scalar(
             "on",
-            Row0::boolean(),
+            Columns::boolean(),
             "switch",
             |c| flag(c.on),
             |c, v| c.on = v != 0.0,
         )
-        .scalar("mode", Row0::enumeration(&MODE), "mode", |_| 1.0, |_, _| {})
+        .scalar(
+            "mode",
+            Columns::enumeration(&MODE),
+            "mode",
+            |_| 1.0,
+            |_, _| {},
+        )
         .text(
             "file",
             "a file",
@@ -768,7 +776,7 @@ mod tests {
     #[should_panic(expected = "declared twice")]
     fn duplicate_names_are_a_bug() {
         let mut b = TableBuilder::new(Config::default(), 1);
-        b.scalar("g", Row0::boolean(), "", |_| 0.0, |_, _| {});
-        b.scalar("g", Row0::boolean(), "", |_| 0.0, |_, _| {});
+        b.scalar("g", Columns::boolean(), "", |_| 0.0, |_, _| {});
+        b.scalar("g", Columns::boolean(), "", |_| 0.0, |_, _| {});
     }
 }
