@@ -161,10 +161,11 @@ pub unsafe extern "C" fn pam_control_config_get(
         // SAFETY: non-NULL `name` is NUL-terminated by the contract.
         let name = unsafe { CStr::from_ptr(name) }.to_string_lossy();
         *value = config.config.get(&name).ok_or_else(|| {
-            Failure(
-                PAM_CONTROL_INVALID_ARGUMENT,
-                format!("unknown parameter `{name}`"),
-            )
+            let why = match ControllerConfig::spec(&name) {
+                Some(_) => format!("parameter `{name}` is a String, not a number"),
+                None => format!("unknown parameter `{name}`"),
+            };
+            Failure(PAM_CONTROL_INVALID_ARGUMENT, why)
         })?;
         Ok(())
     })
