@@ -17,8 +17,8 @@
 //! gravity torque and their inertia is part of the per-axis rotor inertia (pulley, bracket) \[E].
 
 #[cfg(test)]
-use nalgebra::Matrix3;
-use nalgebra::{Matrix4, Vector3, Vector4};
+use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix4, Vector4};
 use pam_kinematics::{A4_M, D3_M, JOINTS, joint_frames};
 
 /// Standard gravity, m/s²; the world frame has z up, so gravity is (0, 0, −G).
@@ -115,102 +115,154 @@ fn snapshot(q: &[f64; JOINTS], masses: &ArmMasses) -> Snapshot {
     }
 }
 
-/// A thin rod (or a point mass, `rod_coefficient` = 0) of the chain: I = c(1 − e eᵀ) about its centre.
-struct Rod {
-    /// Index of the joint whose link carries the body (joints 0..=link move it).
-    link: usize,
+type V3 = [f64; 3];
+
+#[inline(always)]
+fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+#[inline(always)]
+fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+#[inline(always)]
+fn scale(a: V3, s: f64) -> V3 {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+#[inline(always)]
+fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline(always)]
+fn cross(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The parts of one body the Kane sums need: mass, Jacobian columns, bias force and moment, and the rod
+/// inertia I = c(1 − e eᵀ) about the centre of mass (c = m L²/12, e along the rod).
+struct BodyTerms {
     mass: f64,
-    com: Vector3<f64>,
-    /// Unit vector along the rod.
-    direction: Vector3<f64>,
-    /// c = m L²/12 of the rod (its inertia across itself about the centre), kg·m².
+    /// J_v,j = z_j × (c − o_j) for the joints that move the body (the rest are unused).
+    jv: [V3; JOINTS],
+    /// m (a_bias − g).
+    force: V3,
+    /// I α_bias + ω × I ω.
+    moment: V3,
+    direction: V3,
     rod_coefficient: f64,
 }
 
-impl Rod {
-    /// I w for the rod's world-frame inertia tensor.
-    fn inertia_times(&self, w: &Vector3<f64>) -> Vector3<f64> {
-        (w - self.direction * self.direction.dot(w)) * self.rod_coefficient
+impl BodyTerms {
+    #[inline(always)]
+    fn inertia_times(&self, w: V3) -> V3 {
+        scale(
+            sub(w, scale(self.direction, dot(self.direction, w))),
+            self.rod_coefficient,
+        )
     }
 }
 
 /// The joint-space dynamics at (q, q̇): the mass matrix M(q) and the bias h = C(q, q̇)q̇ + g(q), N·m.
 ///
-/// The same Kane sums as the module header, specialised to the two bodies that move (the upper arm with
-/// its load, the forearm with its load; a point load on a rod's centre adds only to the rod's mass) and to
-/// the rod inertia I = c(1 − e eᵀ), so that no 3×3 tensor is formed: this runs in every right-hand side.
+/// The same Kane sums as the module header, specialised to what moves: two bodies (the upper arm with its
+/// load, the forearm with its load; a point load on a rod's centre adds only to the rod's mass) with the rod
+/// inertia I = c(1 − e eᵀ), so that no 3×3 tensor is formed. The shoulder's three axes meet in one point
+/// (links 1-2 have zero length, Table 2), which the recursion uses: the bias acceleration of that point is
+/// zero and the upper arm's centre has half the elbow's. This runs in every right-hand side; the tests
+/// check it against the general body sum, the potential energy and Lagrange's equations.
 pub fn mass_matrix_and_bias(
     q: &[f64; JOINTS],
     qdot: &[f64; JOINTS],
     masses: &ArmMasses,
 ) -> (Matrix4<f64>, Vector4<f64>) {
     let (joints, tip) = joint_frames(q);
-    let axes = joints.map(|j| j.axis);
-    let shoulder = joints[2].origin;
-    let elbow = joints[3].origin;
-    let upper = elbow - shoulder;
-    let fore = tip - elbow;
-    let bodies = [
-        Rod {
-            link: 2,
-            mass: masses.link_kg[2] + masses.load_upper_arm_kg,
-            com: shoulder + upper * 0.5,
-            direction: upper / D3_M,
-            rod_coefficient: masses.link_kg[2] * D3_M * D3_M / 12.0,
-        },
-        Rod {
-            link: 3,
-            mass: masses.link_kg[3] + masses.load_forearm_kg,
-            com: elbow + fore * 0.5,
-            direction: fore / A4_M,
-            rod_coefficient: masses.link_kg[3] * A4_M * A4_M / 12.0,
-        },
-    ];
-    // Outward recursion: angular velocity / bias angular acceleration of each link, bias acceleration of
-    // each joint origin (a point on both the link before and the link after it).
-    let mut omega = [Vector3::zeros(); JOINTS];
-    let mut alpha = [Vector3::zeros(); JOINTS];
-    let mut origin_acc = [Vector3::zeros(); JOINTS];
-    let mut w_prev = Vector3::zeros();
-    let mut a_prev = Vector3::zeros();
-    for i in 0..JOINTS {
-        omega[i] = w_prev + axes[i] * qdot[i];
-        alpha[i] = a_prev + w_prev.cross(&axes[i]) * qdot[i];
-        if i + 1 < JOINTS {
-            let d = joints[i + 1].origin - joints[i].origin;
-            origin_acc[i + 1] =
-                origin_acc[i] + alpha[i].cross(&d) + omega[i].cross(&omega[i].cross(&d));
-        }
-        w_prev = omega[i];
-        a_prev = alpha[i];
+    let z: [V3; JOINTS] = joints.map(|j| [j.axis.x, j.axis.y, j.axis.z]);
+    let shoulder = [joints[2].origin.x, joints[2].origin.y, joints[2].origin.z];
+    let elbow = [joints[3].origin.x, joints[3].origin.y, joints[3].origin.z];
+    let tip = [tip.x, tip.y, tip.z];
+    let upper = sub(elbow, shoulder);
+    let fore = sub(tip, elbow);
+    // Angular velocities and bias angular accelerations of links 3 and 4 (q̈ = 0).
+    let w0 = scale(z[0], qdot[0]);
+    let w1 = add(w0, scale(z[1], qdot[1]));
+    let w2 = add(w1, scale(z[2], qdot[2]));
+    let w3 = add(w2, scale(z[3], qdot[3]));
+    let a1 = scale(cross(w0, z[1]), qdot[1]);
+    let a2 = add(a1, scale(cross(w1, z[2]), qdot[2]));
+    let a3 = add(a2, scale(cross(w2, z[3]), qdot[3]));
+    // Bias accelerations: the shoulder point is fixed, the elbow turns with link 3.
+    let elbow_acc = add(cross(a2, upper), cross(w2, cross(w2, upper)));
+    let half_fore = scale(fore, 0.5);
+    let upper_com = add(shoulder, scale(upper, 0.5));
+    let fore_com = add(elbow, half_fore);
+    let fore_acc = add(
+        elbow_acc,
+        add(cross(a3, half_fore), cross(w3, cross(w3, half_fore))),
+    );
+    let gravity_up = [0.0, 0.0, GRAVITY_M_S2];
+    let mut mass = [[0.0; JOINTS]; JOINTS];
+    let mut bias = [0.0; JOINTS];
+    for (j, row) in mass.iter_mut().enumerate() {
+        row[j] = masses.rotor_kg_m2[j];
     }
-    let gravity = Vector3::new(0.0, 0.0, -GRAVITY_M_S2);
-    let mut mass = Matrix4::from_diagonal(&Vector4::from(masses.rotor_kg_m2));
-    let mut bias = Vector4::zeros();
-    for body in &bodies {
-        if body.mass == 0.0 {
+    let upper_mass = masses.link_kg[2] + masses.load_upper_arm_kg;
+    let fore_mass = masses.link_kg[3] + masses.load_forearm_kg;
+    let bodies = [
+        (2, upper_mass, upper_com, scale(elbow_acc, 0.5), w2, a2, {
+            let e = scale(upper, 1.0 / D3_M);
+            (e, masses.link_kg[2] * D3_M * D3_M / 12.0)
+        }),
+        (3, fore_mass, fore_com, fore_acc, w3, a3, {
+            let e = scale(fore, 1.0 / A4_M);
+            (e, masses.link_kg[3] * A4_M * A4_M / 12.0)
+        }),
+    ];
+    for (link, body_mass, com, acc, omega, alpha, (direction, rod_coefficient)) in bodies {
+        if body_mass == 0.0 {
             continue;
         }
-        let l = body.link;
-        let jv: [Vector3<f64>; JOINTS] =
-            std::array::from_fn(|j| axes[j].cross(&(body.com - joints[j].origin)));
-        let r = body.com - joints[l].origin;
-        let acc = origin_acc[l] + alpha[l].cross(&r) + omega[l].cross(&omega[l].cross(&r));
-        let force = (acc - gravity) * body.mass;
-        let moment = body.inertia_times(&alpha[l]) + omega[l].cross(&body.inertia_times(&omega[l]));
-        let iz: [Vector3<f64>; JOINTS] = std::array::from_fn(|j| body.inertia_times(&axes[j]));
-        for j in 0..=l {
-            bias[j] += jv[j].dot(&force) + axes[j].dot(&moment);
+        let mut terms = BodyTerms {
+            mass: body_mass,
+            jv: [[0.0; 3]; JOINTS],
+            force: scale(add(acc, gravity_up), body_mass),
+            moment: [0.0; 3],
+            direction,
+            rod_coefficient,
+        };
+        for j in 0..=link {
+            terms.jv[j] = cross(
+                z[j],
+                sub(
+                    com,
+                    [joints[j].origin.x, joints[j].origin.y, joints[j].origin.z],
+                ),
+            );
+        }
+        terms.moment = add(
+            terms.inertia_times(alpha),
+            cross(omega, terms.inertia_times(omega)),
+        );
+        for j in 0..=link {
+            bias[j] += dot(terms.jv[j], terms.force) + dot(z[j], terms.moment);
+            let iz = terms.inertia_times(z[j]);
             for k in 0..=j {
-                let m = body.mass * jv[j].dot(&jv[k]) + axes[j].dot(&iz[k]);
-                mass[(j, k)] += m;
+                let m = terms.mass * dot(terms.jv[j], terms.jv[k]) + dot(z[k], iz);
+                mass[j][k] += m;
                 if k != j {
-                    mass[(k, j)] += m;
+                    mass[k][j] += m;
                 }
             }
         }
     }
-    (mass, bias)
+    (Matrix4::from_fn(|r, c| mass[r][c]), Vector4::from(bias))
 }
 
 /// The gravity torques g(q) (the torque each joint must supply to hold the pose), N·m.

@@ -280,6 +280,10 @@ pub struct Plant {
     model: Option<Model>,
     #[serde(skip)]
     stats: IntegratorStats,
+    /// ẏ at the current state for the current parameters and external torque, from the last adaptive step
+    /// (first same as last); recomputed when missing, with the same bits.
+    #[serde(skip)]
+    end_rate: Option<Vector>,
 }
 
 impl Plant {
@@ -333,6 +337,7 @@ impl Plant {
             external_torque_n_m: [0.0; AXES],
             model: Some(m),
             stats: IntegratorStats::default(),
+            end_rate: None,
         };
         plant.sample_sensors();
         Ok(plant)
@@ -366,6 +371,7 @@ impl Plant {
             .stable_step_s()
             .min(params.max_substep_s);
         self.model = Some(Model::new(&params));
+        self.end_rate = None;
         self.params = params;
         Ok(())
     }
@@ -381,6 +387,7 @@ impl Plant {
         settings.validate()?;
         self.solver = settings;
         self.step_control = StepControl::default();
+        self.end_rate = None;
         Ok(())
     }
 
@@ -405,6 +412,9 @@ impl Plant {
                 axis: axis + 1,
                 value: torque_n_m[axis],
             });
+        }
+        if torque_n_m.map(f64::to_bits) != self.external_torque_n_m.map(f64::to_bits) {
+            self.end_rate = None;
         }
         self.external_torque_n_m = torque_n_m;
         Ok(())
@@ -460,15 +470,15 @@ impl Plant {
             time_constant_s: m.valve_time_constant_s,
         };
         let y = self.state.vector();
-        let (y, spool_end, control) = match self.solver.integrator {
+        let (y, spool_end, control, end_rate) = match self.solver.integrator {
             Integrator::Adaptive => {
                 let mut control = self.step_control;
-                let y = advance_adaptive(
+                let (y, rate) = advance_adaptive(
                     &m,
                     &self.solver,
-                    &mut control,
-                    &mut self.stats,
+                    (&mut control, &mut self.stats),
                     &y,
+                    self.end_rate.as_ref(),
                     &HeldInputs {
                         spool,
                         external_n_m: self.external_torque_n_m,
@@ -479,7 +489,7 @@ impl Plant {
                     time: self.time,
                     step_s,
                 })?;
-                (y, spool.at(dt), control)
+                (y, spool.at(dt), control, Some(rate))
             }
             Integrator::FixedRk4 => {
                 let steps = (dt / self.substep_limit_s).ceil().max(1.0);
@@ -491,7 +501,7 @@ impl Plant {
                 }
                 let (y, spool_end) =
                     advance_fixed_rk4(&m, &y, &spool, &self.external_torque_n_m, dt, steps as u64);
-                (y, spool_end, self.step_control)
+                (y, spool_end, self.step_control, None)
             }
         };
         let s = State::from_vector(&y, spool_end);
@@ -500,6 +510,7 @@ impl Plant {
         }
         self.state = s;
         self.step_control = control;
+        self.end_rate = end_rate;
         self.time += dt;
         self.sample_sensors();
         Ok(())

@@ -41,18 +41,25 @@ pub struct SolverSettings {
     pub relative_tolerance: f64,
     /// Longest step of the adaptive integrator, s (the communication step bounds it too).
     pub max_step_s: f64,
+    /// Factor on every tolerance for a step that starts or ends with a joint beyond its end stop: the
+    /// stop's stiffness kink (10⁴ N·m/rad at contact, Table 1 limits) is where the error estimate of a
+    /// smooth-solution method is least reliable, so contact is integrated more tightly (in (0, 1]).
+    pub contact_tolerance_factor: f64,
 }
 
 impl Default for SolverSettings {
     fn default() -> Self {
         Self {
             integrator: Integrator::Adaptive,
-            angle_tolerance_rad: 1e-9,
-            velocity_tolerance_rad_s: 1e-7,
-            pressure_tolerance_pa: 1e-2,
-            hysteresis_tolerance: 1e-7,
-            relative_tolerance: 1e-9,
+            // Tuned on issue 12's three accuracy tests (README "Integrator"): the velocity tolerance is the
+            // one that binds; these keep every joint angle within 5·10⁻⁷ rad of the h/100 reference.
+            angle_tolerance_rad: 2e-8,
+            velocity_tolerance_rad_s: 2e-6,
+            pressure_tolerance_pa: 1.0,
+            hysteresis_tolerance: 2e-6,
+            relative_tolerance: 2e-8,
             max_step_s: 0.05,
+            contact_tolerance_factor: 0.01,
         }
     }
 }
@@ -74,6 +81,13 @@ impl SolverSettings {
                     limit: "must be finite and > 0",
                 });
             }
+        }
+        if !(self.contact_tolerance_factor > 0.0 && self.contact_tolerance_factor <= 1.0) {
+            return Err(PlantError::InvalidSolverSetting {
+                name: "contact_tolerance_factor",
+                value: self.contact_tolerance_factor,
+                limit: "must be in (0, 1]",
+            });
         }
         if !(self.relative_tolerance.is_finite() && self.relative_tolerance >= 0.0) {
             return Err(PlantError::InvalidSolverSetting {
@@ -196,9 +210,11 @@ pub(super) struct HeldInputs {
 }
 
 impl SpoolLag {
+    /// x(t), written x₀ + (x_cmd − x₀)(1 − e^(−t/τ_v)) so that x(0) is x₀ bit for bit (the right-hand side
+    /// at the start of a step is then the one at the end of the previous step, see `advance_adaptive`).
     pub fn at(&self, t: f64) -> [f64; AXES] {
-        let decay = (-t / self.time_constant_s).exp();
-        std::array::from_fn(|i| self.set_point[i] + (self.start[i] - self.set_point[i]) * decay)
+        let progress = -(-t / self.time_constant_s).exp_m1();
+        std::array::from_fn(|i| self.start[i] + (self.set_point[i] - self.start[i]) * progress)
     }
 
     /// The times in (0, dt) at which a spool passes the centre, ascending (at most one per axis: the lag is
@@ -228,17 +244,19 @@ impl SpoolLag {
     }
 }
 
-/// Integrates y over [0, dt] with the adaptive pair; returns y(dt), or the step size at which it gave up
-/// (the error estimate stayed non-finite or too large down to 10⁻¹⁴ dt). `control` is updated in place.
+/// Integrates y over [0, dt] with the adaptive pair; returns y(dt) and ẏ there, or the step size at which
+/// it gave up (the error estimate stayed non-finite or too large down to 10⁻¹⁴ dt). `control` is updated
+/// in place. `start_rate`, if given, must be ẏ at y0 for these inputs (the last call's end rate when
+/// neither the parameters nor the external torque changed): it saves one evaluation and changes no bit.
 pub(super) fn advance_adaptive(
     model: &Model,
     settings: &SolverSettings,
-    control: &mut StepControl,
-    stats: &mut IntegratorStats,
+    (control, stats): (&mut StepControl, &mut IntegratorStats),
     y0: &Vector,
+    start_rate: Option<&Vector>,
     inputs: &HeldInputs,
     dt: f64,
-) -> Result<Vector, f64> {
+) -> Result<(Vector, Vector), f64> {
     let (spool, external) = (&inputs.spool, &inputs.external_n_m);
     let evaluations = std::cell::Cell::new(0_u64);
     let f = |t: f64, y: &Vector| {
@@ -256,7 +274,10 @@ pub(super) fn advance_adaptive(
     .min(max_step);
     let mut t = 0.0;
     let mut y = *y0;
-    let mut k1 = f(0.0, &y);
+    let mut k1 = match start_rate {
+        Some(rate) => *rate,
+        None => f(0.0, &y),
+    };
     let mut rejected = false;
     let (crossings, count) = spool.centre_crossings(dt);
     let mut steps = 0_u32;
@@ -308,6 +329,9 @@ pub(super) fn advance_adaptive(
                     error.max(ratio)
                 };
             }
+            if model.in_contact(&y) || model.in_contact(&y_new) {
+                error /= settings.contact_tolerance_factor;
+            }
             let grow = error.powf(EXPONENT);
             if error <= 1.0 {
                 let factor = (grow / control.previous_error.powf(BETA) / SAFETY)
@@ -348,7 +372,7 @@ pub(super) fn advance_adaptive(
     }
     control.next_step_s = h;
     stats.evaluations += evaluations.get();
-    Ok(y)
+    Ok((y, k1))
 }
 
 /// The extended state of the reference integrator: y and the spool positions.

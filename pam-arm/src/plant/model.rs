@@ -14,7 +14,7 @@ use crate::pneumatics::{
     GasConstants, chamber_in_out, iso6358_flow_function, pressure_rate, valve_path_conductances,
 };
 use crate::{AXES, PlantParameters};
-use nalgebra::Vector4;
+use nalgebra::Matrix4;
 
 /// Length of the integrated state vector: angles, velocities, pressures a and b, hysteresis a and b (the
 /// spool positions are not integrated: their first-order lag is solved exactly, see `integrator`).
@@ -231,6 +231,14 @@ impl Model {
         }
     }
 
+    /// Whether any joint of `y` is beyond its end stop.
+    pub fn in_contact(&self, y: &Vector) -> bool {
+        (0..AXES).any(|i| {
+            let q = y[ANGLE + i];
+            q > self.axes[i].angle_max_rad || q < self.axes[i].angle_min_rad
+        })
+    }
+
     /// Signed ISO 6358 mass flow from `p_from` to `p_to` through `conductance`, kg/s
     /// (`pneumatics::valve_mass_flow` with ρ₀√(T₀/T) cached; Eqs. 34-35 replaced).
     fn mass_flow(&self, conductance: f64, p_from: f64, p_to: f64) -> f64 {
@@ -330,16 +338,55 @@ impl Model {
         let angle: [f64; AXES] = std::array::from_fn(|i| y[ANGLE + i]);
         let velocity: [f64; AXES] = std::array::from_fn(|i| y[VELOCITY + i]);
         let (mass, bias) = mass_matrix_and_bias(&angle, &velocity, &self.masses);
-        let rhs = Vector4::from(torque) - bias;
-        let acceleration = match mass.cholesky() {
-            Some(cholesky) => cholesky.solve(&rhs),
-            None => Vector4::repeat(f64::NAN),
-        };
-        for i in 0..AXES {
-            rate[VELOCITY + i] = acceleration[i];
-        }
+        let rhs: [f64; AXES] = std::array::from_fn(|i| torque[i] - bias[i]);
+        let acceleration = solve_symmetric_positive(&mass, &rhs);
+        rate[VELOCITY..VELOCITY + AXES].copy_from_slice(&acceleration);
         rate
     }
+}
+
+/// x with M x = b for a symmetric positive-definite 4×4 M, by Cholesky (M = L Lᵀ) unrolled for the fixed
+/// size; NaN where M is not positive definite (the integrator then rejects the step). Index loops are the
+/// clearest form of the triangular recurrences.
+#[allow(clippy::needless_range_loop)]
+fn solve_symmetric_positive(m: &Matrix4<f64>, b: &[f64; AXES]) -> [f64; AXES] {
+    let mut l = [[0.0; AXES]; AXES];
+    for j in 0..AXES {
+        let mut diagonal = m[(j, j)];
+        for k in 0..j {
+            diagonal -= l[j][k] * l[j][k];
+        }
+        if diagonal.is_nan() || diagonal <= 0.0 {
+            return [f64::NAN; AXES];
+        }
+        let pivot = diagonal.sqrt();
+        l[j][j] = pivot;
+        let inverse = 1.0 / pivot;
+        for i in j + 1..AXES {
+            let mut sum = m[(i, j)];
+            for k in 0..j {
+                sum -= l[i][k] * l[j][k];
+            }
+            l[i][j] = sum * inverse;
+        }
+    }
+    let mut y = [0.0; AXES];
+    for i in 0..AXES {
+        let mut sum = b[i];
+        for k in 0..i {
+            sum -= l[i][k] * y[k];
+        }
+        y[i] = sum / l[i][i];
+    }
+    let mut x = [0.0; AXES];
+    for i in (0..AXES).rev() {
+        let mut sum = y[i];
+        for k in i + 1..AXES {
+            sum -= l[k][i] * x[k];
+        }
+        x[i] = sum / l[i][i];
+    }
+    x
 }
 
 #[cfg(test)]
@@ -349,6 +396,20 @@ mod tests {
         chamber_volume, chamber_volume_per_contraction, contraction_a, contraction_b, muscle_force,
     };
     use crate::pneumatics::valve_mass_flow;
+
+    #[test]
+    fn cholesky_solve_matches_nalgebra() {
+        let masses = Model::new(&PlantParameters::default()).masses;
+        let (m, _) = mass_matrix_and_bias(&[0.3, 0.8, -0.1, 1.2], &[0.0; AXES], &masses);
+        let b = [0.3, -1.2, 2.0, 0.7];
+        let x = solve_symmetric_positive(&m, &b);
+        let expected = m.cholesky().unwrap().solve(&nalgebra::Vector4::from(b));
+        for i in 0..AXES {
+            assert!((x[i] - expected[i]).abs() <= 1e-12 * expected[i].abs().max(1.0));
+        }
+        let singular = Matrix4::from_diagonal_element(0.0);
+        assert!(solve_symmetric_positive(&singular, &b)[0].is_nan());
+    }
 
     #[test]
     fn cached_constants_give_the_equation_functions() {

@@ -363,7 +363,7 @@ fn spool_lag_is_solved_exactly() {
     let tau = params.valve_time_constant_s;
     for i in 0..AXES {
         let target = spool_set_point(u[i], params.valve_centre_voltage);
-        let exact = target + (start[i] - target) * (-0.003 / tau).exp();
+        let exact = start[i] + (target - start[i]) * -(-0.003 / tau).exp_m1();
         assert_eq!(fast.state.spool[i], exact);
         // RK4's own error on this linear lag: about (h/τ)⁵/120 per substep, 2·10⁻⁷ here.
         let gap = (reference.state.spool[i] - exact).abs();
@@ -381,6 +381,8 @@ fn integrator_state_is_saved_and_restored() {
     assert!(control.next_step_s > 0.0);
     let mut copy: Plant = serde_json::from_str(&serde_json::to_string(&plant).unwrap()).unwrap();
     assert_eq!(copy.step_control(), control);
+    // The copy recomputes the first stage the original reuses (first same as last): same bits.
+    assert!(plant.end_rate.is_some() && copy.end_rate.is_none());
     for _ in 0..10 {
         plant.advance(u, HOLD_STEP_S).unwrap();
         copy.advance(u, HOLD_STEP_S).unwrap();
