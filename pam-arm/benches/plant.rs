@@ -1,29 +1,99 @@
-//! Cost of one simulated second of the whole arm with all four valves moving (10 ms control period,
-//! square-wave valve inputs around the holding voltages).
+//! Issue 12, item 1: CPU per 10 ms communication step of the plant, at rest and in the demo's closed loop,
+//! with the default (adaptive) integrator and with the reference RK4 it replaced.
+//!
+//! * `rest`: the arm at rest, valves at `holding_valve_inputs()`, one `advance(u, 0.01)` per iteration.
+//! * `closed loop`: the valve inputs of the demo's first trial (default robust ILC on rehabilitation
+//!   trajectory 1, 3000 samples of 10 ms, recorded once in closed loop), replayed one step per iteration
+//!   (the plant restarts from rest after the 3000th), `outputs()` read after each step as a master does.
+//! * `reference`: the same closed-loop replay with the fixed-step RK4 at its stability bound (the former
+//!   integrator; the accuracy reference at h/100 is the same code with 100× more substeps).
 use criterion::{Criterion, criterion_group, criterion_main};
-use pam_arm::{AXES, Plant, PlantParameters};
+use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
+use pam_control::{ArmController, ControllerConfig};
 use std::hint::black_box;
 
-fn one_simulated_second(c: &mut Criterion) {
-    let plant = Plant::new(PlantParameters::default()).expect("default parameters are valid");
-    let hold = plant.holding_valve_inputs();
-    c.bench_function(
-        "plant: 1 s simulated, valves moving (100 steps of 10 ms)",
-        |b| {
+const STEP_S: f64 = 0.01;
+
+/// The plant at the demo's start and the valve inputs of its first closed-loop trial.
+fn recorded_first_trial() -> (Plant, Vec<[f64; AXES]>) {
+    let mut controller = ArmController::new(ControllerConfig::default()).expect("default config");
+    let params = PlantParameters {
+        initial_angles_rad: controller.initial_angles_rad(),
+        ..PlantParameters::default()
+    };
+    let start = Plant::new(params).expect("default parameters are valid");
+    let mut plant = start.clone();
+    let inputs = (0..controller.path().len())
+        .map(|_| {
+            let u = controller
+                .step(plant.outputs().joint_angle_rad, [0.0; AXES])
+                .valve_u;
+            plant.advance(u, STEP_S).expect("finite inputs");
+            u
+        })
+        .collect();
+    (start, inputs)
+}
+
+fn with_reference_rk4(mut plant: Plant) -> Plant {
+    plant
+        .set_solver_settings(SolverSettings {
+            integrator: Integrator::FixedRk4,
+            ..SolverSettings::default()
+        })
+        .expect("valid settings");
+    plant
+}
+
+/// One replayed step per iteration, restarting from `start` at the end of the recording.
+fn replay_steps(c: &mut Criterion, name: &str, start: &Plant, inputs: &[[f64; AXES]]) {
+    let mut plant = start.clone();
+    let mut k = 0;
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            if k == inputs.len() {
+                plant = start.clone();
+                k = 0;
+            }
+            plant.advance(black_box(inputs[k]), STEP_S).expect("finite");
+            k += 1;
+            black_box(plant.outputs())
+        })
+    });
+}
+
+fn one_step(c: &mut Criterion) {
+    let rest = Plant::new(PlantParameters::default()).expect("default parameters are valid");
+    let hold = rest.holding_valve_inputs();
+    for (name, start) in [
+        ("plant: one 10 ms step at rest (adaptive)", rest.clone()),
+        (
+            "plant: one 10 ms step at rest (reference RK4)",
+            with_reference_rk4(rest.clone()),
+        ),
+    ] {
+        let mut plant = start;
+        c.bench_function(name, |b| {
             b.iter(|| {
-                let mut p = plant.clone();
-                for k in 0..100 {
-                    let swing = if (k / 25) % 2 == 0 { 1.5 } else { -1.5 };
-                    let u: [f64; AXES] = std::array::from_fn(|i| {
-                        hold[i] + swing * if i % 2 == 0 { 1.0 } else { -1.0 }
-                    });
-                    p.advance(black_box(u), 0.01).expect("finite inputs");
-                }
-                black_box(p.outputs())
+                plant.advance(black_box(hold), STEP_S).expect("finite");
+                black_box(plant.outputs())
             })
-        },
+        });
+    }
+    let (start, inputs) = recorded_first_trial();
+    replay_steps(
+        c,
+        "plant: one 10 ms step in the demo's closed loop (adaptive)",
+        &start,
+        &inputs,
+    );
+    replay_steps(
+        c,
+        "plant: one 10 ms step in the demo's closed loop (reference RK4)",
+        &with_reference_rk4(start.clone()),
+        &inputs,
     );
 }
 
-criterion_group!(benches, one_simulated_second);
+criterion_group!(benches, one_step);
 criterion_main!(benches);

@@ -146,27 +146,58 @@ fn cross(a: V3, b: V3) -> V3 {
     ]
 }
 
-/// The parts of one body the Kane sums need: mass, Jacobian columns, bias force and moment, and the rod
-/// inertia I = c(1 − e eᵀ) about the centre of mass (c = m L²/12, e along the rod).
-struct BodyTerms {
+/// One moving body: mass, centre of mass, bias acceleration of the centre, angular velocity and bias
+/// angular acceleration of its link, and the rod inertia I = c(1 − e eᵀ) about the centre (c = m L²/12,
+/// e along the rod).
+struct MovingBody {
     mass: f64,
-    /// J_v,j = z_j × (c − o_j) for the joints that move the body (the rest are unused).
-    jv: [V3; JOINTS],
-    /// m (a_bias − g).
-    force: V3,
-    /// I α_bias + ω × I ω.
-    moment: V3,
+    com: V3,
+    acceleration: V3,
+    omega: V3,
+    alpha: V3,
     direction: V3,
     rod_coefficient: f64,
 }
 
-impl BodyTerms {
+impl MovingBody {
     #[inline(always)]
     fn inertia_times(&self, w: V3) -> V3 {
         scale(
             sub(w, scale(self.direction, dot(self.direction, w))),
             self.rod_coefficient,
         )
+    }
+
+    /// Adds the body's Kane terms to M and h for the joints 0..LINKS that move it (LINKS a constant, so the
+    /// loops unroll): M_jk += m J_v,j·J_v,k + z_j·I z_k, h_j += J_v,j·m(a − g) + z_j·(I α + ω × I ω).
+    #[inline(always)]
+    fn add_to<const LINKS: usize>(
+        &self,
+        axes: &[V3; JOINTS],
+        origins: &[V3; JOINTS],
+        mass: &mut [[f64; JOINTS]; JOINTS],
+        bias: &mut [f64; JOINTS],
+    ) {
+        if self.mass == 0.0 {
+            return;
+        }
+        let force = scale(add(self.acceleration, [0.0, 0.0, GRAVITY_M_S2]), self.mass);
+        let moment = add(
+            self.inertia_times(self.alpha),
+            cross(self.omega, self.inertia_times(self.omega)),
+        );
+        let jv: [V3; LINKS] = std::array::from_fn(|j| cross(axes[j], sub(self.com, origins[j])));
+        let iz: [V3; LINKS] = std::array::from_fn(|j| self.inertia_times(axes[j]));
+        for j in 0..LINKS {
+            bias[j] += dot(jv[j], force) + dot(axes[j], moment);
+            for k in 0..=j {
+                let m = self.mass * dot(jv[j], jv[k]) + dot(axes[j], iz[k]);
+                mass[j][k] += m;
+                if k != j {
+                    mass[k][j] += m;
+                }
+            }
+        }
     }
 }
 
@@ -207,61 +238,32 @@ pub fn mass_matrix_and_bias(
         elbow_acc,
         add(cross(a3, half_fore), cross(w3, cross(w3, half_fore))),
     );
-    let gravity_up = [0.0, 0.0, GRAVITY_M_S2];
     let mut mass = [[0.0; JOINTS]; JOINTS];
     let mut bias = [0.0; JOINTS];
     for (j, row) in mass.iter_mut().enumerate() {
         row[j] = masses.rotor_kg_m2[j];
     }
-    let upper_mass = masses.link_kg[2] + masses.load_upper_arm_kg;
-    let fore_mass = masses.link_kg[3] + masses.load_forearm_kg;
-    let bodies = [
-        (2, upper_mass, upper_com, scale(elbow_acc, 0.5), w2, a2, {
-            let e = scale(upper, 1.0 / D3_M);
-            (e, masses.link_kg[2] * D3_M * D3_M / 12.0)
-        }),
-        (3, fore_mass, fore_com, fore_acc, w3, a3, {
-            let e = scale(fore, 1.0 / A4_M);
-            (e, masses.link_kg[3] * A4_M * A4_M / 12.0)
-        }),
-    ];
-    for (link, body_mass, com, acc, omega, alpha, (direction, rod_coefficient)) in bodies {
-        if body_mass == 0.0 {
-            continue;
-        }
-        let mut terms = BodyTerms {
-            mass: body_mass,
-            jv: [[0.0; 3]; JOINTS],
-            force: scale(add(acc, gravity_up), body_mass),
-            moment: [0.0; 3],
-            direction,
-            rod_coefficient,
-        };
-        for j in 0..=link {
-            terms.jv[j] = cross(
-                z[j],
-                sub(
-                    com,
-                    [joints[j].origin.x, joints[j].origin.y, joints[j].origin.z],
-                ),
-            );
-        }
-        terms.moment = add(
-            terms.inertia_times(alpha),
-            cross(omega, terms.inertia_times(omega)),
-        );
-        for j in 0..=link {
-            bias[j] += dot(terms.jv[j], terms.force) + dot(z[j], terms.moment);
-            let iz = terms.inertia_times(z[j]);
-            for k in 0..=j {
-                let m = terms.mass * dot(terms.jv[j], terms.jv[k]) + dot(z[k], iz);
-                mass[j][k] += m;
-                if k != j {
-                    mass[k][j] += m;
-                }
-            }
-        }
+    let origins: [V3; JOINTS] = joints.map(|j| [j.origin.x, j.origin.y, j.origin.z]);
+    MovingBody {
+        mass: masses.link_kg[2] + masses.load_upper_arm_kg,
+        com: upper_com,
+        acceleration: scale(elbow_acc, 0.5),
+        omega: w2,
+        alpha: a2,
+        direction: scale(upper, 1.0 / D3_M),
+        rod_coefficient: masses.link_kg[2] * D3_M * D3_M / 12.0,
     }
+    .add_to::<3>(&z, &origins, &mut mass, &mut bias);
+    MovingBody {
+        mass: masses.link_kg[3] + masses.load_forearm_kg,
+        com: fore_com,
+        acceleration: fore_acc,
+        omega: w3,
+        alpha: a3,
+        direction: scale(fore, 1.0 / A4_M),
+        rod_coefficient: masses.link_kg[3] * A4_M * A4_M / 12.0,
+    }
+    .add_to::<4>(&z, &origins, &mut mass, &mut bias);
     (Matrix4::from_fn(|r, c| mass[r][c]), Vector4::from(bias))
 }
 
