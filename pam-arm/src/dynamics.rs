@@ -146,69 +146,34 @@ fn cross(a: V3, b: V3) -> V3 {
     ]
 }
 
-/// One moving body: mass, centre of mass, bias acceleration of the centre, angular velocity and bias
-/// angular acceleration of its link, and the rod inertia I = c(1 − e eᵀ) about the centre (c = m L²/12,
-/// e along the rod).
-struct MovingBody {
-    mass: f64,
-    com: V3,
-    acceleration: V3,
-    omega: V3,
-    alpha: V3,
-    direction: V3,
-    rod_coefficient: f64,
-}
-
-impl MovingBody {
-    #[inline(always)]
-    fn inertia_times(&self, w: V3) -> V3 {
-        scale(
-            sub(w, scale(self.direction, dot(self.direction, w))),
-            self.rod_coefficient,
-        )
-    }
-
-    /// Adds the body's Kane terms to M and h for the joints 0..LINKS that move it (LINKS a constant, so the
-    /// loops unroll): M_jk += m J_v,j·J_v,k + z_j·I z_k, h_j += J_v,j·m(a − g) + z_j·(I α + ω × I ω).
-    #[inline(always)]
-    fn add_to<const LINKS: usize>(
-        &self,
-        axes: &[V3; JOINTS],
-        origins: &[V3; JOINTS],
-        mass: &mut [[f64; JOINTS]; JOINTS],
-        bias: &mut [f64; JOINTS],
-    ) {
-        if self.mass == 0.0 {
-            return;
-        }
-        let force = scale(add(self.acceleration, [0.0, 0.0, GRAVITY_M_S2]), self.mass);
-        let moment = add(
-            self.inertia_times(self.alpha),
-            cross(self.omega, self.inertia_times(self.omega)),
-        );
-        let jv: [V3; LINKS] = std::array::from_fn(|j| cross(axes[j], sub(self.com, origins[j])));
-        let iz: [V3; LINKS] = std::array::from_fn(|j| self.inertia_times(axes[j]));
-        for j in 0..LINKS {
-            bias[j] += dot(jv[j], force) + dot(axes[j], moment);
-            for k in 0..=j {
-                let m = self.mass * dot(jv[j], jv[k]) + dot(axes[j], iz[k]);
-                mass[j][k] += m;
-                if k != j {
-                    mass[k][j] += m;
-                }
-            }
-        }
-    }
+/// The bias moment I α + ω × I ω of a thin rod along the unit vector e with I = c(1 − e eᵀ):
+/// c[α − e(e·α) − (e·ω)(ω × e)] (ω × ω = 0).
+#[inline(always)]
+fn rod_bias_moment(c: f64, e: V3, omega: V3, alpha: V3) -> V3 {
+    scale(
+        sub(
+            sub(alpha, scale(e, dot(e, alpha))),
+            scale(cross(omega, e), dot(e, omega)),
+        ),
+        c,
+    )
 }
 
 /// The joint-space dynamics at (q, q̇): the mass matrix M(q) and the bias h = C(q, q̇)q̇ + g(q), N·m.
 ///
-/// The same Kane sums as the module header, specialised to what moves: two bodies (the upper arm with its
-/// load, the forearm with its load; a point load on a rod's centre adds only to the rod's mass) with the rod
-/// inertia I = c(1 − e eᵀ), so that no 3×3 tensor is formed. The shoulder's three axes meet in one point
-/// (links 1-2 have zero length, Table 2), which the recursion uses: the bias acceleration of that point is
-/// zero and the upper arm's centre has half the elbow's. This runs in every right-hand side; the tests
-/// check it against the general body sum, the potential energy and Lagrange's equations.
+/// The Kane sums of the module header, specialised to what moves and written in dot products: two bodies
+/// (the upper arm with its load, the forearm with its load: a point load on a rod's centre only adds to the
+/// rod's mass), rod inertias I = c(1 − e eᵀ), and the shoulder's three axes meeting in one point (links 1-2
+/// have zero length, Table 2), which is also where the upper arm starts. With
+/// (a × b)·(c × d) = (a·c)(b·d) − (a·d)(b·c):
+/// * upper arm, centre (d₃/2)e: M_jk += (m d₃²/4 + c)(z_j·z_k − (e·z_j)(e·z_k)) for j, k ≤ 3;
+/// * forearm, centre p = d₃e + (a₄/2)f, r₄ = (a₄/2)f from the elbow: m(z_j×r_j)·(z_k×r_k) + c(z_j·z_k −
+///   (f·z_j)(f·z_k)), with r_j = p for the shoulder joints;
+/// * h_j = Σ z_j·(r_j × m(a − g) + I α + ω × I ω), the bias accelerations a, α (q̈ = 0) from the outward
+///   recursion, the shoulder point fixed.
+///
+/// This runs in every right-hand side; the tests check it against the general body sum with full inertia
+/// tensors, the gradient of the potential energy and Lagrange's equations by finite differences.
 pub fn mass_matrix_and_bias(
     q: &[f64; JOINTS],
     qdot: &[f64; JOINTS],
@@ -221,6 +186,8 @@ pub fn mass_matrix_and_bias(
     let tip = [tip.x, tip.y, tip.z];
     let upper = sub(elbow, shoulder);
     let fore = sub(tip, elbow);
+    let e = scale(upper, 1.0 / D3_M);
+    let f = scale(fore, 1.0 / A4_M);
     // Angular velocities and bias angular accelerations of links 3 and 4 (q̈ = 0).
     let w0 = scale(z[0], qdot[0]);
     let w1 = add(w0, scale(z[1], qdot[1]));
@@ -232,38 +199,70 @@ pub fn mass_matrix_and_bias(
     // Bias accelerations: the shoulder point is fixed, the elbow turns with link 3.
     let elbow_acc = add(cross(a2, upper), cross(w2, cross(w2, upper)));
     let half_fore = scale(fore, 0.5);
-    let upper_com = add(shoulder, scale(upper, 0.5));
-    let fore_com = add(elbow, half_fore);
+    let fore_centre = add(upper, half_fore); // from the shoulder
     let fore_acc = add(
         elbow_acc,
         add(cross(a3, half_fore), cross(w3, cross(w3, half_fore))),
     );
+    let upper_mass = masses.link_kg[2] + masses.load_upper_arm_kg;
+    let fore_mass = masses.link_kg[3] + masses.load_forearm_kg;
+    let upper_rod = masses.link_kg[2] * D3_M * D3_M / 12.0;
+    let fore_rod = masses.link_kg[3] * A4_M * A4_M / 12.0;
+    let gravity_up = [0.0, 0.0, GRAVITY_M_S2];
+
+    let mut g = [[1.0; JOINTS]; JOINTS];
+    for j in 0..JOINTS {
+        for k in 0..j {
+            g[j][k] = dot(z[j], z[k]);
+            g[k][j] = g[j][k];
+        }
+    }
+    let s: [f64; JOINTS] = std::array::from_fn(|j| dot(e, z[j]));
+    let t: [f64; JOINTS] = std::array::from_fn(|j| dot(f, z[j]));
+    let u: [f64; JOINTS] = std::array::from_fn(|j| dot(fore_centre, z[j]));
+    let upper_coefficient = upper_mass * D3_M * D3_M / 4.0 + upper_rod;
+    let centre_squared = dot(fore_centre, fore_centre);
+    let centre_dot_r4 = dot(fore_centre, half_fore);
+    let half = 0.5 * A4_M;
+
     let mut mass = [[0.0; JOINTS]; JOINTS];
-    let mut bias = [0.0; JOINTS];
-    for (j, row) in mass.iter_mut().enumerate() {
-        row[j] = masses.rotor_kg_m2[j];
+    for j in 0..JOINTS {
+        for k in 0..=j {
+            let mut m = fore_rod * (g[j][k] - t[j] * t[k]);
+            if j < 3 {
+                // both shoulder joints: r_j = r_k = p
+                m += upper_coefficient * (g[j][k] - s[j] * s[k])
+                    + fore_mass * (g[j][k] * centre_squared - u[j] * u[k]);
+            } else if k < 3 {
+                // (z_k × p)·(z₄ × r₄) = (z_k·z₄)(p·r₄) − (z_k·r₄)(p·z₄), z_k·r₄ = (a₄/2) t_k
+                m += fore_mass * (g[j][k] * centre_dot_r4 - half * t[k] * u[3]);
+            } else {
+                m += fore_mass * half * half * (1.0 - t[3] * t[3]);
+            }
+            mass[j][k] = m;
+            mass[k][j] = m;
+        }
+        mass[j][j] += masses.rotor_kg_m2[j];
     }
-    let origins: [V3; JOINTS] = joints.map(|j| [j.origin.x, j.origin.y, j.origin.z]);
-    MovingBody {
-        mass: masses.link_kg[2] + masses.load_upper_arm_kg,
-        com: upper_com,
-        acceleration: scale(elbow_acc, 0.5),
-        omega: w2,
-        alpha: a2,
-        direction: scale(upper, 1.0 / D3_M),
-        rod_coefficient: masses.link_kg[2] * D3_M * D3_M / 12.0,
-    }
-    .add_to::<3>(&z, &origins, &mut mass, &mut bias);
-    MovingBody {
-        mass: masses.link_kg[3] + masses.load_forearm_kg,
-        com: fore_com,
-        acceleration: fore_acc,
-        omega: w3,
-        alpha: a3,
-        direction: scale(fore, 1.0 / A4_M),
-        rod_coefficient: masses.link_kg[3] * A4_M * A4_M / 12.0,
-    }
-    .add_to::<4>(&z, &origins, &mut mass, &mut bias);
+
+    let upper_force = scale(add(scale(elbow_acc, 0.5), gravity_up), upper_mass);
+    let fore_force = scale(add(fore_acc, gravity_up), fore_mass);
+    let upper_moment = add(
+        cross(scale(upper, 0.5), upper_force),
+        rod_bias_moment(upper_rod, e, w2, a2),
+    );
+    let fore_rod_moment = rod_bias_moment(fore_rod, f, w3, a3);
+    let shoulder_moment = add(
+        upper_moment,
+        add(cross(fore_centre, fore_force), fore_rod_moment),
+    );
+    let elbow_moment = add(cross(half_fore, fore_force), fore_rod_moment);
+    let bias = [
+        dot(z[0], shoulder_moment),
+        dot(z[1], shoulder_moment),
+        dot(z[2], shoulder_moment),
+        dot(z[3], elbow_moment),
+    ];
     (Matrix4::from_fn(|r, c| mass[r][c]), Vector4::from(bias))
 }
 

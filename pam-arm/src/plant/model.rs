@@ -9,9 +9,9 @@
 use crate::dynamics::{ArmMasses, mass_matrix_and_bias};
 use crate::hysteresis::{bouc_wen_rate, hysteresis_factor};
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
-use crate::plant::{end_stop_torque, friction_torque};
+use crate::plant::end_stop_torque;
 use crate::pneumatics::{
-    GasConstants, chamber_in_out, iso6358_flow_function, pressure_rate, valve_path_conductances,
+    GasConstants, chamber_in_out, iso6358_flow_function, valve_path_conductances,
 };
 use crate::{AXES, PlantParameters};
 use nalgebra::Matrix4;
@@ -84,7 +84,11 @@ pub(super) struct Model {
     sonic_conductance: f64,
     leakage_conductance: f64,
     pub valve_time_constant_s: f64,
-    friction_smoothing_rad_s: f64,
+    friction_smoothing_inverse: f64,
+    /// R T.
+    gas_rt: f64,
+    /// a/(3k) of the volume law.
+    volume_coefficient: f64,
     end_stop_stiffness: f64,
     end_stop_damping: f64,
     spring_preload_n: f64,
@@ -139,7 +143,9 @@ impl Model {
             sonic_conductance: p.valve_sonic_conductance,
             leakage_conductance: p.valve_leakage_conductance,
             valve_time_constant_s: p.valve_time_constant_s,
-            friction_smoothing_rad_s: p.friction_smoothing_rad_s,
+            friction_smoothing_inverse: 1.0 / p.friction_smoothing_rad_s,
+            gas_rt: p.gas_constant_j_kg_k * p.gas_temperature_k,
+            volume_coefficient: muscle.a / (3.0 * muscle.k),
             end_stop_stiffness: p.end_stop_stiffness_n_m_rad,
             end_stop_damping: p.end_stop_damping_n_m_s,
             spring_preload_n: p.spring_preload_n,
@@ -184,7 +190,7 @@ impl Model {
         let pneumatic = (m.area_m2 * gauge_pa * shape).max(0.0) * factor;
         let tension_n = (pneumatic + m.passive_stiffness_n * (-kappa).max(0.0)).max(0.0);
         let rest = self.axes[i].rest_volume_m3;
-        let volume_m3 = rest * (1.0 + m.a * (1.0 - s * s * s) / (3.0 * m.k) - m.b * clamped)
+        let volume_m3 = rest * (1.0 + self.volume_coefficient * (1.0 - s * s * s) - m.b * clamped)
             + self.dead_volume_m3;
         let volume_per_contraction_m3 = if (-MAX_STRETCH..=kappa_max).contains(&kappa) {
             rest * shape
@@ -277,14 +283,19 @@ impl Model {
             self.mass_flow(fill, self.supply_pa, pressure),
             self.mass_flow(vent, pressure, self.atmosphere_pa),
         );
-        pressure_rate(
-            pressure,
-            muscle.volume_m3,
-            muscle.volume_per_contraction_m3 * contraction_rate,
-            m_in,
-            m_out,
-            &self.gas,
-        )
+        // `pneumatics::pressure_rate` over one division.
+        let gas = &self.gas;
+        (self.gas_rt * (gas.alpha_in * m_in - gas.alpha_out * m_out)
+            - gas.alpha * pressure * muscle.volume_per_contraction_m3 * contraction_rate)
+            / muscle.volume_m3
+    }
+
+    /// Viscous plus tanh-smoothed Coulomb friction, N·m (`plant::friction_torque`, with 1/ω_s cached and
+    /// tanh x = e/(e + 2), e = expm1(2x), on |x| ≤ 20, where tanh rounds to ±1 beyond).
+    fn friction(&self, axis: &Axis, velocity: f64) -> f64 {
+        let x = (velocity * self.friction_smoothing_inverse).clamp(-20.0, 20.0);
+        let e = (2.0 * x).exp_m1();
+        -axis.viscous * velocity - axis.coulomb * (e / (e + 2.0))
     }
 
     /// ẏ = f(y) for spool positions `spool` (exact, a function of time given by the integrator) and the
@@ -304,7 +315,7 @@ impl Model {
             let forces =
                 self.axis_forces(i, q, (pa, pb), (y[HYSTERESIS_A + i], y[HYSTERESIS_B + i]));
             torque[i] = forces.torque
-                + friction_torque(axis.viscous, axis.coulomb, self.friction_smoothing_rad_s, v)
+                + self.friction(axis, v)
                 + end_stop_torque(
                     q,
                     v,
@@ -395,7 +406,8 @@ mod tests {
     use crate::muscle::{
         chamber_volume, chamber_volume_per_contraction, contraction_a, contraction_b, muscle_force,
     };
-    use crate::pneumatics::valve_mass_flow;
+    use crate::plant::friction_torque;
+    use crate::pneumatics::{pressure_rate, valve_mass_flow};
 
     #[test]
     fn cholesky_solve_matches_nalgebra() {
@@ -442,6 +454,39 @@ mod tests {
                 }
             }
         }
+        for i in 0..AXES {
+            for v in [
+                -3.0, -0.2, -1e-3, -1e-9, 0.0, 1e-9, 1e-3, 0.04, 0.2, 3.0, 1e3,
+            ] {
+                let exact = friction_torque(
+                    p.viscous_friction_n_m_s[i],
+                    p.coulomb_friction_n_m[i],
+                    p.friction_smoothing_rad_s,
+                    v,
+                );
+                let fast = model.friction(&model.axes[i], v);
+                assert!(
+                    (exact - fast).abs() <= 1e-15 * exact.abs().max(1e-3),
+                    "{v}: {exact} vs {fast}"
+                );
+            }
+        }
+        // A sealed chamber (no flow) that is compressed: only the volume term of Eq. 31.
+        let muscle = model.muscle(3, 0.1, 3.0e5, 0.0);
+        let (pressure, rate) = (4.0e5, 0.3);
+        let exact = pressure_rate(
+            pressure,
+            muscle.volume_m3,
+            muscle.volume_per_contraction_m3 * rate,
+            0.0,
+            0.0,
+            &model.gas,
+        );
+        let fast = model.chamber_pressure_rate(pressure, 0.0, 0.0, &muscle, rate);
+        assert!(
+            (fast - exact).abs() <= 1e-12 * exact.abs(),
+            "{fast} vs {exact}"
+        );
         for (c, from, to) in [
             (3.3e-9, 6.0e5, 1.0e5),
             (3.3e-9, 6.0e5, 4.0e5),

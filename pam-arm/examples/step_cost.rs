@@ -1,0 +1,141 @@
+//! CPU time per 10 ms communication step of the plant (issue 12, item 1), measured as this thread's time
+//! on the CPU (Linux `/proc/thread-self/schedstat`, so a loaded machine does not inflate it as it does a
+//! wall clock), at rest and over the demo's first closed-loop trial; `--accuracy` adds the angle error
+//! against the reference RK4 at h/100 on the valve step, the end-stop contact and the trial (~2 min).
+//!
+//! `cargo run --release -p pam-arm --example step_cost [-- --accuracy]`
+use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
+use pam_control::{ArmController, ControllerConfig};
+use std::time::Instant;
+
+const STEP_S: f64 = 0.01;
+
+/// CPU time of this thread, ns (wall time where schedstat is missing).
+fn cpu_ns(wall: &Instant) -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .unwrap_or_else(|| wall.elapsed().as_nanos() as f64)
+}
+
+fn reference(params: &PlantParameters, divisor: f64) -> Plant {
+    let h = Plant::new(params.clone()).unwrap().substep_limit_s();
+    let mut plant = Plant::new(PlantParameters {
+        max_substep_s: h / divisor,
+        ..params.clone()
+    })
+    .unwrap();
+    plant
+        .set_solver_settings(SolverSettings {
+            integrator: Integrator::FixedRk4,
+            ..SolverSettings::default()
+        })
+        .unwrap();
+    plant
+}
+
+/// Mean CPU µs per step over `repeats` runs of `inputs` from `start`, and evaluations per step.
+fn cost(start: &Plant, inputs: &[[f64; AXES]], repeats: usize) -> (f64, f64) {
+    let wall = Instant::now();
+    let mut evaluations = 0;
+    let before = cpu_ns(&wall);
+    for _ in 0..repeats {
+        let mut plant = start.clone();
+        for u in inputs {
+            plant.advance(*u, STEP_S).unwrap();
+            std::hint::black_box(plant.outputs());
+        }
+        evaluations += plant.integrator_stats().evaluations;
+    }
+    let steps = (repeats * inputs.len()) as f64;
+    (
+        (cpu_ns(&wall) - before) / steps / 1e3,
+        evaluations as f64 / steps,
+    )
+}
+
+fn angles(mut plant: Plant, inputs: &[[f64; AXES]]) -> Vec<[f64; AXES]> {
+    inputs
+        .iter()
+        .map(|u| {
+            plant.advance(*u, STEP_S).unwrap();
+            plant.outputs().joint_angle_rad
+        })
+        .collect()
+}
+
+fn max_error(start: &Plant, params: &PlantParameters, inputs: &[[f64; AXES]]) -> f64 {
+    let fast = angles(start.clone(), inputs);
+    let slow = angles(reference(params, 100.0), inputs);
+    fast.iter()
+        .zip(&slow)
+        .flat_map(|(a, b)| (0..AXES).map(move |i| (a[i] - b[i]).abs()))
+        .fold(0.0, f64::max)
+}
+
+fn main() {
+    let accuracy = std::env::args().any(|a| a == "--accuracy");
+    let mut controller = ArmController::new(ControllerConfig::default()).unwrap();
+    let demo = PlantParameters {
+        initial_angles_rad: controller.initial_angles_rad(),
+        ..PlantParameters::default()
+    };
+    let start = Plant::new(demo.clone()).unwrap();
+    let mut plant = start.clone();
+    let trial: Vec<[f64; AXES]> = (0..controller.path().len())
+        .map(|_| {
+            let u = controller
+                .step(plant.outputs().joint_angle_rad, [0.0; AXES])
+                .valve_u;
+            plant.advance(u, STEP_S).unwrap();
+            u
+        })
+        .collect();
+    let rest = vec![start.holding_valve_inputs(); 3000];
+    // `pamsim run dist/pam_arm_plant.fmu`: the valves at their 5 V start values for 600 s.
+    let centred = vec![[5.0; AXES]; 60_000];
+    let rk4 = {
+        let mut p = start.clone();
+        p.set_solver_settings(SolverSettings {
+            integrator: Integrator::FixedRk4,
+            ..SolverSettings::default()
+        })
+        .unwrap();
+        p
+    };
+    println!("| case | integrator | CPU µs per 10 ms step | RHS evaluations per step |");
+    println!("|---|---|---|---|");
+    for (case, inputs, repeats) in [
+        ("at rest (holding inputs)", &rest, 10),
+        ("demo closed loop, trial 1 (replayed)", &trial, 10),
+        ("valves centred (5 V), 600 s", &centred, 1),
+    ] {
+        let (us, evaluations) = cost(&start, inputs, repeats);
+        println!("| {case} | adaptive DP5(4) | {us:.2} | {evaluations:.2} |");
+        let rk4_inputs = &inputs[..inputs.len().min(3000)];
+        let (us, _) = cost(&rk4, rk4_inputs, 1);
+        println!("| {case} | reference RK4 (h = 0.49 ms) | {us:.1} | 84 |");
+    }
+    if accuracy {
+        println!("\n| test | max angle error vs RK4 h/100, rad |\n|---|---|");
+        let default = PlantParameters::default();
+        let valve = Plant::new(default.clone()).unwrap();
+        let mut step = valve.holding_valve_inputs();
+        step[3] = 7.0;
+        step[1] = 4.0;
+        let error = max_error(&valve, &default, &vec![step; 200]);
+        println!("| valve step (axis 4 to 7 V, axis 2 to 4 V), 2 s | {error:.2e} |");
+        let stop_params = PlantParameters {
+            initial_angles_rad: [11.0_f64, 33.0, 18.0, 95.0].map(f64::to_radians),
+            ..default
+        };
+        let stop = Plant::new(stop_params.clone()).unwrap();
+        let mut u = stop.holding_valve_inputs();
+        u[2] = 10.0;
+        u[3] = 10.0;
+        let error = max_error(&stop, &stop_params, &vec![u; 100]);
+        println!("| end-stop contact (axes 3-4 driven into the upper stops), 1 s | {error:.2e} |");
+        let error = max_error(&start, &demo, &trial);
+        println!("| demo's first trial, 30 s closed loop (inputs replayed) | {error:.2e} |");
+    }
+}
