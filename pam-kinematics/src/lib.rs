@@ -130,6 +130,47 @@ pub struct JointFrame {
     pub axis: Vector3<f64>,
 }
 
+/// (sin x, cos x), within 2.3·10⁻¹⁶ of `f64::sin_cos` (tested on |x| ≤ 20), for the chain's hot path:
+/// fdlibm's kernels (`__kernel_sin`, `__kernel_cos`, minimax on [−π/4, π/4]) after a Cody-Waite reduction
+/// by π/2 in two parts, used for |x| < 10⁶ (|n| < 2²⁰); larger or non-finite x go to `f64::sin_cos`.
+/// Inlined, it has no call, no rounding-mode save and no large-argument path (callgrind: the chain with
+/// its four sines and cosines fell from about 600 to 450 instructions).
+pub fn sin_cos_reduced(x: f64) -> (f64, f64) {
+    const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
+    // fdlibm's constants, as its source gives them (hex words). π/2 = PIO2_HI + PIO2_LO, PIO2_HI with 33
+    // significant bits (so n·PIO2_HI is exact for |n| < 2²⁰).
+    const PIO2_HI: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+    const PIO2_LO: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
+    const S1: f64 = f64::from_bits(0xBFC5_5555_5555_5549);
+    const S2: f64 = f64::from_bits(0x3F81_1111_1110_F8A6);
+    const S3: f64 = f64::from_bits(0xBF2A_01A0_19C1_61D5);
+    const S4: f64 = f64::from_bits(0x3EC7_1DE3_57B1_FE7D);
+    const S5: f64 = f64::from_bits(0xBE5A_E5E6_8A2B_9CEB);
+    const S6: f64 = f64::from_bits(0x3DE5_D93A_5ACF_D57C);
+    const C1: f64 = f64::from_bits(0x3FA5_5555_5555_554C);
+    const C2: f64 = f64::from_bits(0xBF56_C16C_16C1_5177);
+    const C3: f64 = f64::from_bits(0x3EFA_01A0_19CB_1590);
+    const C4: f64 = f64::from_bits(0xBE92_7E4F_809C_52AD);
+    const C5: f64 = f64::from_bits(0x3E21_EE9E_BDB4_B1C4);
+    const C6: f64 = f64::from_bits(0xBDA8_FAE9_BE88_38D4);
+    if x.is_nan() || x.abs() >= 1.0e6 {
+        return x.sin_cos();
+    }
+    // Round to nearest by the 1.5·2⁵² shift (|x·2/π| < 2⁵¹), without a libm call.
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let n = (x * FRAC_2_PI + SHIFT) - SHIFT;
+    let y = (x - n * PIO2_HI) - n * PIO2_LO;
+    let z = y * y;
+    let sin = y + y * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    let cos = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    match (n as i64).rem_euclid(4) {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
+    }
+}
+
 /// sin α and cos α of Table 2's twists (±90°, 0) as exact numbers: `f64::sin_cos(FRAC_PI_2)` gives a
 /// cosine of 6·10⁻¹⁷ instead of 0, and recomputing it on every call is what made the chain slow.
 const DH_TWIST_SIN_COS: [(f64, f64); JOINTS] = [(1.0, 0.0), (-1.0, 0.0), (1.0, 0.0), (0.0, 1.0)];
@@ -162,14 +203,23 @@ pub fn joint_frames(q: &[f64; JOINTS]) -> ([JointFrame; JOINTS], Vector3<f64>) {
             axis: world(JOINT_SIGN * z),
         };
         let row = &DH_TABLE[i];
-        let (st, ct) = theta[i].sin_cos();
-        let (sa, ca) = DH_TWIST_SIN_COS[i];
-        // ^{i-1}A_i = Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α) (Eq. 1).
+        let (st, ct) = sin_cos_reduced(theta[i]);
+        // ^{i-1}A_i = Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α) (Eq. 1), with Table 2's twists (±90°, 0)
+        // and offsets (d only on row 3, a only on row 4) written out: multiplying by their exact zeros
+        // would still cost, floating point cannot drop them.
         let x_new = x * ct + y * st;
         let y_rot = y * ct - x * st;
-        let y_new = y_rot * ca + z * sa;
-        let z_new = z * ca - y_rot * sa;
-        origin += z * row.d + x_new * row.a;
+        let (y_new, z_new) = match DH_TWIST_SIN_COS[i] {
+            (1.0, _) => (z, -y_rot),
+            (-1.0, _) => (-z, y_rot),
+            _ => (y_rot, z),
+        };
+        if row.d != 0.0 {
+            origin += z * row.d;
+        }
+        if row.a != 0.0 {
+            origin += x_new * row.a;
+        }
         x = x_new;
         y = y_new;
         z = z_new;
@@ -254,6 +304,27 @@ mod tests {
             err2 < 0.005,
             "trajectory 2 start misses by {err2} m: {tip2}"
         );
+    }
+
+    #[test]
+    fn reduced_sin_cos_matches_libm() {
+        let mut worst = 0.0_f64;
+        for k in -200_000..=200_000 {
+            let x = f64::from(k) * 1.0e-4 + 1.0e-9 * f64::from(k % 7);
+            let (s, c) = sin_cos_reduced(x);
+            let (s0, c0) = x.sin_cos();
+            worst = worst.max((s - s0).abs()).max((c - c0).abs());
+        }
+        assert!(worst <= 2.3e-16, "largest difference {worst}");
+        for x in [1.0e5, -3.0e5, 1.0e7, f64::INFINITY, f64::NAN] {
+            let (s, c) = sin_cos_reduced(x);
+            let (s0, c0) = x.sin_cos();
+            assert!(
+                (s - s0).abs() <= 1e-9 || (s.is_nan() && s0.is_nan()),
+                "{x}: {s} vs {s0}"
+            );
+            assert!((c - c0).abs() <= 1e-9 || (c.is_nan() && c0.is_nan()));
+        }
     }
 
     #[test]

@@ -184,14 +184,17 @@ const MIN_RATIO: f64 = 0.2;
 const MAX_RATIO: f64 = 10.0;
 
 /// y + h Σ aᵢ kᵢ.
+#[inline(always)]
 fn combine<const K: usize>(y: &Vector, h: f64, terms: [(f64, &Vector); K]) -> Vector {
-    std::array::from_fn(|n| {
+    let mut out = [0.0; N];
+    for n in 0..N {
         let mut sum = 0.0;
         for (a, k) in &terms {
             sum += a * k[n];
         }
-        y[n] + h * sum
-    })
+        out[n] = y[n] + h * sum;
+    }
+    out
 }
 
 /// The spool lag solved exactly: x(t) = x_cmd + (x₀ − x_cmd) e^(−t/τ_v) (PHYSICS.md 2b, τ_v ẋ = x_cmd − x).
