@@ -7,12 +7,52 @@
 //!   (the plant restarts from rest after the 3000th), `outputs()` read after each step as a master does.
 //! * `reference`: the same closed-loop replay with the fixed-step RK4 at its stability bound (the former
 //!   integrator; the accuracy reference at h/100 is the same code with 100× more substeps).
+//!
+//! Issue 12 asks for CPU time, so the measurement is this thread's time on the CPU
+//! (`CLOCK_THREAD_CPUTIME_ID` through the `cpu-time` crate): on a shared machine a wall clock also counts
+//! the time other processes held the core.
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
 use pam_control::{ArmController, ControllerConfig};
 use std::hint::black_box;
 
 const STEP_S: f64 = 0.01;
+
+/// CPU time of the benchmarking thread, ns.
+struct ThreadCpuTime;
+
+static WALL: WallTime = WallTime;
+
+impl Measurement for ThreadCpuTime {
+    type Intermediate = cpu_time::ThreadTime;
+    type Value = f64;
+
+    fn start(&self) -> Self::Intermediate {
+        cpu_time::ThreadTime::now()
+    }
+
+    fn end(&self, start: Self::Intermediate) -> f64 {
+        start.elapsed().as_nanos() as f64
+    }
+
+    fn add(&self, a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+
+    fn zero(&self) -> f64 {
+        0.0
+    }
+
+    fn to_f64(&self, value: &f64) -> f64 {
+        *value
+    }
+
+    fn formatter(&self) -> &dyn ValueFormatter {
+        // Nanoseconds, as the wall clock's values: its formatter prints them.
+        WALL.formatter()
+    }
+}
 
 /// The plant at the demo's start and the valve inputs of its first closed-loop trial.
 fn recorded_first_trial() -> (Plant, Vec<[f64; AXES]>) {
@@ -46,7 +86,12 @@ fn with_reference_rk4(mut plant: Plant) -> Plant {
 }
 
 /// One replayed step per iteration, restarting from `start` at the end of the recording.
-fn replay_steps(c: &mut Criterion, name: &str, start: &Plant, inputs: &[[f64; AXES]]) {
+fn replay_steps(
+    c: &mut Criterion<ThreadCpuTime>,
+    name: &str,
+    start: &Plant,
+    inputs: &[[f64; AXES]],
+) {
     let mut plant = start.clone();
     let mut k = 0;
     c.bench_function(name, |b| {
@@ -62,7 +107,7 @@ fn replay_steps(c: &mut Criterion, name: &str, start: &Plant, inputs: &[[f64; AX
     });
 }
 
-fn one_step(c: &mut Criterion) {
+fn one_step(c: &mut Criterion<ThreadCpuTime>) {
     let rest = Plant::new(PlantParameters::default()).expect("default parameters are valid");
     let hold = rest.holding_valve_inputs();
     for (name, start) in [
@@ -95,5 +140,9 @@ fn one_step(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, one_step);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(ThreadCpuTime);
+    targets = one_step
+}
 criterion_main!(benches);

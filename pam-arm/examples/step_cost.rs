@@ -1,22 +1,13 @@
 //! CPU time per 10 ms communication step of the plant (issue 12, item 1), measured as this thread's time
-//! on the CPU (Linux `/proc/thread-self/schedstat`, so a loaded machine does not inflate it as it does a
-//! wall clock), at rest and over the demo's first closed-loop trial; `--accuracy` adds the angle error
-//! against the reference RK4 at h/100 on the valve step, the end-stop contact and the trial (~2 min).
+//! on the CPU (`CLOCK_THREAD_CPUTIME_ID`, so a loaded machine does not inflate it as it does a wall clock),
+//! at rest and over the demo's first closed-loop trial; `--accuracy` adds the angle error against the
+//! reference RK4 at h/100 on the valve step, the end-stop contact and the trial (~1 min).
 //!
 //! `cargo run --release -p pam-arm --example step_cost [-- --accuracy]`
 use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
 use pam_control::{ArmController, ControllerConfig};
-use std::time::Instant;
 
 const STEP_S: f64 = 0.01;
-
-/// CPU time of this thread, ns (wall time where schedstat is missing).
-fn cpu_ns(wall: &Instant) -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
-        .unwrap_or_else(|| wall.elapsed().as_nanos() as f64)
-}
 
 fn reference(params: &PlantParameters, divisor: f64) -> Plant {
     let h = Plant::new(params.clone()).unwrap().substep_limit_s();
@@ -36,9 +27,8 @@ fn reference(params: &PlantParameters, divisor: f64) -> Plant {
 
 /// Mean CPU µs per step over `repeats` runs of `inputs` from `start`, and evaluations per step.
 fn cost(start: &Plant, inputs: &[[f64; AXES]], repeats: usize) -> (f64, f64) {
-    let wall = Instant::now();
+    let clock = cpu_time::ThreadTime::now();
     let mut evaluations = 0;
-    let before = cpu_ns(&wall);
     for _ in 0..repeats {
         let mut plant = start.clone();
         for u in inputs {
@@ -49,7 +39,7 @@ fn cost(start: &Plant, inputs: &[[f64; AXES]], repeats: usize) -> (f64, f64) {
     }
     let steps = (repeats * inputs.len()) as f64;
     (
-        (cpu_ns(&wall) - before) / steps / 1e3,
+        clock.elapsed().as_secs_f64() / steps * 1e6,
         evaluations as f64 / steps,
     )
 }
