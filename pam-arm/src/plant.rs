@@ -283,6 +283,10 @@ pub struct Plant {
     model: Option<Model>,
     #[serde(skip)]
     stats: IntegratorStats,
+    /// ẏ at the current state for the current parameters and external torque, from the last adaptive step
+    /// (first same as last); recomputed when missing, with the same bits.
+    #[serde(skip)]
+    end_rate: Option<Vector>,
 }
 
 impl Plant {
@@ -340,6 +344,7 @@ impl Plant {
             disturbances,
             model: Some(m),
             stats: IntegratorStats::default(),
+            end_rate: None,
         };
         plant.sample_sensors();
         Ok(plant)
@@ -373,6 +378,7 @@ impl Plant {
             .stable_step_s()
             .min(params.max_substep_s);
         self.model = Some(model_with_drift(&params, &self.disturbances));
+        self.end_rate = None;
         self.params = params;
         Ok(())
     }
@@ -388,6 +394,7 @@ impl Plant {
         settings.validate()?;
         self.solver = settings;
         self.step_control = StepControl::default();
+        self.end_rate = None;
         Ok(())
     }
 
@@ -412,6 +419,9 @@ impl Plant {
                 axis: axis + 1,
                 value: torque_n_m[axis],
             });
+        }
+        if torque_n_m.map(f64::to_bits) != self.external_torque_n_m.map(f64::to_bits) {
+            self.end_rate = None;
         }
         self.external_torque_n_m = torque_n_m;
         Ok(())
@@ -466,7 +476,13 @@ impl Plant {
         // The disturbances held over this call (README "Disturbances"); all off: the inputs unchanged.
         let mut disturbances = self.disturbances;
         let held = disturbances.step(&self.params, valve_u, self.time, dt);
-        let model = match (disturbances.drifted_parameters(&self.params), self.model) {
+        let drifted = disturbances.drifted_parameters(&self.params);
+        // The rate saved at the end of the last call (first-same-as-last) is valid only when the right-hand
+        // side is the same function as then: no drifted model, supply offset or interaction torque.
+        let same_rhs = drifted.is_none()
+            && held.supply_offset_pa == 0.0
+            && held.interaction_torque_n_m.iter().all(|&t| t == 0.0);
+        let model = match (drifted, self.model) {
             (Some(drifted), _) => Model::new(&drifted),
             (None, Some(m)) => m,
             (None, None) => *self.model.insert(Model::new(&self.params)),
@@ -483,15 +499,15 @@ impl Plant {
             time_constant_s: m.valve_time_constant_s,
         };
         let y = self.state.vector();
-        let (y, spool_end, control) = match self.solver.integrator {
+        let (y, spool_end, control, end_rate) = match self.solver.integrator {
             Integrator::Adaptive => {
                 let mut control = self.step_control;
-                let y = advance_adaptive(
+                let (y, rate) = advance_adaptive(
                     &m,
                     &self.solver,
-                    &mut control,
-                    &mut self.stats,
+                    (&mut control, &mut self.stats),
                     &y,
+                    self.end_rate.as_ref().filter(|_| same_rhs),
                     &HeldInputs {
                         spool,
                         external_n_m: external,
@@ -502,7 +518,7 @@ impl Plant {
                     time: self.time,
                     step_s,
                 })?;
-                (y, spool.at(dt), control)
+                (y, spool.at(dt), control, Some(rate))
             }
             Integrator::FixedRk4 => {
                 let steps = (dt / self.substep_limit_s).ceil().max(1.0);
@@ -513,7 +529,7 @@ impl Plant {
                     });
                 }
                 let (y, spool_end) = advance_fixed_rk4(&m, &y, &spool, &external, dt, steps as u64);
-                (y, spool_end, self.step_control)
+                (y, spool_end, self.step_control, None)
             }
         };
         let s = State::from_vector(&y, spool_end);
@@ -534,6 +550,7 @@ impl Plant {
         self.model = Some(model);
         self.state = s;
         self.step_control = control;
+        self.end_rate = end_rate;
         self.time += dt;
         self.sample_sensors();
         Ok(())
