@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{b32b5474-407d-797a-445d-b751c6d2d36b}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{e905a5e9-dd35-892a-af5e-fd46549a19de}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_plant" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -68,7 +68,9 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
-    <Unit name="Pa.s/kg"/>
+    <Unit name="Pa.s/kg">
+      <BaseUnit m="-1" s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, steps and other events of the instance"/>
@@ -407,7 +409,7 @@
     <ScalarVariable name="noise_seed" valueReference="0" description="[S] seed of the sensor-noise generator" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1592598562"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.dead_band" valueReference="106" description="[E; fittable] half-width of the valve spool's dead band around the centre voltage: no spool motion for |u - u_w| below it" causality="parameter" variability="tunable">
+    <ScalarVariable name="valve.dead_band" valueReference="106" description="[E; fittable] half-width of the valve spool's dead band around the centre voltage: no spool motion while the command is closer than this to it" causality="parameter" variability="tunable">
       <Real unit="V" min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="valve.hysteresis" valueReference="107" description="[E; fittable] width of the valve's hysteresis (play) loop on the command" causality="parameter" variability="tunable">
