@@ -275,7 +275,8 @@ pub struct Plant {
     step_control: StepControl,
     /// External joint torque added to the right-hand side (disturbances), N·m; held until changed.
     external_torque_n_m: [f64; AXES],
-    /// The constants of the equations, rebuilt from `params` (not saved: derived).
+    /// The constants of the equations, derived from `params` (not saved). Whatever changes `params` must
+    /// call [`parameters_changed`](Self::parameters_changed), or this and `end_rate` go stale.
     #[serde(skip)]
     model: Option<Model>,
     #[serde(skip)]
@@ -370,10 +371,17 @@ impl Plant {
         self.substep_limit_s = StiffnessBound::of(&params)
             .stable_step_s()
             .min(params.max_substep_s);
-        self.model = Some(Model::new(&params));
-        self.end_rate = None;
         self.params = params;
+        self.parameters_changed();
         Ok(())
+    }
+
+    /// Rebuilds what is derived from the parameters (the equations' constants) and drops the cached
+    /// first stage of the next step. To be called after any change of `params` (e.g. a disturbance that
+    /// moves the supply pressure once per `advance`).
+    fn parameters_changed(&mut self) {
+        self.model = Some(Model::new(&self.params));
+        self.end_rate = None;
     }
 
     /// The integrator and its tolerances.
