@@ -278,15 +278,35 @@ pub struct Plant {
     external_torque_n_m: [f64; AXES],
     /// The non-repeatable disturbances (`crate::disturbances`), saved with the state.
     disturbances: Disturbances,
-    /// The constants of the equations, rebuilt from `params` (not saved: derived).
+    /// The constants of the equations, derived from `params` (not saved). Whatever changes `params` must
+    /// call [`parameters_changed`](Self::parameters_changed), or this and `end_rate` go stale.
     #[serde(skip)]
     model: Option<Model>,
     #[serde(skip)]
     stats: IntegratorStats,
-    /// ẏ at the current state for the current parameters and external torque, from the last adaptive step
-    /// (first same as last); recomputed when missing, with the same bits.
+    /// ẏ at the current state from the last adaptive step (first same as last), with what the right-hand
+    /// side saw there; reused only when the next call's model and external torque are the same bits, else
+    /// recomputed (the same bits either way).
     #[serde(skip)]
-    end_rate: Option<Vector>,
+    end_rate: Option<(Vector, RateKey)>,
+}
+
+/// What, besides the state, the right-hand side at the end of a step depended on and a disturbance may
+/// change from one `advance` to the next: the supply pressure and the external torque (bits). (With the
+/// drift on, the model's constants are rebuilt every call and the end rate is not kept at all.)
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct RateKey {
+    supply_bits: u64,
+    external_bits: [u64; AXES],
+}
+
+impl RateKey {
+    fn of(model: &Model, external: &[f64; AXES]) -> Self {
+        Self {
+            supply_bits: model.supply_pa.to_bits(),
+            external_bits: external.map(f64::to_bits),
+        }
+    }
 }
 
 impl Plant {
@@ -377,10 +397,17 @@ impl Plant {
         self.substep_limit_s = StiffnessBound::of(&params)
             .stable_step_s()
             .min(params.max_substep_s);
-        self.model = Some(model_with_drift(&params, &self.disturbances));
-        self.end_rate = None;
         self.params = params;
+        self.parameters_changed();
         Ok(())
+    }
+
+    /// Rebuilds what is derived from the parameters (the equations' constants) and drops the cached
+    /// first stage of the next step. To be called after any change of `params` (e.g. a disturbance that
+    /// moves the supply pressure once per `advance`).
+    fn parameters_changed(&mut self) {
+        self.model = Some(model_with_drift(&self.params, &self.disturbances));
+        self.end_rate = None;
     }
 
     /// The integrator and its tolerances.
@@ -477,11 +504,7 @@ impl Plant {
         let mut disturbances = self.disturbances;
         let held = disturbances.step(&self.params, valve_u, self.time, dt);
         let drifted = disturbances.drifted_parameters(&self.params);
-        // The rate saved at the end of the last call (first-same-as-last) is valid only when the right-hand
-        // side is the same function as then: no drifted model, supply offset or interaction torque.
-        let same_rhs = drifted.is_none()
-            && held.supply_offset_pa == 0.0
-            && held.interaction_torque_n_m.iter().all(|&t| t == 0.0);
+        let reusable = drifted.is_none();
         let model = match (drifted, self.model) {
             (Some(drifted), _) => Model::new(&drifted),
             (None, Some(m)) => m,
@@ -499,6 +522,12 @@ impl Plant {
             time_constant_s: m.valve_time_constant_s,
         };
         let y = self.state.vector();
+        let key = RateKey::of(&m, &external);
+        let start_rate = self
+            .end_rate
+            .as_ref()
+            .filter(|(_, k)| reusable && *k == key)
+            .map(|(rate, _)| rate);
         let (y, spool_end, control, end_rate) = match self.solver.integrator {
             Integrator::Adaptive => {
                 let mut control = self.step_control;
@@ -507,7 +536,7 @@ impl Plant {
                     &self.solver,
                     (&mut control, &mut self.stats),
                     &y,
-                    self.end_rate.as_ref().filter(|_| same_rhs),
+                    start_rate,
                     &HeldInputs {
                         spool,
                         external_n_m: external,
@@ -518,7 +547,7 @@ impl Plant {
                     time: self.time,
                     step_s,
                 })?;
-                (y, spool.at(dt), control, Some(rate))
+                (y, spool.at(dt), control, reusable.then_some((rate, key)))
             }
             Integrator::FixedRk4 => {
                 let steps = (dt / self.substep_limit_s).ceil().max(1.0);
