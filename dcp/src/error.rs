@@ -1,5 +1,6 @@
 //! Errors of the master and slave runtimes.
 
+use std::net::SocketAddr;
 use std::time::Duration;
 
 use crate::pdu::DecodeError;
@@ -40,6 +41,31 @@ pub enum DcpError {
         /// ERROR_HANDLING or ERROR_RESOLVED.
         state: StateId,
         /// From INF_error, `NONE` when it could not be asked.
+        error_code: ErrorCode,
+    },
+    /// The slave refused a request in a state other than the one it needs, and is not on its
+    /// way there.
+    #[error(
+        "slave refused {request} with {error_code}: it is in {state}, the request needs {expected}"
+    )]
+    RefusedInState {
+        /// The refused request.
+        request: PduType,
+        /// Why.
+        error_code: ErrorCode,
+        /// The slave's state (from INF_state).
+        state: StateId,
+        /// The state the request needs.
+        expected: StateId,
+    },
+    /// The slave refused STC_register because it is not ALIVE: another master holds it.
+    #[error(
+        "the DCP slave at {slave} refused STC_register with {error_code}: it is registered to another master (it accepts a new one when that master deregisters, or when its watchdog has heard nothing from it for twice the heartbeat interval)"
+    )]
+    SlaveBusy {
+        /// The slave's control address.
+        slave: SocketAddr,
+        /// The NACK's code.
         error_code: ErrorCode,
     },
     /// The call does not fit the state the master believes the slave is in.

@@ -42,6 +42,9 @@ pub use dcpx::DcpSlaveDescription;
 pub use error::DcpError;
 pub use master::{DcpMaster, MasterConfig, MasterStats, Outputs};
 pub use pdu::{DecodeError, NetworkInfo, Pdu, Uuid};
-pub use slave::{DcpSlave, SlaveHandle, SlaveModel, SlaveSetup, SlaveStats, StepsRange, Variable};
+pub use slave::{
+    AllowedMaster, DEFAULT_TRANSITION, DcpSlave, SlaveHandle, SlaveModel, SlaveSetup, SlaveStats,
+    StepsRange, Variable,
+};
 pub use transport::FaultConfig;
 pub use types::{DataType, ErrorCode, OpMode, PduType, Scope, StateId, TransportProtocol};

@@ -6,12 +6,24 @@
 //! instead of NACKing it, so lost or reordered datagrams are repaired without ever executing a
 //! request twice. Every DAT_input_output carries its own sequence id; the master accepts only
 //! the output DAT whose id matches the step it asked for, so stale data is never returned.
+//!
+//! DCP 1.0 state machine: PREPARING, CONFIGURING, INITIALIZING, SENDING_I, SYNCHRONIZING,
+//! COMPUTING, SENDING_D and STOPPING are states the slave leaves on its own time. After the ACK
+//! of a request that enters one, the master waits for the slave's NTF_state_changed to the
+//! state that follows it, and asks with INF_state every `retry_interval` while no such
+//! notification has come (it may be lost: NTFs are not retransmitted), all within `timeout`
+//! (the error names the state waited for and the last one seen). Only then does it send the
+//! next request. A request refused with PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE or
+//! INVALID_STATE_ID (a slave still between states, e.g. a notification that came early out of
+//! order) makes the master ask the state, wait for the one the request needs, and send it again;
+//! INVALID_SEQUENCE_ID resynchronizes to the `exp_seq_id` the slave names.
 
 use std::net::{IpAddr, Ipv4Addr, SocketAddr};
 use std::time::{Duration, Instant};
 
 use crate::error::DcpError;
 use crate::pdu::{NetworkInfo, Pdu, Uuid, f64_values};
+use crate::state;
 use crate::transport::{FaultConfig, FaultCounts, Link, MAX_DATAGRAM};
 use crate::types::{DataType, ErrorCode, OpMode, PduType, Scope, StateId};
 
@@ -104,6 +116,10 @@ pub struct MasterStats {
     pub invalid_ignored: u64,
     /// STC_do_step refused because the step's inputs had not arrived; inputs resent.
     pub inputs_resent: u64,
+    /// Requests sent again after the slave refused them while it was still between states.
+    pub resent_after_transition: u64,
+    /// INF_state polls sent because the notification of a state change did not come in time.
+    pub state_polls: u64,
     /// Completed NRT steps.
     pub steps: u64,
 }
@@ -127,6 +143,8 @@ pub struct DcpMaster {
     input_seq: u16,
     expected_output_seq: u16,
     last_notified: Option<StateId>,
+    /// States announced since the last state-changing request was sent.
+    notified: Vec<StateId>,
     pending_output: Option<Outputs>,
     stats: MasterStats,
     buf: Vec<u8>,
@@ -158,6 +176,7 @@ impl DcpMaster {
             input_seq: 0,
             expected_output_seq: 0,
             last_notified: None,
+            notified: Vec::new(),
             pending_output: None,
             stats: MasterStats::default(),
             buf: vec![0; MAX_DATAGRAM],
@@ -217,6 +236,9 @@ impl DcpMaster {
         if check_state(self.state, &STOPPABLE).is_ok() {
             self.stop()?;
         }
+        if self.state == StateId::ALIVE {
+            return Ok(());
+        }
         self.deregister()
     }
 
@@ -230,7 +252,9 @@ impl DcpMaster {
             self.config.op_mode,
             self.config.slave_id,
         );
-        self.command(StateId::CONFIGURATION, |seq| Pdu::StcRegister {
+        let seq = self.next_seq;
+        self.next_seq = self.next_seq.wrapping_add(1);
+        let pdu = Pdu::StcRegister {
             pdu_seq_id: seq,
             receiver: id,
             state_id: StateId::ALIVE,
@@ -238,7 +262,30 @@ impl DcpMaster {
             op_mode: mode,
             major_version: 1,
             minor_version: 0,
-        })
+        };
+        match self.exchange(&pdu, None, false)?.0 {
+            Pdu::RspAck { .. } => {
+                self.state = StateId::CONFIGURATION;
+                Ok(())
+            }
+            Pdu::RspNack {
+                error_code: error_code @ ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE,
+                ..
+            } => Err(DcpError::SlaveBusy {
+                slave: self.config.slave,
+                error_code,
+            }),
+            Pdu::RspNack {
+                error_code,
+                exp_seq_id,
+                ..
+            } => Err(DcpError::Nack {
+                request: PduType::STC_register,
+                error_code,
+                exp_seq_id,
+            }),
+            other => Err(self.unexpected(PduType::STC_register, other)),
+        }
     }
 
     /// The CFG PDUs for time resolution, inputs, outputs, steps, scopes and network
@@ -326,30 +373,40 @@ impl DcpMaster {
 
     /// STC_prepare: CONFIGURATION → PREPARED (the slave checks the configuration is complete).
     pub fn prepare(&mut self) -> Result<(), DcpError> {
-        self.stc_simple(
-            "prepare",
-            StateId::CONFIGURATION,
-            StateId::PREPARED,
-            |seq, r, s| Pdu::StcPrepare {
+        self.expect_state("prepare", &[StateId::CONFIGURATION])?;
+        let id = self.config.slave_id;
+        self.change_state(
+            Transition::via(
+                StateId::CONFIGURATION,
+                StateId::PREPARING,
+                StateId::PREPARED,
+            ),
+            None,
+            false,
+            |seq| Pdu::StcPrepare {
                 pdu_seq_id: seq,
-                receiver: r,
-                state_id: s,
+                receiver: id,
+                state_id: StateId::CONFIGURATION,
             },
         )
+        .map(drop)
     }
 
     /// STC_configure: PREPARED → CONFIGURED.
     pub fn configure(&mut self) -> Result<(), DcpError> {
-        self.stc_simple(
-            "configure",
-            StateId::PREPARED,
-            StateId::CONFIGURED,
-            |seq, r, s| Pdu::StcConfigure {
+        self.expect_state("configure", &[StateId::PREPARED])?;
+        let id = self.config.slave_id;
+        self.change_state(
+            Transition::via(StateId::PREPARED, StateId::CONFIGURING, StateId::CONFIGURED),
+            None,
+            false,
+            |seq| Pdu::StcConfigure {
                 pdu_seq_id: seq,
-                receiver: r,
-                state_id: s,
+                receiver: id,
+                state_id: StateId::PREPARED,
             },
         )
+        .map(drop)
     }
 
     /// DAT(inputs), STC_initialize, STC_send_outputs: CONFIGURED → … → CONFIGURED, returning
@@ -358,15 +415,25 @@ impl DcpMaster {
         self.expect_state("initialize", &[StateId::CONFIGURED])?;
         let dat = self.input_dat(inputs)?;
         let id = self.config.slave_id;
-        self.ack_with_inputs(dat.as_deref(), |seq| Pdu::StcInitialize {
-            pdu_seq_id: seq,
-            receiver: id,
-            state_id: StateId::CONFIGURED,
-        })?;
-        self.state = StateId::INITIALIZED;
-        let outputs = self.send_outputs(StateId::INITIALIZED)?;
-        self.state = StateId::CONFIGURED;
-        Ok(outputs)
+        self.change_state(
+            Transition::via(
+                StateId::CONFIGURED,
+                StateId::INITIALIZING,
+                StateId::INITIALIZED,
+            ),
+            dat.as_deref(),
+            false,
+            |seq| Pdu::StcInitialize {
+                pdu_seq_id: seq,
+                receiver: id,
+                state_id: StateId::CONFIGURED,
+            },
+        )?;
+        self.send_outputs(Transition::via(
+            StateId::INITIALIZED,
+            StateId::SENDING_I,
+            StateId::CONFIGURED,
+        ))
     }
 
     /// STC_run twice: CONFIGURED → SYNCHRONIZING → SYNCHRONIZED → RUNNING. `start_time` is
@@ -375,26 +442,36 @@ impl DcpMaster {
         self.expect_state("run", &[StateId::CONFIGURED, StateId::SYNCHRONIZED])?;
         let id = self.config.slave_id;
         if self.state == StateId::CONFIGURED {
-            self.command(StateId::SYNCHRONIZING, |seq| Pdu::StcRun {
+            let now_s = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_secs() as i64)
+                .unwrap_or(0);
+            let mut transition = Transition::via(
+                StateId::CONFIGURED,
+                StateId::SYNCHRONIZING,
+                StateId::SYNCHRONIZED,
+            );
+            transition.wait =
+                Some(Duration::from_secs((start_time - now_s).max(0) as u64) + self.config.timeout);
+            self.change_state(transition, None, false, |seq| Pdu::StcRun {
                 pdu_seq_id: seq,
                 receiver: id,
                 state_id: StateId::CONFIGURED,
                 start_time,
             })?;
-            let now_s = std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_secs() as i64)
-                .unwrap_or(0);
-            let wait =
-                Duration::from_secs((start_time - now_s).max(0) as u64) + self.config.timeout;
-            self.wait_for_state(StateId::SYNCHRONIZED, wait)?;
         }
-        self.command(StateId::RUNNING, |seq| Pdu::StcRun {
-            pdu_seq_id: seq,
-            receiver: id,
-            state_id: StateId::SYNCHRONIZED,
-            start_time: 0,
-        })
+        self.change_state(
+            Transition::direct(StateId::SYNCHRONIZED, StateId::RUNNING),
+            None,
+            false,
+            |seq| Pdu::StcRun {
+                pdu_seq_id: seq,
+                receiver: id,
+                state_id: StateId::SYNCHRONIZED,
+                start_time: 0,
+            },
+        )
+        .map(drop)
     }
 
     /// One NRT lock-step: DAT(inputs), STC_do_step, STC_send_outputs, and the output DAT whose
@@ -415,15 +492,22 @@ impl DcpMaster {
         let origin = self.state;
         let dat = self.input_dat(inputs)?;
         let id = self.config.slave_id;
-        self.ack_with_inputs(dat.as_deref(), |seq| Pdu::StcDoStep {
-            pdu_seq_id: seq,
-            receiver: id,
-            state_id: origin,
-            steps,
-        })?;
-        self.state = StateId::COMPUTED;
-        let outputs = self.send_outputs(StateId::COMPUTED)?;
-        self.state = origin;
+        self.change_state(
+            Transition::via(origin, StateId::COMPUTING, StateId::COMPUTED),
+            dat.as_deref(),
+            false,
+            |seq| Pdu::StcDoStep {
+                pdu_seq_id: seq,
+                receiver: id,
+                state_id: origin,
+                steps,
+            },
+        )?;
+        let outputs = self.send_outputs(Transition::via(
+            StateId::COMPUTED,
+            StateId::SENDING_D,
+            origin,
+        ))?;
         self.stats.steps += 1;
         Ok(outputs)
     }
@@ -464,14 +548,34 @@ impl DcpMaster {
     /// STC_stop: → STOPPING → STOPPED (the slave puts its model in its safe state).
     pub fn stop(&mut self) -> Result<(), DcpError> {
         self.expect_state("stop", &STOPPABLE)?;
-        let (id, state) = (self.config.slave_id, self.state);
-        self.command(StateId::STOPPED, |seq| Pdu::StcStop {
-            pdu_seq_id: seq,
-            receiver: id,
-            state_id: state,
-        })?;
-        // In SRT the slave may have been between states; confirm.
-        self.wait_for_state(StateId::STOPPED, self.config.timeout)
+        let id = self.config.slave_id;
+        let mut from = self.state;
+        let mut attempts = 0;
+        loop {
+            let result = self.change_state(
+                Transition::via(from, StateId::STOPPING, StateId::STOPPED),
+                None,
+                false,
+                |seq| Pdu::StcStop {
+                    pdu_seq_id: seq,
+                    receiver: id,
+                    state_id: from,
+                },
+            );
+            match result {
+                Ok(_) => return Ok(()),
+                // STC_stop is accepted in every state from PREPARING to SENDING_D, and carries
+                // the current one: when the slave had moved on (SRT, or a step in flight), stop
+                // it from where it is.
+                Err(DcpError::RefusedInState { state, .. })
+                    if attempts < 3 && check_state(state, &STOPPABLE).is_ok() =>
+                {
+                    from = state;
+                    attempts += 1;
+                }
+                Err(e) => return Err(e),
+            }
+        }
     }
 
     /// STC_reset: STOPPED or ERROR_RESOLVED → CONFIGURATION (configuration cleared). The
@@ -479,17 +583,32 @@ impl DcpMaster {
     pub fn reset(&mut self) -> Result<(), DcpError> {
         self.expect_state("reset", &[StateId::STOPPED, StateId::ERROR_RESOLVED])?;
         let (id, state) = (self.config.slave_id, self.state);
-        self.command(StateId::CONFIGURATION, |seq| Pdu::StcReset {
-            pdu_seq_id: seq,
-            receiver: id,
-            state_id: state,
-        })?;
+        self.change_state(
+            Transition::direct(state, StateId::CONFIGURATION),
+            None,
+            false,
+            |seq| Pdu::StcReset {
+                pdu_seq_id: seq,
+                receiver: id,
+                state_id: state,
+            },
+        )?;
         self.reset_data_counters();
         Ok(())
     }
 
     /// STC_deregister: STOPPED, CONFIGURATION or ERROR_RESOLVED → ALIVE.
     pub fn deregister(&mut self) -> Result<(), DcpError> {
+        if self.state == StateId::ERROR_HANDLING {
+            // The slave leaves ERROR_HANDLING on its own; deregister from ERROR_RESOLVED.
+            let wait = self.config.timeout;
+            self.await_state(
+                PduType::INF_state,
+                StateId::ERROR_HANDLING,
+                StateId::ERROR_RESOLVED,
+                wait,
+            )?;
+        }
         self.expect_state(
             "deregister",
             &[
@@ -499,11 +618,17 @@ impl DcpMaster {
             ],
         )?;
         let (id, state) = (self.config.slave_id, self.state);
-        self.command(StateId::ALIVE, |seq| Pdu::StcDeregister {
-            pdu_seq_id: seq,
-            receiver: id,
-            state_id: state,
-        })
+        self.change_state(
+            Transition::direct(state, StateId::ALIVE),
+            None,
+            false,
+            |seq| Pdu::StcDeregister {
+                pdu_seq_id: seq,
+                receiver: id,
+                state_id: state,
+            },
+        )
+        .map(drop)
     }
 
     /// INF_state: asks the slave its state (also serves as heartbeat for the slave's
@@ -609,120 +734,203 @@ impl DcpMaster {
             .map_err(|e| DcpError::io(format!("sending to slave {to}"), e))
     }
 
-    fn stc_simple(
-        &mut self,
-        operation: &'static str,
-        from: StateId,
-        to: StateId,
-        build: impl Fn(u16, u8, StateId) -> Pdu,
-    ) -> Result<(), DcpError> {
-        self.expect_state(operation, &[from])?;
-        let id = self.config.slave_id;
-        self.command(to, |seq| build(seq, id, from))
-    }
-
-    /// A request that must be acknowledged, after which the slave is in `then`.
-    fn command(&mut self, then: StateId, build: impl FnOnce(u16) -> Pdu) -> Result<(), DcpError> {
-        let seq = self.next_seq;
-        let pdu = build(seq);
-        let kind = pdu.pdu_type();
-        self.next_seq = self.next_seq.wrapping_add(1);
-        let (rsp, _) = self.exchange(&pdu, None, false)?;
-        self.interpret_ack(kind, rsp)?;
-        self.state = then;
-        Ok(())
-    }
-
-    /// A CFG request that must be acknowledged.
-    fn accepted(&mut self, build: impl FnOnce(u16) -> Pdu) -> Result<(), DcpError> {
+    /// A CFG request that must be acknowledged (no state change).
+    fn accepted(&mut self, build: impl Fn(u16) -> Pdu) -> Result<(), DcpError> {
         let state = self.state;
-        self.command(state, build)
+        self.change_state(Transition::direct(state, state), None, false, build)
+            .map(drop)
     }
 
-    /// Sends the input DAT, then the request (STC_initialize, STC_do_step) that consumes it.
-    /// When the slave NACKs because the inputs have not arrived (PROTOCOL_ERROR_GENERIC), the
-    /// DAT (same sequence id) and a new request are sent again, within one `timeout`.
-    fn ack_with_inputs(
-        &mut self,
-        dat: Option<&[u8]>,
-        build: impl Fn(u16) -> Pdu,
-    ) -> Result<(), DcpError> {
-        let deadline = Instant::now() + self.config.timeout;
-        loop {
-            if let Some(dat) = dat {
-                self.send_input(dat)?;
-            }
-            let kind = build(0).pdu_type();
-            match self.expect_ack(kind, &build, dat) {
-                Ok(()) => return Ok(()),
-                Err(DcpError::Nack {
-                    error_code: ErrorCode::PROTOCOL_ERROR_GENERIC,
-                    ..
-                }) if dat.is_some() && Instant::now() < deadline => {
-                    self.stats.inputs_resent += 1;
-                }
-                Err(e) => return Err(e),
-            }
-        }
-    }
-
-    fn expect_ack(
-        &mut self,
-        kind: PduType,
-        build: impl FnOnce(u16) -> Pdu,
-        companion: Option<&[u8]>,
-    ) -> Result<(), DcpError> {
-        let seq = self.next_seq;
-        let pdu = build(seq);
-        debug_assert_eq!(pdu.pdu_type(), kind);
-        self.next_seq = self.next_seq.wrapping_add(1);
-        let (rsp, _) = self.exchange(&pdu, companion, false)?;
-        self.interpret_ack(kind, rsp)
-    }
-
-    fn send_outputs(&mut self, state: StateId) -> Result<Vec<f64>, DcpError> {
+    /// STC_send_outputs and the output DAT it brings.
+    fn send_outputs(&mut self, transition: Transition) -> Result<Vec<f64>, DcpError> {
         let id = self.config.slave_id;
-        let seq = self.next_seq;
-        let pdu = Pdu::StcSendOutputs {
+        let from = transition.from;
+        let want = !self.config.outputs.is_empty();
+        let outputs = self.change_state(transition, None, want, |seq| Pdu::StcSendOutputs {
             pdu_seq_id: seq,
             receiver: id,
-            state_id: state,
-        };
-        self.next_seq = self.next_seq.wrapping_add(1);
-        let want = !self.config.outputs.is_empty();
-        let (rsp, outputs) = self.exchange(&pdu, None, want)?;
-        self.interpret_ack(PduType::STC_send_outputs, rsp)?;
+            state_id: from,
+        })?;
         Ok(outputs.map(|o| o.values).unwrap_or_default())
     }
 
-    fn interpret_ack(&mut self, kind: PduType, rsp: Pdu) -> Result<(), DcpError> {
-        match rsp {
-            Pdu::RspAck { .. } => Ok(()),
-            Pdu::RspNack {
-                error_code,
-                exp_seq_id,
-                ..
-            } => Err(self.nack_error(kind, error_code, exp_seq_id)),
-            other => Err(self.unexpected(kind, other)),
+    /// Sends a request that moves the slave from `transition.from` (after `inputs`, the DAT it
+    /// consumes, if any) until it is acknowledged, then waits for `transition.to`.
+    ///
+    /// NACKs by their code: PROTOCOL_ERROR_GENERIC with inputs (they had not arrived): the DAT
+    /// and a new request again. PDU_NOT_ALLOWED_IN_THIS_STATE, INVALID_STATE_ID or
+    /// STATE_TRANSITION_IN_PROGRESS: ask the state; a slave in an error state is
+    /// [`DcpError::SlaveFailed`]; one still between states is waited for, then the request is
+    /// sent again; any other state is [`DcpError::RefusedInState`]. INVALID_SEQUENCE_ID: continue
+    /// from the slave's `exp_seq_id`. Anything else: [`DcpError::Nack`]. All within one timeout.
+    fn change_state(
+        &mut self,
+        transition: Transition,
+        inputs: Option<&[u8]>,
+        want_output: bool,
+        build: impl Fn(u16) -> Pdu,
+    ) -> Result<Option<Outputs>, DcpError> {
+        let deadline = Instant::now() + self.config.timeout;
+        let outputs = loop {
+            if let Some(dat) = inputs {
+                self.send_input(dat)?;
+            }
+            let seq = self.next_seq;
+            let pdu = build(seq);
+            let kind = pdu.pdu_type();
+            self.next_seq = self.next_seq.wrapping_add(1);
+            self.notified.clear();
+            let (rsp, outputs) = self.exchange(&pdu, inputs, want_output)?;
+            let (error_code, exp_seq_id) = match rsp {
+                Pdu::RspAck { .. } => break outputs,
+                Pdu::RspNack {
+                    error_code,
+                    exp_seq_id,
+                    ..
+                } => (error_code, exp_seq_id),
+                other => return Err(self.unexpected(kind, other)),
+            };
+            let in_time = Instant::now() < deadline;
+            match error_code {
+                ErrorCode::PROTOCOL_ERROR_GENERIC if inputs.is_some() && in_time => {
+                    self.stats.inputs_resent += 1;
+                }
+                ErrorCode::INVALID_SEQUENCE_ID if in_time && exp_seq_id != seq => {
+                    self.next_seq = exp_seq_id;
+                }
+                ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE
+                | ErrorCode::INVALID_STATE_ID
+                | ErrorCode::PROTOCOL_ERROR_STATE_TRANSITION_IN_PROGRESS => {
+                    let state = self.query_state()?;
+                    if is_error_state(state) {
+                        return Err(self.failed(state));
+                    }
+                    let left = deadline.saturating_duration_since(Instant::now());
+                    if !left.is_zero() && state == transition.from {
+                        // It arrived there meanwhile.
+                    } else if !left.is_zero() && state::is_transient(state, self.config.op_mode) {
+                        self.await_state(kind, state, transition.from, left)?;
+                    } else {
+                        return Err(DcpError::RefusedInState {
+                            request: kind,
+                            error_code,
+                            state,
+                            expected: transition.from,
+                        });
+                    }
+                    self.stats.resent_after_transition += 1;
+                }
+                _ => return Err(self.nack_error(kind, error_code, exp_seq_id)),
+            }
+        };
+        match transition.via {
+            Some(via) => {
+                let kind = build(0).pdu_type();
+                let wait = transition.wait.unwrap_or(self.config.timeout);
+                self.await_state(kind, via, transition.to, wait)?;
+            }
+            None => self.state = transition.to,
+        }
+        Ok(outputs)
+    }
+
+    /// After the ACK of `request`, the slave is in the intermediate state `via`: waits until
+    /// it announces `to` (NTF_state_changed), asking with INF_state every `retry_interval`
+    /// while no such notification has come, for at most `wait`.
+    fn await_state(
+        &mut self,
+        request: PduType,
+        via: StateId,
+        to: StateId,
+        wait: Duration,
+    ) -> Result<(), DcpError> {
+        let start = Instant::now();
+        let deadline = start + wait;
+        let mut seen = via;
+        let mut next_poll = start + self.config.retry_interval;
+        self.state = via;
+        loop {
+            if self.notified.contains(&to) {
+                self.state = to;
+                return Ok(());
+            }
+            if let Some(&failed) = self.notified.iter().find(|s| is_error_state(**s)) {
+                return Err(self.failed(failed));
+            }
+            if let Some(&last) = self.notified.last() {
+                seen = last;
+            }
+            let now = Instant::now();
+            if now >= deadline {
+                return Err(DcpError::Timeout {
+                    waiting_for: format!("slave state {to} after {request} (last seen {seen})"),
+                    after: now - start,
+                });
+            }
+            if now >= next_poll {
+                // The notification is late or was lost (NTFs are not retransmitted): ask.
+                self.stats.state_polls += 1;
+                let state = match self.query_state() {
+                    Ok(state) => state,
+                    Err(DcpError::Timeout { after, .. }) => {
+                        return Err(DcpError::Timeout {
+                            waiting_for: format!(
+                                "slave state {to} after {request} (last seen {seen}; no answer to INF_state)"
+                            ),
+                            after: (now - start) + after,
+                        });
+                    }
+                    Err(e) => return Err(e),
+                };
+                if state == to {
+                    return Ok(());
+                }
+                if is_error_state(state) {
+                    return Err(self.failed(state));
+                }
+                if !state::is_transient(state, self.config.op_mode) {
+                    return Err(DcpError::Protocol(format!(
+                        "waited for slave state {to} after {request}, but the slave is in {state}"
+                    )));
+                }
+                seen = state;
+                self.state = via;
+                next_poll = Instant::now() + self.config.retry_interval;
+            }
+            let wait = next_poll
+                .min(deadline)
+                .saturating_duration_since(Instant::now());
+            if let Some(pdu) = self.recv(wait)? {
+                self.absorb(pdu, self.config.op_mode != OpMode::NRT);
+            }
         }
     }
 
-    fn nack_error(&mut self, request: PduType, error_code: ErrorCode, exp_seq_id: u16) -> DcpError {
-        if matches!(
-            error_code,
-            ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE | ErrorCode::INVALID_STATE_ID
-        ) {
-            // Find out why: a slave that fell into its error state is the usual reason.
-            if let Ok(state) = self.query_state()
-                && matches!(state, StateId::ERROR_HANDLING | StateId::ERROR_RESOLVED)
-            {
-                let code = self.query_error().unwrap_or(ErrorCode::NONE);
-                return DcpError::SlaveFailed {
-                    state,
-                    error_code: code,
-                };
+    /// The slave is in an error state: ask why.
+    /// ERROR_HANDLING is left on the slave's own time: the error is reported once the slave is
+    /// in ERROR_RESOLVED (where it takes STC_reset or STC_deregister), or after the timeout.
+    fn failed(&mut self, mut state: StateId) -> DcpError {
+        let deadline = Instant::now() + self.config.timeout;
+        while state == StateId::ERROR_HANDLING && Instant::now() < deadline {
+            if self.notified.contains(&StateId::ERROR_RESOLVED) {
+                state = StateId::ERROR_RESOLVED;
+                break;
+            }
+            if let Ok(Some(pdu)) = self.recv(self.config.retry_interval) {
+                self.absorb(pdu, self.config.op_mode != OpMode::NRT);
+                continue;
+            }
+            match self.query_state() {
+                Ok(now) => state = now,
+                Err(_) => break,
             }
         }
+        self.state = state;
+        let error_code = self.query_error().unwrap_or(ErrorCode::NONE);
+        DcpError::SlaveFailed { state, error_code }
+    }
+
+    fn nack_error(&mut self, request: PduType, error_code: ErrorCode, exp_seq_id: u16) -> DcpError {
         DcpError::Nack {
             request,
             error_code,
@@ -732,30 +940,6 @@ impl DcpMaster {
 
     fn unexpected(&self, request: PduType, rsp: Pdu) -> DcpError {
         DcpError::Protocol(format!("{} answered to {request}", rsp.pdu_type()))
-    }
-
-    fn wait_for_state(&mut self, target: StateId, wait: Duration) -> Result<(), DcpError> {
-        let start = Instant::now();
-        loop {
-            let state = self.query_state()?;
-            if state == target {
-                return Ok(());
-            }
-            if matches!(state, StateId::ERROR_HANDLING | StateId::ERROR_RESOLVED) {
-                let error_code = self.query_error().unwrap_or(ErrorCode::NONE);
-                return Err(DcpError::SlaveFailed { state, error_code });
-            }
-            if start.elapsed() >= wait {
-                return Err(DcpError::Timeout {
-                    waiting_for: format!("slave state {target} (is {state})"),
-                    after: start.elapsed(),
-                });
-            }
-            // Bounded poll: absorb notifications while waiting.
-            if let Some(pdu) = self.recv(self.config.retry_interval)? {
-                self.absorb(pdu, self.config.op_mode != OpMode::NRT);
-            }
-        }
     }
 
     /// Sends `pdu` (after `companion`, if any), retransmitting both every retry interval, until
@@ -844,7 +1028,10 @@ impl DcpMaster {
     /// Handles an NTF or DAT that arrived while waiting for something else.
     fn absorb(&mut self, pdu: Pdu, realtime: bool) {
         match pdu {
-            Pdu::NtfStateChanged { state_id, .. } => self.last_notified = Some(state_id),
+            Pdu::NtfStateChanged { state_id, .. } => {
+                self.last_notified = Some(state_id);
+                self.notified.push(state_id);
+            }
             Pdu::DatInputOutput {
                 pdu_seq_id,
                 data_id,
@@ -924,6 +1111,43 @@ const STOPPABLE: [StateId; 13] = [
     StateId::COMPUTED,
     StateId::SENDING_D,
 ];
+
+/// How a state-changing request moves the slave.
+#[derive(Debug, Clone, Copy)]
+struct Transition {
+    /// The state the request needs (and carries as `state_id`).
+    from: StateId,
+    /// The intermediate state the ACK leaves the slave in, if any.
+    via: Option<StateId>,
+    /// Where the slave ends up.
+    to: StateId,
+    /// How long to wait for `to` after the ACK (`None`: the configured timeout).
+    wait: Option<Duration>,
+}
+
+impl Transition {
+    fn direct(from: StateId, to: StateId) -> Transition {
+        Transition {
+            from,
+            via: None,
+            to,
+            wait: None,
+        }
+    }
+
+    fn via(from: StateId, via: StateId, to: StateId) -> Transition {
+        Transition {
+            from,
+            via: Some(via),
+            to,
+            wait: None,
+        }
+    }
+}
+
+fn is_error_state(state: StateId) -> bool {
+    matches!(state, StateId::ERROR_HANDLING | StateId::ERROR_RESOLVED)
+}
 
 fn check_state(state: StateId, allowed: &[StateId]) -> Result<(), ()> {
     if allowed.contains(&state) {

@@ -120,8 +120,19 @@ pub struct SlaveSetup {
     pub outputs: Vec<Variable>,
     /// Ports besides the control port that CFG_source_network_information may name.
     pub extra_input_ports: Vec<u16>,
-    /// Watchdog: master silence longer than this → `safe_state`, ERROR_HANDLING. `None`: off.
+    /// Watchdog: master silence longer than this → `safe_state`, ERROR_HANDLING; silence longer
+    /// than twice this in any registered state → back to ALIVE for a new master. `None`: off.
     pub watchdog: Option<Duration>,
+    /// How long each intermediate state (PREPARING, CONFIGURING, INITIALIZING, SENDING_I,
+    /// SYNCHRONIZING, COMPUTING, SENDING_D, STOPPING, ERROR_HANDLING) lasts before the slave
+    /// leaves it on its own and announces the next state with NTF_state_changed, as a
+    /// DCPLib-based slave does. Requests that arrive meanwhile are NACKed
+    /// PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE. Default 2 ms.
+    pub transition: Duration,
+    /// The only master address that may talk to the slave (an IP, or an IP and port); DCP has
+    /// no authentication. Datagrams from elsewhere are dropped and counted
+    /// ([`SlaveStats::not_allowed`]). `None`: any address may register.
+    pub allow: Option<AllowedMaster>,
     /// Fault injection on the slave's sends (tests).
     pub faults: FaultConfig,
 }
@@ -151,7 +162,48 @@ impl SlaveSetup {
             outputs,
             extra_input_ports: Vec::new(),
             watchdog: Some(Duration::from_secs(2)),
+            transition: DEFAULT_TRANSITION,
+            allow: None,
             faults: FaultConfig::none(),
+        }
+    }
+}
+
+/// Default duration of an intermediate state ([`SlaveSetup::transition`]).
+pub const DEFAULT_TRANSITION: Duration = Duration::from_millis(2);
+
+/// The master address a slave is limited to ([`SlaveSetup::allow`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AllowedMaster {
+    /// Any port of this IP address.
+    Ip(IpAddr),
+    /// Exactly this address and port.
+    Socket(SocketAddr),
+}
+
+impl AllowedMaster {
+    /// Parses `IP` or `IP:PORT`.
+    pub fn parse(text: &str) -> Option<AllowedMaster> {
+        if let Ok(addr) = text.parse::<SocketAddr>() {
+            return Some(AllowedMaster::Socket(addr));
+        }
+        text.parse::<IpAddr>().ok().map(AllowedMaster::Ip)
+    }
+
+    /// Whether `from` may talk to the slave.
+    pub fn admits(&self, from: SocketAddr) -> bool {
+        match *self {
+            AllowedMaster::Ip(ip) => from.ip() == ip,
+            AllowedMaster::Socket(addr) => from == addr,
+        }
+    }
+}
+
+impl std::fmt::Display for AllowedMaster {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AllowedMaster::Ip(ip) => write!(f, "{ip}"),
+            AllowedMaster::Socket(addr) => write!(f, "{addr}"),
         }
     }
 }
@@ -161,8 +213,14 @@ impl SlaveSetup {
 pub struct SlaveStats {
     /// Current state.
     pub state: StateId,
-    /// Datagrams from other addresses than the registered master's, ignored.
+    /// Datagrams from other addresses than the registered master's, ignored (an STC_register
+    /// among them is NACKed PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE, so that the other
+    /// master learns the slave is taken instead of timing out).
     pub ignored_foreign: u64,
+    /// Datagrams from addresses that [`SlaveSetup::allow`] excludes, dropped without answer.
+    pub not_allowed: u64,
+    /// Times the slave gave up a silent master and went back to ALIVE.
+    pub masters_released: u64,
     /// Datagrams dropped silently: unknown type, not for a slave, wrong receiver, short header,
     /// invalid or unexpected DAT.
     pub dropped_invalid: u64,
@@ -203,6 +261,8 @@ impl SlaveStats {
         SlaveStats {
             state: StateId::ALIVE,
             ignored_foreign: 0,
+            not_allowed: 0,
+            masters_released: 0,
             dropped_invalid: 0,
             acks: 0,
             nacks: 0,
@@ -327,6 +387,7 @@ impl<M: SlaveModel + 'static> DcpSlave<M> {
             last_heard: Instant::now(),
             silent_error: false,
             sync_at: None,
+            done_at: None,
             clock: None,
             model_in_use: false,
             forget_after_answer: false,
@@ -492,6 +553,8 @@ struct Runtime<M: SlaveModel> {
     /// The watchdog fired and the master has not been heard since.
     silent_error: bool,
     sync_at: Option<Instant>,
+    /// When the current intermediate state ends ([`SlaveSetup::transition`]).
+    done_at: Option<Instant>,
     clock: Option<SrtClock>,
     model_in_use: bool,
     forget_after_answer: bool,
@@ -535,6 +598,9 @@ impl<M: SlaveModel> Runtime<M> {
         if let Some(s) = self.sync_at {
             until = until.min(s);
         }
+        if let Some(d) = self.done_at {
+            until = until.min(d);
+        }
         if let Some(d) = self.link.next_due() {
             until = until.min(d);
         }
@@ -548,12 +614,19 @@ impl<M: SlaveModel> Runtime<M> {
 
     fn on_time(&mut self) {
         let now = Instant::now();
+        if let Some(at) = self.done_at
+            && now >= at
+        {
+            self.done_at = None;
+            self.done();
+            self.flush_late();
+        }
         if let (Some(at), StateId::SYNCHRONIZING) = (self.sync_at, self.state)
             && now >= at
         {
             self.sync_at = None;
             self.done();
-            self.flush(false);
+            self.flush_late();
         }
         if self.state == StateId::RUNNING && self.op_mode != OpMode::NRT {
             self.srt_tick(now);
@@ -561,16 +634,24 @@ impl<M: SlaveModel> Runtime<M> {
         if let (Some(timeout), Some(_)) = (self.setup.watchdog, self.master) {
             let silent = now.saturating_duration_since(self.last_heard);
             if silent > timeout {
-                if matches!(
-                    state::check(self.state, Event::Error, self.op_mode),
-                    Verdict::Change(_)
-                ) {
+                if !self.silent_error
+                    && matches!(
+                        state::check(self.state, Event::Error, self.op_mode),
+                        Verdict::Change(_)
+                    )
+                {
                     self.stats().watchdog_trips += 1;
                     self.silent_error = true;
                     self.enter_error(ErrorCode::PROTOCOL_ERROR_HEARTBEAT_MISSED);
                     self.flush(false);
-                } else if self.silent_error && silent > 2 * timeout {
-                    // The master is gone: become available to a new one.
+                } else if silent > 2 * timeout {
+                    // The master is gone, whatever the state (STOPPED and ERROR_RESOLVED
+                    // included: they accept no error event, and once locked the slave refused
+                    // every new master for good): make the arm safe and become available.
+                    if self.model_in_use {
+                        self.safe_state();
+                    }
+                    self.stats().masters_released += 1;
                     self.set_state(StateId::ALIVE);
                     self.flush(false);
                     self.forget_master(true);
@@ -634,9 +715,16 @@ impl<M: SlaveModel> Runtime<M> {
     // ----- datagrams -----
 
     fn on_datagram(&mut self, Incoming { bytes, from }: Incoming) {
+        if let Some(allow) = self.setup.allow
+            && !allow.admits(from)
+        {
+            self.stats().not_allowed += 1;
+            return;
+        }
         if let Some(master) = self.master {
             if from != master {
                 self.stats().ignored_foreign += 1;
+                self.refuse_foreign_register(&bytes, from);
                 return;
             }
             self.last_heard = Instant::now();
@@ -704,6 +792,24 @@ impl<M: SlaveModel> Runtime<M> {
             // Keep the replay cache: a lost RSP to STC_deregister can still be repeated.
             self.forget_master(false);
         }
+    }
+
+    /// Another master tries to register while this one holds the slave: tell it so (NACK
+    /// PDU_NOT_ALLOWED_IN_THIS_STATE, `sender` = its `receiver`) rather than leave it to time
+    /// out and guess that the slave is not running. Nothing else is answered to strangers.
+    fn refuse_foreign_register(&mut self, bytes: &[u8], from: SocketAddr) {
+        if bytes.len() != 24 || bytes[0] != PduType::STC_register.value() {
+            return;
+        }
+        let seq = u16::from_le_bytes([bytes[1], bytes[2]]);
+        let answer = nack(
+            seq,
+            bytes[3],
+            seq.wrapping_add(1),
+            ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE,
+        );
+        self.stats().nacks += 1;
+        let _ = self.link.send_to(&answer.encode(), from);
     }
 
     /// ALIVE: only STC_register (and INF_state) make sense; answers go to the sender.
@@ -849,13 +955,13 @@ impl<M: SlaveModel> Runtime<M> {
                 self.bind_input_ports()?;
                 self.ack(seq);
                 self.change(verdict);
-                self.done();
+                self.schedule_done();
             }
             Pdu::StcConfigure { .. } => {
                 self.ack(seq);
                 self.change(verdict);
                 self.model_in_use = true;
-                self.done();
+                self.schedule_done();
             }
             Pdu::StcInitialize { .. } => {
                 // Initialization needs its inputs, and uses them up: the first STC_do_step
@@ -870,7 +976,7 @@ impl<M: SlaveModel> Runtime<M> {
                 self.ack(seq);
                 self.change(verdict);
                 match self.model.initialize() {
-                    Ok(()) => self.done(),
+                    Ok(()) => self.schedule_done(),
                     Err(_) => self.enter_error(ErrorCode::PROTOCOL_ERROR_GENERIC),
                 }
             }
@@ -881,9 +987,10 @@ impl<M: SlaveModel> Runtime<M> {
                 self.change(verdict);
                 if from == StateId::CONFIGURED {
                     if self.op_mode == OpMode::NRT {
-                        self.done();
+                        self.schedule_done();
                     } else {
-                        self.sync_at = Some(start);
+                        // SYNCHRONIZING lasts until start_time, and at least one transition.
+                        self.sync_at = Some(start.max(Instant::now() + self.setup.transition));
                     }
                 } else if self.op_mode != OpMode::NRT {
                     self.start_clock(start);
@@ -905,7 +1012,7 @@ impl<M: SlaveModel> Runtime<M> {
                 match self.model.do_step(steps, step_size) {
                     Ok(()) => {
                         self.stats().steps += 1;
-                        self.done();
+                        self.schedule_done();
                     }
                     Err(_) => self.enter_error(ErrorCode::PROTOCOL_ERROR_GENERIC),
                 }
@@ -918,7 +1025,7 @@ impl<M: SlaveModel> Runtime<M> {
                 for id in ids {
                     self.push_output_dat(id, initialization);
                 }
-                self.done();
+                self.schedule_done();
             }
             Pdu::StcStop { .. } => {
                 self.ack(seq);
@@ -926,7 +1033,7 @@ impl<M: SlaveModel> Runtime<M> {
                 self.clock = None;
                 self.sync_at = None;
                 self.safe_state();
-                self.done();
+                self.schedule_done();
             }
             Pdu::StcReset { .. } => {
                 self.ack(seq);
@@ -1053,7 +1160,7 @@ impl<M: SlaveModel> Runtime<M> {
                     sender: self.slave_id,
                     state_id: self.state,
                 };
-                self.to_master(answer);
+                self.send_to_master(answer);
             }
             Pdu::InfError { .. } => {
                 let error_code = self.stats().last_error;
@@ -1062,7 +1169,7 @@ impl<M: SlaveModel> Runtime<M> {
                     sender: self.slave_id,
                     error_code,
                 };
-                self.to_master(answer);
+                self.send_to_master(answer);
             }
             other => unreachable!("{:?} filtered before", other.pdu_type()),
         }
@@ -1253,7 +1360,7 @@ impl<M: SlaveModel> Runtime<M> {
         self.sync_at = None;
         self.set_state(StateId::ERROR_HANDLING);
         self.safe_state();
-        self.done();
+        self.schedule_done();
     }
 
     fn forget_master(&mut self, clear_replay: bool) {
@@ -1264,9 +1371,33 @@ impl<M: SlaveModel> Runtime<M> {
         self.config = Configuration::default();
         self.clock = None;
         self.sync_at = None;
+        self.done_at = None;
         self.silent_error = false;
         if self.model_in_use {
             self.model_in_use = false;
+        }
+    }
+
+    /// The slave has entered an intermediate state: leave it after [`SlaveSetup::transition`]
+    /// (at once when that is zero).
+    fn schedule_done(&mut self) {
+        if !state::is_transient(self.state, self.op_mode) {
+            return;
+        }
+        if self.setup.transition.is_zero() {
+            self.done();
+        } else {
+            self.done_at = Some(Instant::now() + self.setup.transition);
+        }
+    }
+
+    /// Sends what a finished intermediate state produced (its NTF_state_changed) and adds it
+    /// to the answers of the last request, so that a retransmission of that request replays
+    /// the whole sequence.
+    fn flush_late(&mut self) {
+        let sent = self.flush(true);
+        if let Some(replay) = self.replay.as_mut() {
+            replay.answers.extend(sent);
         }
     }
 
@@ -1294,8 +1425,9 @@ impl<M: SlaveModel> Runtime<M> {
 
     fn set_state(&mut self, state: StateId) {
         self.state = state;
+        self.done_at = None;
         self.stats().state = state;
-        self.to_master(Pdu::NtfStateChanged {
+        self.send_to_master(Pdu::NtfStateChanged {
             sender: self.slave_id,
             state_id: state,
         });
@@ -1303,7 +1435,7 @@ impl<M: SlaveModel> Runtime<M> {
 
     fn ack(&mut self, seq: u16) {
         self.stats().acks += 1;
-        self.to_master(Pdu::RspAck {
+        self.send_to_master(Pdu::RspAck {
             resp_seq_id: seq,
             sender: self.slave_id,
         });
@@ -1311,10 +1443,10 @@ impl<M: SlaveModel> Runtime<M> {
 
     fn nack_to(&mut self, seq: u16, exp: u16, code: ErrorCode) {
         self.stats().nacks += 1;
-        self.to_master(nack(seq, self.slave_id, exp, code));
+        self.send_to_master(nack(seq, self.slave_id, exp, code));
     }
 
-    fn to_master(&mut self, pdu: Pdu) {
+    fn send_to_master(&mut self, pdu: Pdu) {
         if let Some(master) = self.master {
             self.outbox.push((pdu.encode(), master));
         }

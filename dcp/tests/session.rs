@@ -6,8 +6,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use dcp::{
-    DcpError, DcpMaster, DcpSlave, DcpSlaveDescription, ErrorCode, FaultConfig, MasterConfig,
-    OpMode, Pdu, SlaveHandle, SlaveModel, SlaveSetup, StateId, Uuid, Variable,
+    AllowedMaster, DEFAULT_TRANSITION, DcpError, DcpMaster, DcpSlave, DcpSlaveDescription,
+    ErrorCode, FaultConfig, MasterConfig, OpMode, Pdu, SlaveHandle, SlaveModel, SlaveSetup,
+    StateId, Uuid, Variable,
 };
 
 const INPUTS: usize = 4;
@@ -417,6 +418,8 @@ fn watchdog_puts_the_model_in_its_safe_state_when_the_master_falls_silent() {
         tripped_after < Duration::from_millis(400),
         "{tripped_after:?}"
     );
+    // ERROR_HANDLING lasts one transition time.
+    std::thread::sleep(DEFAULT_TRANSITION * 5);
     let stats = rig.slave.stats();
     assert_eq!(stats.state, StateId::ERROR_RESOLVED);
     assert_eq!(stats.watchdog_trips, 1);
@@ -897,4 +900,125 @@ fn master_refuses_calls_out_of_order() {
     master.prepare().unwrap();
     master.stop().unwrap();
     master.deregister().unwrap();
+}
+
+/// Issue 10, item 2: a master that vanished in STOPPED (or ERROR_RESOLVED, after a model
+/// failure) locked the slave for good, and the next master was told nothing and timed out.
+/// Now the next master is told the slave is taken, and the watchdog releases the slave after
+/// twice its interval whatever the state.
+#[test]
+fn a_master_vanishing_in_stopped_or_error_resolved_releases_the_slave() {
+    for (seed, fail_at_step) in [(21, None), (22, Some(2))] {
+        let watchdog = Duration::from_millis(100);
+        let mut s = setup(4, seed);
+        s.watchdog = Some(watchdog);
+        let rig = spawn(s, fail_at_step);
+        {
+            let mut gone = DcpMaster::new(master_config(&rig, 4)).unwrap();
+            gone.start(&[0.0; INPUTS]).unwrap();
+            match fail_at_step {
+                None => gone.stop().unwrap(),
+                Some(_) => {
+                    gone.do_step(&[1.0; INPUTS]).unwrap();
+                    let err = gone.do_step(&[1.0; INPUTS]).unwrap_err();
+                    assert!(matches!(err, DcpError::SlaveFailed { .. }), "{err}");
+                }
+            }
+        }
+        let expected = if fail_at_step.is_some() {
+            StateId::ERROR_RESOLVED
+        } else {
+            StateId::STOPPED
+        };
+        assert_eq!(rig.slave.state(), expected);
+        let mut next = DcpMaster::new(master_config(&rig, 4)).unwrap();
+        match next.register() {
+            Err(DcpError::SlaveBusy { error_code, .. }) => assert_eq!(
+                error_code,
+                ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE
+            ),
+            other => panic!("{expected}: {other:?}"),
+        }
+        let since = Instant::now();
+        let mut next = loop {
+            let mut m = DcpMaster::new(master_config(&rig, 4)).unwrap();
+            match m.register() {
+                Ok(()) => break m,
+                Err(DcpError::SlaveBusy { .. }) => {}
+                Err(e) => panic!("{e}"),
+            }
+            assert!(since.elapsed() < 10 * watchdog, "never released");
+            std::thread::sleep(Duration::from_millis(10));
+        };
+        assert_eq!(rig.slave.stats().masters_released, 1);
+        next.send_configuration().unwrap();
+        next.prepare().unwrap();
+        next.configure().unwrap();
+        next.initialize(&[0.0; INPUTS]).unwrap();
+        next.run(0).unwrap();
+        next.do_step(&[1.0; INPUTS]).unwrap();
+        next.shutdown().unwrap();
+        assert_eq!(rig.slave.state(), StateId::ALIVE);
+    }
+}
+
+#[test]
+fn allow_limits_the_slave_to_one_master_address() {
+    let mut s = setup(4, 23);
+    // Only this (unused) port of localhost may talk to the slave.
+    s.allow = Some(AllowedMaster::Socket("127.0.0.1:9".parse().unwrap()));
+    let rig = spawn(s, None);
+    let mut config = master_config(&rig, 4);
+    config.timeout = Duration::from_millis(100);
+    let mut stranger = DcpMaster::new(config).unwrap();
+    assert!(matches!(stranger.register(), Err(DcpError::Timeout { .. })));
+    assert!(rig.slave.stats().not_allowed >= 1);
+    assert_eq!(rig.slave.state(), StateId::ALIVE);
+
+    let mut s = setup(4, 24);
+    s.allow = AllowedMaster::parse("127.0.0.1");
+    let rig = spawn(s, None);
+    let mut master = DcpMaster::new(master_config(&rig, 4)).unwrap();
+    master.start(&[0.0; INPUTS]).unwrap();
+    run_and_check(&mut master, 4, 3).unwrap();
+    master.shutdown().unwrap();
+    assert_eq!(rig.slave.stats().not_allowed, 0);
+}
+
+/// The slave is DCPLib's: an intermediate state lasts its transition time, is announced, and a
+/// request that comes meanwhile is refused.
+#[test]
+fn intermediate_states_last_their_transition_time_and_refuse_requests() {
+    let mut s = setup(4, 25);
+    s.transition = Duration::from_millis(150);
+    let rig = spawn(s, None);
+    let mut master = DcpMaster::new(master_config(&rig, 4)).unwrap();
+    master.register().unwrap();
+    master.send_configuration().unwrap();
+    let prepare = master.request(|seq| Pdu::StcPrepare {
+        pdu_seq_id: seq,
+        receiver: 1,
+        state_id: StateId::CONFIGURATION,
+    });
+    assert!(matches!(prepare, Ok(Pdu::RspAck { .. })), "{prepare:?}");
+    assert_eq!(rig.slave.state(), StateId::PREPARING);
+    let configure = master.request(|seq| Pdu::StcConfigure {
+        pdu_seq_id: seq,
+        receiver: 1,
+        state_id: StateId::PREPARED,
+    });
+    match configure {
+        Ok(Pdu::RspNack { error_code, .. }) => assert_eq!(
+            error_code,
+            ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE
+        ),
+        other => panic!("{other:?}"),
+    }
+    let since = Instant::now();
+    while rig.slave.state() == StateId::PREPARING {
+        assert!(since.elapsed() < Duration::from_secs(1));
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert!(since.elapsed() >= Duration::from_millis(100));
+    assert_eq!(rig.slave.state(), StateId::PREPARED);
 }
