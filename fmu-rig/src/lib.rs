@@ -202,8 +202,11 @@ pub fn model_description_xml() -> String {
     RigModel::interface().model_description().to_xml()
 }
 
+/// `(name, value reference)` of exchanged variables, in table order.
+pub type NamedReferences = Vec<(String, u32)>;
+
 /// `(name, value reference)` of the plant inputs and outputs exchanged with the rig, in table order.
-pub fn exchanged_variables() -> (Vec<(String, u32)>, Vec<(String, u32)>) {
+pub fn exchanged_variables() -> (NamedReferences, NamedReferences) {
     let interface = &rig_interface().0;
     let of = |causality: Causality| {
         interface
@@ -422,9 +425,17 @@ impl CoSimModel for RigModel {
             .map_err(|e| error(format!("cannot open the link to the rig at {address}: {e}")))?;
         let u0 = valve_commands(values, &vars.plant);
         let y0 = master.start(&u0).map_err(|e| {
+            // A rig that does not answer may not be running; one that answers and refuses
+            // (another master holds it, a wrong uuid, a state it cannot leave) is told why.
+            let hint = match e {
+                DcpError::Timeout { .. } | DcpError::Io { .. } => {
+                    format!(" Is the rig, or `pamsim rig --bind {address}`, running?")
+                }
+                _ => String::new(),
+            };
             let _ = master.shutdown();
             error(format!(
-                "cannot start the rig at {address} (uuid {uuid}): {e}. Is the rig, or `pamsim rig --bind {address}`, running?"
+                "cannot start the rig at {address} (uuid {uuid}): {e}.{hint}"
             ))
         })?;
         context.log(

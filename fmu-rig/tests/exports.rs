@@ -145,7 +145,12 @@ fn test_input(k: usize) -> [f64; 4] {
 #[test]
 fn lock_step_ilc_trial_through_the_rig_equals_the_simulated_plant() {
     let started = Instant::now();
-    let mut emu = emulator(EmulatorOptions::default());
+    // Every intermediate DCP state lasts a while (the master must wait for each), but briefly:
+    // 3000 steps pass through COMPUTING and SENDING_D.
+    let mut emu = emulator(EmulatorOptions {
+        transition: Duration::from_micros(200),
+        ..Default::default()
+    });
     let (inst, status) = start(&Setup::nrt(emu.local_addr()));
     assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
     let mut reference = ReferencePlant::new();
@@ -274,13 +279,15 @@ unsafe fn fmi2_boolean(inst: &Instance, vr: u32, out: &mut fmi2Boolean) {
 /// completes and every output of every step is the simulated plant's (no stale data).
 #[test]
 fn five_percent_loss_and_reordering_complete_with_fresh_data_only() {
-    let mut options = EmulatorOptions::default();
-    options.faults = FaultConfig {
-        seed: 42,
-        drop: 0.05,
-        delay: 0.05,
-        max_delay: Duration::from_millis(5),
-        duplicate: 0.02,
+    let options = EmulatorOptions {
+        faults: FaultConfig {
+            seed: 42,
+            drop: 0.05,
+            delay: 0.05,
+            max_delay: Duration::from_millis(5),
+            duplicate: 0.02,
+        },
+        ..Default::default()
     };
     let mut emu = emulator(options);
     let (inst, status) = start(&Setup::nrt(emu.local_addr()));
@@ -353,7 +360,11 @@ fn datagrams_from_a_foreign_address_or_another_registration_are_ignored_and_coun
     );
     config.timeout = Duration::from_millis(200);
     let mut second = dcp::DcpMaster::new(config).unwrap();
-    assert!(second.register().is_err());
+    // Told that the rig is taken, not left to time out (issue 10, item 2).
+    assert!(matches!(
+        second.register(),
+        Err(dcp::DcpError::SlaveBusy { .. })
+    ));
     set_valves(&inst, test_input(50));
     assert_eq!(
         inst.step(0.5, h),
@@ -370,8 +381,10 @@ fn datagrams_from_a_foreign_address_or_another_registration_are_ignored_and_coun
 /// next step of the FMU is an error within its timeout.
 #[test]
 fn the_emulator_centres_the_valves_when_the_master_falls_silent() {
-    let mut options = EmulatorOptions::default();
-    options.watchdog = Some(Duration::from_millis(150));
+    let options = EmulatorOptions {
+        watchdog: Some(Duration::from_millis(150)),
+        ..Default::default()
+    };
     let mut emu = emulator(options);
     let (inst, status) = start(&Setup::nrt(emu.local_addr()));
     assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
@@ -492,4 +505,51 @@ fn soft_real_time_is_paced_to_wall_time_and_reports_lateness() {
     );
     let _ = OpMode::SRT;
     emu.stop().unwrap();
+}
+
+/// Issue 10, item 2: a master that vanished after a refused valve command (ERROR_RESOLVED) or
+/// after STC_stop (STOPPED) locked the emulator for good, and the next FMU was told "Is the rig
+/// ... running?". Now it is told that another master holds the rig, and after twice the
+/// watchdog interval the rig takes the new master.
+#[test]
+fn a_master_that_vanished_in_stopped_or_error_resolved_does_not_lock_the_rig() {
+    for refuse_a_command in [true, false] {
+        let watchdog = Duration::from_millis(150);
+        let mut emu = emulator(EmulatorOptions {
+            watchdog: Some(watchdog),
+            ..Default::default()
+        });
+        {
+            let (inputs, outputs) = (valve_vrs(), output_vrs());
+            let mut config = dcp::MasterConfig::new(
+                emu.local_addr(),
+                rig_emulator::default_uuid(),
+                inputs.iter().map(|&v| u64::from(v)).collect(),
+                outputs.iter().map(|&v| u64::from(v)).collect(),
+            );
+            config.steps = 10;
+            let mut gone = dcp::DcpMaster::new(config).unwrap();
+            gone.start(&[5.0; 4]).unwrap();
+            if refuse_a_command {
+                let err = gone.do_step(&[5.0, 10.5, 5.0, 5.0]).unwrap_err();
+                assert!(matches!(err, dcp::DcpError::SlaveFailed { .. }), "{err}");
+            } else {
+                gone.stop().unwrap();
+            }
+        }
+        let (inst, status) = start(&Setup::nrt(emu.local_addr()));
+        assert_eq!(status, fmi2Status_fmi2Error);
+        let log = inst.recorder.text();
+        assert!(log.contains("registered to another master"), "{log}");
+        assert!(!log.contains("running?"), "{log}");
+        drop(inst);
+        std::thread::sleep(2 * watchdog + Duration::from_millis(100));
+        let (inst, status) = start(&Setup::nrt(emu.local_addr()));
+        assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+        set_valves(&inst, [5.0; 4]);
+        assert_eq!(inst.step(0.0, 0.01), fmi2Status_fmi2OK);
+        assert_eq!(terminate(&inst), fmi2Status_fmi2OK);
+        assert_eq!(emu.stats().unwrap().masters_released, 1);
+        emu.stop().unwrap();
+    }
 }

@@ -23,8 +23,8 @@ use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 use std::time::Duration;
 
 use dcp::{
-    DcpSlave, DcpSlaveDescription, FaultConfig, OpMode, SlaveHandle, SlaveModel, SlaveSetup,
-    SlaveStats, Uuid, Variable,
+    AllowedMaster, DcpSlave, DcpSlaveDescription, FaultConfig, OpMode, SlaveHandle, SlaveModel,
+    SlaveSetup, SlaveStats, Uuid, Variable,
 };
 use fmi2_export::model_description::Causality;
 use fmi2_export::{Interface, InterfaceBuilder, Values};
@@ -264,8 +264,14 @@ pub struct EmulatorOptions {
     pub op_modes: Vec<OpMode>,
     /// Fault injection on the slave's sends (drop, delay/reorder, duplicate).
     pub faults: FaultConfig,
-    /// Master silence after which the valves are centred and the slave errors. Default 2 s.
+    /// Master silence after which the valves are centred and the slave errors (and, after
+    /// twice as long, the slave forgets the master, in any state). Default 2 s.
     pub watchdog: Option<Duration>,
+    /// How long each intermediate DCP state (PREPARING, CONFIGURING, COMPUTING, ...) lasts, as
+    /// on a DCPLib-based rig. Default [`dcp::DEFAULT_TRANSITION`].
+    pub transition: Duration,
+    /// The only master address (IP, or IP:port) the rig talks to. Default: any.
+    pub allow: Option<AllowedMaster>,
     /// The emulated arm.
     pub plant: PlantParameters,
     /// The slave's UUID. Default [`DEFAULT_UUID`].
@@ -281,6 +287,8 @@ impl Default for EmulatorOptions {
             op_modes: vec![OpMode::NRT, OpMode::SRT],
             faults: FaultConfig::none(),
             watchdog: Some(Duration::from_secs(2)),
+            transition: dcp::DEFAULT_TRANSITION,
+            allow: None,
             plant: PlantParameters::default(),
             uuid: default_uuid(),
             dcpx: None,
@@ -330,6 +338,8 @@ pub fn slave_setup(options: &EmulatorOptions) -> SlaveSetup {
     setup.bind = options.bind;
     setup.op_modes = options.op_modes.clone();
     setup.watchdog = options.watchdog;
+    setup.transition = options.transition;
+    setup.allow = options.allow;
     setup.faults = options.faults.clone();
     setup
 }
@@ -415,6 +425,7 @@ impl EmulatorHandle {
 const USAGE: &str = "\
 usage: pamsim rig [--bind ADDR:PORT] [--mode nrt|srt|both] [--drop P] [--delay-ms MAX --delay P]
                   [--duplicate P] [--seed N] [--dcpx OUT.dcpx] [--watchdog-ms N] [--uuid UUID]
+                  [--transition-ms N] [--allow ADDR]
                   [--load-upper-arm KG] [--load-forearm KG] [--duration S]
 
 A DCP 1.0 slave over UDP with the pam-arm plant physics behind it: the emulated rig that
@@ -426,7 +437,10 @@ pam_arm_rig.fmu talks to. Prints `listening on ADDR` when ready, runs until kill
   --duplicate P        send a datagram twice with probability P
   --seed N             seed of the fault injection (default 1)
   --dcpx FILE          write the slave description (.dcpx) there
-  --watchdog-ms N      master silence that centres the valves and errors the slave (default 2000; 0 = off)
+  --watchdog-ms N      master silence that centres the valves and errors the slave (default 2000; 0 = off);
+                       after twice as long the rig forgets that master, in any state
+  --transition-ms N    how long each intermediate DCP state lasts (PREPARING, COMPUTING, ...; default 2)
+  --allow ADDR         talk only to the master at ADDR (IP or IP:PORT); DCP has no authentication
   --load-upper-arm KG  load on the upper arm; --load-forearm KG on the forearm
 ";
 
@@ -491,6 +505,22 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, String> {
             "--watchdog-ms" => {
                 let ms: u64 = number(flag, it.next())?;
                 o.watchdog = (ms > 0).then(|| Duration::from_millis(ms));
+            }
+            "--transition-ms" => {
+                let ms: f64 = number(flag, it.next())?;
+                if !(ms.is_finite() && (0.0..=10_000.0).contains(&ms)) {
+                    return Err(format!(
+                        "--transition-ms: {ms} is not a time in 0..=10000 ms"
+                    ));
+                }
+                o.transition = Duration::from_secs_f64(ms / 1000.0);
+            }
+            "--allow" => {
+                let v = it.next().ok_or("--allow needs IP or IP:PORT")?;
+                o.allow = Some(
+                    AllowedMaster::parse(v)
+                        .ok_or_else(|| format!("--allow: `{v}` is not IP or IP:PORT"))?,
+                );
             }
             "--uuid" => {
                 let v = it.next().ok_or("--uuid needs a UUID")?;
@@ -622,6 +652,28 @@ mod tests {
         assert_eq!(o.emulator.faults.seed, 7);
         assert_eq!(o.emulator.watchdog, Some(Duration::from_millis(300)));
         assert_eq!(o.emulator.plant.load_forearm_kg, 1.5);
+        assert_eq!(o.emulator.transition, dcp::DEFAULT_TRANSITION);
+        assert_eq!(o.emulator.allow, None);
+        let args: Vec<String> = "--transition-ms 7.5 --allow 10.0.0.2"
+            .split(' ')
+            .map(String::from)
+            .collect();
+        let o = parse_args(&args).unwrap();
+        assert_eq!(o.emulator.transition, Duration::from_micros(7500));
+        assert_eq!(
+            o.emulator.allow,
+            Some(AllowedMaster::Ip("10.0.0.2".parse().unwrap()))
+        );
+        let o = parse_args(&["--allow".into(), "10.0.0.2:4000".into()]).unwrap();
+        assert_eq!(
+            o.emulator.allow,
+            Some(AllowedMaster::Socket("10.0.0.2:4000".parse().unwrap()))
+        );
+        for bad in [["--allow", "rig.local"], ["--transition-ms", "-1"]] {
+            let args: Vec<String> = bad.iter().map(|s| s.to_string()).collect();
+            let e = parse_args(&args).unwrap_err();
+            assert!(e.contains(bad[1]), "{e}");
+        }
         assert!(parse_args(&["--drop".into(), "2".into()]).is_err());
         assert!(parse_args(&["--delay".into(), "0.1".into()]).is_err());
         assert!(parse_args(&["--what".into()]).is_err());
