@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use model_description::{
     BaseType, BaseUnit, BooleanType, Category, Causality, CoSimulation, DefaultExperiment,
     DisplayUnit, EnumerationItem, EnumerationType, EnumerationTypeDefinition, Initial, IntegerType,
-    ModelDescription, ModelStructure, RealType, ScalarVariable, SimpleType, SimpleTypeKind,
-    StringType, Unit, Variability, VariableType,
+    ModelDescription, ModelStructure, OutputDependencies, RealType, ScalarVariable, SimpleType,
+    SimpleTypeKind, StringType, Unit, Variability, VariableType,
 };
 use serde::{Deserialize, Serialize};
 
@@ -236,6 +236,7 @@ pub struct InterfaceBuilder {
     counts: [u32; 4],
     start: Values,
     state_refusal_reason: Option<String>,
+    dependencies: OutputDependencies,
 }
 
 /// The log categories every FMU of this glue declares (the names FMI tools expect).
@@ -293,6 +294,7 @@ impl InterfaceBuilder {
             },
             units: Vec::new(),
             state_refusal_reason: None,
+            dependencies: OutputDependencies::Undeclared,
             counts: [0; 4],
             start: Values {
                 reals: vec![],
@@ -332,6 +334,32 @@ impl InterfaceBuilder {
             cs.can_serialize_fmu_state = can_serialize_fmu_state;
         }
         self.state_refusal_reason = (!can_get_and_set_fmu_state).then(|| reason.to_owned());
+        self
+    }
+
+    /// Declares that at a communication point every output depends on the model's state only,
+    /// not on the current inputs (no direct feed-through): ModelStructure then lists
+    /// `dependencies=""` for each output and only parameters for each initial unknown, so that
+    /// importers order the FMUs and find no algebraic loop where there is none. Without this
+    /// declaration the dependencies are absent: "depends on every known", inputs included.
+    pub fn outputs_depend_on_state_only(&mut self) -> &mut Self {
+        if self.dependencies == OutputDependencies::Undeclared {
+            self.dependencies = OutputDependencies::state_only();
+        }
+        self
+    }
+
+    /// Declares that `output` reads the current values of `inputs` (direct feed-through);
+    /// implies [`InterfaceBuilder::outputs_depend_on_state_only`] for every other output. The
+    /// names are checked when the table is built.
+    pub fn feedthrough(&mut self, output: &str, inputs: &[&str]) -> &mut Self {
+        self.outputs_depend_on_state_only();
+        if let OutputDependencies::StateOnly { feedthrough } = &mut self.dependencies {
+            feedthrough.push((
+                output.to_owned(),
+                inputs.iter().map(|i| (*i).to_owned()).collect(),
+            ));
+        }
         self
     }
 
@@ -568,7 +596,8 @@ impl InterfaceBuilder {
                 })
             })
             .collect();
-        self.description.compute_model_structure();
+        self.description
+            .compute_model_structure_with(&self.dependencies);
         self.description.guid =
             model_description::guid_for(self.model_identifier, &self.description);
         let mut index: [Vec<usize>; 4] = Default::default();

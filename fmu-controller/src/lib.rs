@@ -284,6 +284,9 @@ fn interface() -> &'static (Interface, Variables) {
              to trial inside the instance.",
         );
         b.default_experiment(0.0, 600.0, 0.01);
+        // Outputs are computed in fmi2DoStep from the inputs of that step: none reads the
+        // current inputs at a communication point (issue 10).
+        b.outputs_depend_on_state_only();
         let vars = declare(&mut b);
         (b.build(), vars)
     })

@@ -86,6 +86,9 @@ fn rig_interface() -> &'static (Interface, RigVariables) {
         );
         b.default_experiment(0.0, 30.0, 0.01);
         b.capabilities(false, false, "the real arm cannot be rewound");
+        // The measurements of a step come back from the rig after the step: no direct
+        // feed-through from the valve commands (issue 10).
+        b.outputs_depend_on_state_only();
         let plant = declare_plant_variables(&mut b);
         b.enumeration(
             "RigMode",

@@ -15,7 +15,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-pub use structure::default_initial;
+pub use structure::{OutputDependencies, default_initial};
 pub use validate::Problem;
 
 /// Errors of reading a modelDescription.

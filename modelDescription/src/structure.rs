@@ -24,14 +24,99 @@ pub(crate) fn effective_initial(v: &ScalarVariable) -> Option<Initial> {
         .or_else(|| default_initial(v.causality, v.variability))
 }
 
+/// What the outputs of a Co-Simulation model depend on, as its variable table declares it
+/// (FMI 2.0, section 2.2.8: the `dependencies` of `Outputs` and `InitialUnknowns`).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum OutputDependencies {
+    /// Not declared: `dependencies` absent, which the standard reads as "depends on every
+    /// known", inputs included, so that every importer sees direct feed-through.
+    #[default]
+    Undeclared,
+    /// At a communication point each output depends on the state only, except the outputs
+    /// named here, which also depend on the current values of the inputs named with them
+    /// (direct feed-through). Outputs list those inputs (`dependencies=""` for the others);
+    /// InitialUnknowns list every parameter and those inputs.
+    StateOnly {
+        /// Output name → names of the inputs it reads directly.
+        feedthrough: Vec<(String, Vec<String>)>,
+    },
+}
+
+impl OutputDependencies {
+    /// Every output depends on the state only.
+    pub fn state_only() -> OutputDependencies {
+        OutputDependencies::StateOnly {
+            feedthrough: Vec::new(),
+        }
+    }
+}
+
 impl ModelStructure {
+    /// [`ModelStructure::from_variables`], with the `dependencies` the model declares.
+    ///
+    /// Panics when a feed-through names an output or input that is not in `variables` (a
+    /// mistake in the model's own table).
+    pub fn from_variables_with(
+        variables: &[ScalarVariable],
+        declared: &OutputDependencies,
+    ) -> ModelStructure {
+        let mut structure = ModelStructure::from_variables(variables);
+        let OutputDependencies::StateOnly { feedthrough } = declared else {
+            return structure;
+        };
+        let index_of = |name: &str, causality: Causality| {
+            variables
+                .iter()
+                .position(|v| v.name == name && v.causality == causality)
+                .map(|i| i as u32 + 1)
+                .unwrap_or_else(|| panic!("feed-through names {name}, which is no {causality:?}"))
+        };
+        let direct = |unknown: &Unknown| -> Vec<u32> {
+            let name = &variables[unknown.index as usize - 1].name;
+            let mut inputs: Vec<u32> = feedthrough
+                .iter()
+                .filter(|(output, _)| output == name)
+                .flat_map(|(_, inputs)| inputs.iter().map(|i| index_of(i, Causality::Input)))
+                .collect();
+            inputs.sort_unstable();
+            inputs.dedup();
+            inputs
+        };
+        for (output, _) in feedthrough {
+            index_of(output, Causality::Output);
+        }
+        for unknown in &mut structure.outputs {
+            unknown.dependencies = Some(direct(unknown));
+        }
+        // In Initialization Mode the knowns are the parameters and the inputs: an initial
+        // unknown depends on the parameters (all of them, as far as this table knows) and on
+        // its feed-through inputs, never on the other inputs.
+        let parameters: Vec<u32> = variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Parameter)
+            .map(|(i, _)| i as u32 + 1)
+            .collect();
+        for unknown in &mut structure.initial_unknowns {
+            let mut on: Vec<u32> = parameters
+                .iter()
+                .copied()
+                .filter(|&p| p != unknown.index)
+                .chain(direct(unknown))
+                .collect();
+            on.sort_unstable();
+            unknown.dependencies = Some(on);
+        }
+        structure
+    }
+
     /// Computes Outputs and InitialUnknowns from the variables.
     ///
     /// Outputs: every variable with causality "output", in the order of ModelVariables.
     /// InitialUnknowns (Co-Simulation without derivatives): the outputs with initial "approx" or
     /// "calculated", and every calculated parameter, sorted by index. Dependencies are left absent,
-    /// which the standard reads as "may depend on all knowns": true for these models, whose outputs
-    /// after a step depend on every input and parameter.
+    /// which the standard reads as "may depend on all knowns" (inputs included); a model that
+    /// knows better declares it with [`ModelStructure::from_variables_with`].
     pub fn from_variables(variables: &[ScalarVariable]) -> ModelStructure {
         let index = |i: usize| u32::try_from(i + 1).expect("fewer than 2^32 variables");
         let outputs = variables
@@ -71,5 +156,11 @@ impl ModelDescription {
     /// Recomputes the ModelStructure from the variables (see [`ModelStructure::from_variables`]).
     pub fn compute_model_structure(&mut self) {
         self.model_structure = ModelStructure::from_variables(&self.model_variables);
+    }
+
+    /// Recomputes the ModelStructure with declared dependencies (see
+    /// [`ModelStructure::from_variables_with`]).
+    pub fn compute_model_structure_with(&mut self, declared: &OutputDependencies) {
+        self.model_structure = ModelStructure::from_variables_with(&self.model_variables, declared);
     }
 }

@@ -240,17 +240,40 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
         );
     }
     let count = md.model_variables.len() as u32;
-    for unknown in md
-        .model_structure
-        .outputs
-        .iter()
-        .chain(&md.model_structure.initial_unknowns)
-    {
+    // Dependencies name knowns (FMI 2.0, section 2.2.8): of an output at a communication
+    // point, the inputs; of an initial unknown, the inputs, the parameters and the variables
+    // with initial "exact" or "approx".
+    let outputs = md.model_structure.outputs.iter().map(|u| (u, "Outputs"));
+    let initial = (md.model_structure.initial_unknowns.iter()).map(|u| (u, "InitialUnknowns"));
+    for (unknown, list) in outputs.chain(initial) {
         for d in unknown.dependencies.iter().flatten() {
             if *d == 0 || *d > count {
                 problem(
                     "ModelStructure".into(),
                     format!("dependency index {d} is outside 1..={count}"),
+                );
+                continue;
+            }
+            let known = &md.model_variables[*d as usize - 1];
+            let allowed = match list {
+                "Outputs" => known.causality == Causality::Input,
+                _ => {
+                    matches!(
+                        known.causality,
+                        Causality::Input | Causality::Parameter | Causality::Independent
+                    ) || matches!(
+                        effective_initial(known),
+                        Some(Initial::Exact | Initial::Approx)
+                    )
+                }
+            };
+            if !allowed || *d == unknown.index {
+                problem(
+                    format!("ModelStructure/{list}"),
+                    format!(
+                        "unknown {} depends on {d} (\"{}\"), which is not a known it may depend on",
+                        unknown.index, known.name
+                    ),
                 );
             }
         }

@@ -288,6 +288,8 @@ fn plant_interface() -> &'static (Interface, PlantVariables) {
              friction and joint limits, sensors and forward kinematics.",
         );
         b.default_experiment(0.0, 30.0, 0.01);
+        // Outputs after a step are the integrated state: no direct feed-through (issue 10).
+        b.outputs_depend_on_state_only();
         let vars = declare_plant_variables(&mut b);
         (b.build(), vars)
     })
