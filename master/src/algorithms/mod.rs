@@ -30,7 +30,7 @@ use crate::results::{InputTable, Results};
 use crate::system::{SspType, System, SystemFile};
 use crate::{Error, Result};
 
-pub use graph::gauss_seidel_order;
+pub use graph::{AlgebraicLoop, algebraic_loop, gauss_seidel_order};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Algorithm {
@@ -436,6 +436,13 @@ impl Simulation {
             });
         }
         columns.extend(input_columns);
+        // Neither algorithm iterates: a true algebraic loop would be broken by a silent delay.
+        if let Some(found) = algebraic_loop(system, &fmus) {
+            return Err(Error::System(format!(
+                "algebraic loop by the FMUs' ModelStructure dependencies: {found}; {:?} does not solve algebraic loops",
+                options.algorithm
+            )));
+        }
         let order = match options.algorithm {
             Algorithm::Jacobi => (0..nodes.len()).collect(),
             Algorithm::GaussSeidel => gauss_seidel_order(system, &fmus),

@@ -6,6 +6,7 @@ mod algorithms;
 mod archives;
 mod cli;
 mod demo;
+mod dependencies;
 mod fmus;
 mod ssp;
 mod support;
