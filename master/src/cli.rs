@@ -98,8 +98,12 @@ pub enum SspCommand {
         /// Parameter `component.variable=value`.
         #[arg(long = "param")]
         params: Vec<String>,
+        /// The system's name (written as an identifier, e.g. `rehab-ilc` as `rehab_ilc`).
         #[arg(long)]
         name: Option<String>,
+        /// A human-readable description of the system (default: the name).
+        #[arg(long)]
+        description: Option<String>,
         #[arg(long)]
         start_time: Option<f64>,
         #[arg(long)]
@@ -363,6 +367,7 @@ fn run_command(command: Command) -> Result<i32> {
                 connect,
                 params,
                 name,
+                description,
                 start_time,
                 stop_time,
                 step,
@@ -372,6 +377,7 @@ fn run_command(command: Command) -> Result<i32> {
                     .map(|s| s.to_string_lossy().into_owned())
                     .unwrap_or_else(|| "system".into());
                 let mut writer = SspWriter::new(name.as_deref().unwrap_or(&default_name));
+                writer.description = description;
                 for fmu in &fmus {
                     let (component, path) = key_value(fmu)?;
                     writer.add_fmu(&component, Path::new(&path))?;

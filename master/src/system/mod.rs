@@ -12,7 +12,7 @@ mod write;
 use std::path::{Path, PathBuf};
 
 pub use read::{read_ssd_text, read_ssv_text};
-pub use write::{SspWriter, ssd_xml, ssv_xml};
+pub use write::{SspWriter, identifier, ssd_xml, ssv_xml};
 
 use crate::Result;
 
@@ -143,6 +143,8 @@ pub struct Experiment {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct System {
     pub name: String,
+    /// The human-readable description of the system (`description` of the SSD and its System).
+    pub description: Option<String>,
     pub components: Vec<Component>,
     pub connections: Vec<Connection>,
     /// Parameter values in the order they were read; a later value for the same variable wins.

@@ -108,6 +108,7 @@ pub fn read_ssd_text(xml: &str, read_source: &dyn Fn(&str) -> Result<String>) ->
                     return Err(bad("nested systems are not supported".into()));
                 }
                 system.name = attribute(&element, "name").unwrap_or_default();
+                system.description = attribute(&element, "description");
             }
             "Component" => {
                 let component_name = attribute(&element, "name")

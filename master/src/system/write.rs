@@ -7,6 +7,16 @@
 //! `fmpy.ssp.ssd.read_ssv(ssp, resource="resources/parameters.ssv")` is directly the `parameter_set`
 //! argument of `simulate_ssp`; Enumeration parameters are written as `ssv:Integer` (FMPy converts
 //! values with `int()`), and the fixed step is kept in a DefaultExperiment annotation.
+//!
+//! Choices made for OMSimulator (3.0), which must run the files unchanged: the SSD and its System
+//! are named by an identifier ([`identifier`]: OMSimulator refuses `rehab-ilc` as "not a valid
+//! ident"), the given name kept as their `description`; the System carries OMSimulator's
+//! annotation (`ssc:Annotation type="org.openmodelica"` with
+//! `oms:SimulationInformation/oms:FixedStepMaster stepSize`), without which OMSimulator cannot
+//! make it a weakly coupled system ("[NewSystem] internal error"); other tools ignore it. The
+//! system-level `.ssv` names parameters `component.variable`, as OMSimulator's own exports do.
+//! String variables are declared as connectors only when connected: OMSimulator cannot import
+//! a String connector (the controller's `trajectory_file` is a parameter, never a connector).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -19,6 +29,28 @@ use crate::{Error, Result};
 
 pub const STEP_ANNOTATION_TYPE: &str = "org.pamsim.fixedStepMaster";
 pub const PARAMETERS_SOURCE: &str = "resources/parameters.ssv";
+/// The type of OMSimulator's annotation, and its namespace.
+pub const OMSIMULATOR_ANNOTATION_TYPE: &str = "org.openmodelica";
+pub const OMSIMULATOR_NAMESPACE: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+
+/// `name` as an identifier (a letter or `_`, then letters, digits and `_`), as OMSimulator
+/// requires of model, system and component names: every other character becomes `_`, and a
+/// leading digit gets a `_` before it (`rehab-ilc` → `rehab_ilc`, `2dof` → `_2dof`).
+pub fn identifier(name: &str) -> String {
+    let mut id: String = name
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    if !id.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_') {
+        id.insert(0, '_');
+    }
+    id
+}
+
+fn is_identifier(name: &str) -> bool {
+    !name.is_empty() && identifier(name) == name
+}
 
 fn escape(text: &str) -> String {
     quick_xml::escape::escape(text).into_owned()
@@ -31,7 +63,7 @@ fn number(value: f64) -> String {
 /// The text of an `.ssv` file for the given parameters (names `component.variable`).
 pub fn ssv_xml(system: &System) -> String {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    xml.push_str("<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"parameters\">\n  <ssv:Parameters>\n");
+    xml.push_str("<ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"parameters\">\n  <ssv:Parameters>\n");
     for parameter in &system.parameters {
         let value_type = match parameter.value_type {
             SspType::Enumeration => SspType::Integer,
@@ -51,14 +83,16 @@ pub fn ssv_xml(system: &System) -> String {
 /// The text of SystemStructure.ssd; `parameters_source` is the `.ssv` to bind at system level.
 pub fn ssd_xml(system: &System, parameters_source: Option<&str>) -> String {
     let mut xml = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let name = identifier(&system.name);
+    let description = match (&system.description, name == system.name) {
+        (Some(text), _) => format!(" description=\"{}\"", escape(text)),
+        (None, false) => format!(" description=\"{}\"", escape(&system.name)),
+        (None, true) => String::new(),
+    };
     xml.push_str(&format!(
-        "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" version=\"1.0\" name=\"{}\" generationTool=\"pamsim\">\n",
-        escape(&system.name)
+        "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:oms=\"{OMSIMULATOR_NAMESPACE}\" version=\"1.0\" name=\"{name}\"{description} generationTool=\"pamsim\">\n"
     ));
-    xml.push_str(&format!(
-        "  <ssd:System name=\"{}\">\n",
-        escape(&system.name)
-    ));
+    xml.push_str(&format!("  <ssd:System name=\"{name}\"{description}>\n"));
     if let Some(source) = parameters_source {
         xml.push_str(&format!("    <ssd:ParameterBindings>\n      <ssd:ParameterBinding source=\"{}\"/>\n    </ssd:ParameterBindings>\n", escape(source)));
     }
@@ -108,6 +142,11 @@ pub fn ssd_xml(system: &System, parameters_source: Option<&str>) -> String {
         }
         xml.push_str("    </ssd:Connections>\n");
     }
+    // OMSimulator's master for a weakly coupled system; its default step when none is given.
+    xml.push_str(&format!(
+        "    <ssd:Annotations>\n      <ssc:Annotation type=\"{OMSIMULATOR_ANNOTATION_TYPE}\">\n        <oms:Annotations>\n          <oms:SimulationInformation>\n            <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{}\"/>\n          </oms:SimulationInformation>\n        </oms:Annotations>\n      </ssc:Annotation>\n    </ssd:Annotations>\n",
+        number(system.experiment.step_size.unwrap_or(OMSIMULATOR_DEFAULT_STEP))
+    ));
     xml.push_str("  </ssd:System>\n");
     let Experiment {
         start_time,
@@ -134,10 +173,16 @@ pub fn ssd_xml(system: &System, parameters_source: Option<&str>) -> String {
     xml
 }
 
+/// OMSimulator's own default step size, written when the system has none.
+const OMSIMULATOR_DEFAULT_STEP: f64 = 1e-3;
+
 /// Builds an `.ssp` from FMU files: components, connections (explicit or by name) and parameters.
 #[derive(Debug, Default)]
 pub struct SspWriter {
+    /// The system's name: written as an identifier, and as the description when it is none.
     pub name: String,
+    /// A human-readable description of the system (default: the name).
+    pub description: Option<String>,
     fmus: Vec<(String, PathBuf, ModelDescription)>,
     connections: Vec<Connection>,
     parameters: Vec<(String, String, String)>,
@@ -154,9 +199,10 @@ impl SspWriter {
 
     /// Adds a component `name` made from the FMU at `path` (copied to `resources/<name>.fmu`).
     pub fn add_fmu(&mut self, name: &str, path: &Path) -> Result<&mut Self> {
-        if name.is_empty() || name.contains(['.', '/', '\\']) {
+        if !is_identifier(name) {
             return Err(Error::Usage(format!(
-                "component name `{name}` must be non-empty without `.`, `/` or `\\`"
+                "component name `{name}` is not an identifier (a letter or `_`, then letters, digits or `_`; SSP tools such as OMSimulator refuse others), e.g. `{}`",
+                identifier(name)
             )));
         }
         if self.fmus.iter().any(|(n, _, _)| n == name) {
@@ -268,6 +314,7 @@ impl SspWriter {
     pub fn system(&self) -> Result<System> {
         let mut system = System {
             name: self.name.clone(),
+            description: self.description.clone(),
             experiment: self.experiment,
             ..System::default()
         };
@@ -278,7 +325,14 @@ impl SspWriter {
                     && self.connections.iter().any(|c| {
                         c.end_element.as_deref() == Some(name) && c.end_connector == variable.name
                     });
-                if variable.causality == Causality::Output || connected_input {
+                let connected_output = self.connections.iter().any(|c| {
+                    c.start_element.as_deref() == Some(name) && c.start_connector == variable.name
+                });
+                // OMSimulator cannot import a String connector: declare one only when connected.
+                let string = matches!(variable.value, model_description::VariableType::String(_));
+                let output =
+                    variable.causality == Causality::Output && (!string || connected_output);
+                if output || connected_input {
                     connectors.push(Connector {
                         name: variable.name.clone(),
                         kind: if connected_input {

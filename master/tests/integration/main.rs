@@ -8,6 +8,7 @@ mod cli;
 mod demo;
 mod dependencies;
 mod fmus;
+mod omsimulator;
 mod ssp;
 mod support;
 mod sweep;

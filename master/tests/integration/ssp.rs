@@ -9,7 +9,10 @@ fn written_ssp_reads_back_the_same_system() {
     let path = loop_system("round-trip");
     let file = SystemFile::open(&path).unwrap();
     let system = &file.system;
-    assert_eq!(system.name, "round-trip");
+    // Written as an identifier (OMSimulator refuses other names), the given name kept as the
+    // description.
+    assert_eq!(system.name, "round_trip");
+    assert_eq!(system.description.as_deref(), Some("round-trip"));
     assert_eq!(
         system
             .components
