@@ -9,11 +9,15 @@
 //! * [`dynamics`]: M(q), Coriolis and gravity from the shared D-H chain (`pam_kinematics`).
 //! * [`hysteresis`]: switchable Bouc-Wen hysteresis on the muscle force (off by default).
 //! * [`sensors`]: encoder quantization, pressure-sensor noise from a seeded SplitMix64.
-//! * [`Plant`]: the whole arm, integrated with fixed-substep RK4 inside a stability bound.
+//! * [`disturbances`]: the non-repeatable disturbances of the real arm (valve dead band and hysteresis,
+//!   supply ripple and droop, muscle drift, the wearer's torque, reset error), seeded, off by default.
+//! * [`Plant`]: the whole arm, integrated by an error-controlled Dormand-Prince 5(4) pair with the spool lag
+//!   solved exactly (the former fixed-substep RK4 kept as the reference, [`Integrator::FixedRk4`]).
 //!
 //! Knows nothing of FMI. See README.md for the equations, the parameter table and the integrator choice.
 #![forbid(unsafe_code)]
 
+pub mod disturbances;
 pub mod dynamics;
 pub mod hysteresis;
 pub mod muscle;
@@ -22,10 +26,12 @@ mod plant;
 pub mod pneumatics;
 pub mod sensors;
 
-pub use parameters::{ParameterInfo, PlantParameters};
+pub use parameter_table::{ParameterSpec, ParameterTable, Source, Variability};
+pub use parameters::PlantParameters;
 pub use plant::{
-    Plant, PlantOutputs, RK4_STABLE_RADIUS, StiffnessBound, end_stop_torque, friction_torque,
-    gauge_pressure_for_force, return_spring_force,
+    Integrator, IntegratorStats, Plant, PlantOutputs, RK4_STABLE_RADIUS, SolverSettings,
+    StepControl, StiffnessBound, end_stop_torque, friction_torque, gauge_pressure_for_force,
+    return_spring_force,
 };
 
 /// Number of axes (joints) of the arm.
@@ -40,8 +46,11 @@ pub enum ParameterError {
     /// NaN or infinite.
     #[error("parameter `{name}` = {value} is not finite")]
     NotFinite { name: String, value: f64 },
+    /// A fraction for an Integer or a switch.
+    #[error("parameter `{name}` = {value} must be a whole number")]
+    NotInteger { name: String, value: f64 },
     /// Outside its accepted range.
-    #[error("parameter `{name}` = {value} is outside [{min}, {max}]")]
+    #[error("parameter `{name}` = {} is outside [{min}, {max}]", parameter_table::short(*value))]
     OutOfRange {
         name: String,
         value: f64,
@@ -87,4 +96,20 @@ pub enum PlantError {
     /// The state became non-finite (it is left as it was before the call).
     #[error("the state became non-finite during the step starting at t = {time} s")]
     Diverged { time: f64 },
+    /// The adaptive integrator could not meet its tolerances even with a vanishing step (the state is left
+    /// as it was before the call).
+    #[error(
+        "the integrator's step fell to {step_s} s (limit 1e-14 of the step) in the step starting at t = {time} s"
+    )]
+    StepSizeUnderflow { time: f64, step_s: f64 },
+    /// An external joint torque is NaN or infinite.
+    #[error("external torque on axis {axis} = {value} N·m is not finite")]
+    NonFiniteTorque { axis: usize, value: f64 },
+    /// A solver setting outside its range.
+    #[error("solver setting `{name}` = {value} {limit}")]
+    InvalidSolverSetting {
+        name: &'static str,
+        value: f64,
+        limit: &'static str,
+    },
 }
