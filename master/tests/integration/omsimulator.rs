@@ -76,12 +76,15 @@ fn written(name: &str, build: impl FnOnce(&mut SspWriter)) -> (String, String) {
     let mut writer = SspWriter::new(name);
     build(&mut writer);
     writer.write(&path).unwrap();
-    let ssv = zip::ZipArchive::new(std::fs::File::open(&path).unwrap())
+    let has_parameters = zip::ZipArchive::new(std::fs::File::open(&path).unwrap())
         .unwrap()
         .file_names()
-        .any(|n| n == "resources/parameters.ssv")
-        .then(|| entry(&path, "resources/parameters.ssv"))
-        .unwrap_or_default();
+        .any(|n| n == "resources/parameters.ssv");
+    let ssv = if has_parameters {
+        entry(&path, "resources/parameters.ssv")
+    } else {
+        String::new()
+    };
     (entry(&path, "SystemStructure.ssd"), ssv)
 }
 
