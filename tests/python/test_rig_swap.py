@@ -23,7 +23,9 @@ def read(csv):
 
 @pytest.fixture
 def emulator():
-    rig = subprocess.Popen([pamsim_binary(), "rig", "--bind", "127.0.0.1:0", "--mode", "nrt"],
+    # Every intermediate DCP state lasts a while, as on a DCPLib-based rig, but briefly: 60 000 steps
+    # pass through COMPUTING and SENDING_D (the default 2 ms would add about 4 minutes).
+    rig = subprocess.Popen([pamsim_binary(), "rig", "--bind", "127.0.0.1:0", "--mode", "nrt", "--transition-ms", "0.2"],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     deadline = time.time() + 10
     address = None
