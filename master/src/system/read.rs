@@ -166,6 +166,7 @@ pub fn read_ssd_text_with_problems(
                     return Err(bad("nested systems are not supported".into()));
                 }
                 system.name = attribute(&element, "name").unwrap_or_default();
+                system.description = attribute(&element, "description");
             }
             "Component" => {
                 let component_name = attribute(&element, "name")
