@@ -74,6 +74,8 @@ pub enum Command {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,
     },
+    /// Fit parameters of a system to measured logs and targets (see docs/calibrate.md).
+    Calibrate(crate::calibrate::CalibrateArgs),
     /// SSP files.
     Ssp {
         #[command(subcommand)]
@@ -131,6 +133,9 @@ pub struct RunArgs {
     /// CSV with values for unconnected inputs (`time`, `component.variable`, ...).
     #[arg(long)]
     pub input: Option<PathBuf>,
+    /// SSP parameter set (`.ssv`, names `component.variable`) applied before the `--param`s.
+    #[arg(long)]
+    pub parameter_set: Option<PathBuf>,
     /// Record every N-th step.
     #[arg(long, default_value_t = 1)]
     pub decimate: usize,
@@ -160,11 +165,32 @@ impl RunArgs {
             step_size: self.step,
             decimation: self.decimate,
             inputs: self.input.as_deref().map(InputTable::read).transpose()?,
-            parameters: params.iter().map(|p| key_value(p)).collect::<Result<_>>()?,
+            parameters: parameter_set_values(self.parameter_set.as_deref())?
+                .into_iter()
+                .chain(
+                    params
+                        .iter()
+                        .map(|p| key_value(p))
+                        .collect::<Result<Vec<_>>>()?,
+                )
+                .collect(),
             logging_on: self.fmu_logging,
             progress: !self.no_progress,
         })
     }
+}
+
+/// The `component.variable` = value pairs of an `.ssv` file (for `--parameter-set`).
+fn parameter_set_values(path: Option<&Path>) -> Result<Vec<(String, String)>> {
+    let Some(path) = path else {
+        return Ok(Vec::new());
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    Ok(crate::system::read_ssv_text(&text)
+        .map_err(|e| Error::Usage(format!("--parameter-set {}: {e}", path.display())))?
+        .into_iter()
+        .map(|(name, _, value)| (name, value))
+        .collect())
 }
 
 /// The one mapping from errors to exit codes: 2 usage, 3 validation problems, 4 files and archives,
@@ -355,6 +381,7 @@ fn run_command(command: Command) -> Result<i32> {
                 1
             },
         ),
+        Command::Calibrate(args) => crate::calibrate::run_cli(&args),
         Command::Ssp { command } => match command {
             SspCommand::Create {
                 out,

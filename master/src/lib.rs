@@ -11,6 +11,7 @@ pub mod importer;
 pub use error::{Error, Result, Status};
 pub use importer::{Fmu, Instance, Value};
 pub mod algorithms;
+pub mod calibrate;
 pub mod results;
 pub mod system;
 

@@ -17,8 +17,8 @@ use crate::algorithms::IlcSummary;
 use crate::results::Results;
 use crate::{Error, Result};
 
-const FONT: &str = "sans-serif";
-const COLOURS: [RGBColor; 6] = [
+pub(crate) const FONT: &str = "sans-serif";
+pub(crate) const COLOURS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
@@ -29,7 +29,7 @@ const COLOURS: [RGBColor; 6] = [
 /// Most points drawn per line (longer series are reduced to min/max pairs per bucket).
 const MAX_POINTS: usize = 4000;
 
-fn register_fonts() {
+pub(crate) fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The embedded fonts are valid TrueType files; a failure would only lose the text.
@@ -38,7 +38,7 @@ fn register_fonts() {
     });
 }
 
-fn plot_error<E: std::error::Error + Send + Sync>(
+pub(crate) fn plot_error<E: std::error::Error + Send + Sync>(
     path: &Path,
     error: DrawingAreaErrorKind<E>,
 ) -> Error {
@@ -173,10 +173,10 @@ fn time_range(time: &[f64]) -> Range<f64> {
     }
 }
 
-type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+pub(crate) type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 
 /// A time-series panel with lines `(label, values, colour, width)`, y range over all values or `y`.
-fn draw_series(
+pub(crate) fn draw_series(
     area: &Area,
     path: &Path,
     title: &str,
@@ -332,7 +332,7 @@ fn draw_rmse(area: &Area, path: &Path, ilc: &IlcSummary) -> Result<()> {
     Ok(())
 }
 
-fn title_bar(area: &Area, path: &Path, text: &str) -> Result<()> {
+pub(crate) fn title_bar(area: &Area, path: &Path, text: &str) -> Result<()> {
     area.draw(&Text::new(
         text.to_string(),
         (20, 14),

@@ -1,0 +1,542 @@
+//! What a calibration leaves in its output folder: the fitted parameters as an SSP parameter set
+//! (`fitted.ssv`), the statistics at the optimum (`parameters.csv`, `correlations.csv`,
+//! `report.md`) and PNG plots (`fit-<experiment>.png`, `objective.png`).
+//!
+//! Statistics are the linearised least-squares ones: with the residual Jacobian `J` (in the
+//! parameters' own units, central differences at the optimum), `m` residuals, `n` parameters and
+//! `s^2 = sum r^2 / (m - n)`, the covariance is `s^2 (J^T J)^-1` (pseudo-inverse when `J` is
+//! rank-deficient, and then flagged), the 95 % interval `p +- t(0.975, m - n) se`, the correlation
+//! `C_ij / (se_i se_j)`, and the local sensitivity `|p_j| ||J_j|| / sqrt(m)`: the RMS change of
+//! the (scaled) residuals for a 100 % change of the parameter.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::DMatrix;
+use plotters::prelude::*;
+
+use super::config::FitParameter;
+use super::objective::ExperimentOutcome;
+use super::optimizer::{LoggedEvaluation, Search};
+use crate::plot::{COLOURS, FONT, draw_series, plot_error, register_fonts, title_bar};
+use crate::system::ssv_xml;
+use crate::system::{Parameter, SspType, System};
+use crate::{Error, Result};
+
+/// Linearised statistics at the optimum.
+#[derive(Debug, Clone)]
+pub struct Statistics {
+    pub residuals: usize,
+    pub degrees_of_freedom: usize,
+    pub residual_variance: f64,
+    pub t_quantile: f64,
+    pub standard_errors: Vec<f64>,
+    pub intervals: Vec<(f64, f64)>,
+    pub correlations: DMatrix<f64>,
+    pub sensitivities: Vec<f64>,
+    /// `J^T J` is singular to working precision: some combination of parameters is not identifiable.
+    pub rank_deficient: bool,
+}
+
+/// The 97.5 % quantile of Student's t with `dof` degrees of freedom (a table to 10, then the
+/// Cornish-Fisher expansion, error below 1e-5).
+pub fn t_quantile_975(dof: usize) -> f64 {
+    match dof {
+        0 => f64::NAN,
+        1 => 12.706_204_736,
+        2 => 4.302_652_730,
+        3 => 3.182_446_305,
+        4 => 2.776_445_105,
+        5 => 2.570_581_836,
+        6 => 2.446_911_851,
+        7 => 2.364_624_252,
+        8 => 2.306_004_135,
+        9 => 2.262_157_163,
+        10 => 2.228_138_852,
+        _ => {
+            let z: f64 = 1.959_963_985;
+            let v = dof as f64;
+            let g1 = (z.powi(3) + z) / 4.0;
+            let g2 = (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / 96.0;
+            let g3 = (3.0 * z.powi(7) + 19.0 * z.powi(5) + 17.0 * z.powi(3) - 15.0 * z) / 384.0;
+            let g4 = (79.0 * z.powi(9) + 776.0 * z.powi(7) + 1482.0 * z.powi(5)
+                - 1920.0 * z.powi(3)
+                - 945.0 * z)
+                / 92160.0;
+            z + g1 / v + g2 / v.powi(2) + g3 / v.powi(3) + g4 / v.powi(4)
+        }
+    }
+}
+
+/// Statistics from the Jacobian `jacobian` (m x n, d residual / d parameter) and the residuals.
+pub fn statistics(jacobian: &DMatrix<f64>, residuals: &[f64], values: &[f64]) -> Statistics {
+    let (m, n) = jacobian.shape();
+    let dof = m.saturating_sub(n);
+    let sum_of_squares: f64 = residuals.iter().map(|r| r * r).sum();
+    let variance = if dof > 0 {
+        sum_of_squares / dof as f64
+    } else {
+        f64::NAN
+    };
+    let normal = jacobian.transpose() * jacobian;
+    let svd = normal.clone().svd(true, true);
+    let largest = svd.singular_values.max();
+    let rank_deficient = svd
+        .singular_values
+        .iter()
+        .any(|s| *s <= largest * 1e-13 || !s.is_finite());
+    let inverse = svd
+        .pseudo_inverse(largest * 1e-13)
+        .unwrap_or_else(|_| DMatrix::from_element(n, n, f64::NAN));
+    let covariance = inverse * variance;
+    let standard_errors: Vec<f64> = (0..n).map(|j| covariance[(j, j)].max(0.0).sqrt()).collect();
+    let t = t_quantile_975(dof);
+    let intervals = values
+        .iter()
+        .zip(&standard_errors)
+        .map(|(v, se)| (v - t * se, v + t * se))
+        .collect();
+    let correlations = DMatrix::from_fn(n, n, |i, j| {
+        covariance[(i, j)] / (standard_errors[i] * standard_errors[j])
+    });
+    let sensitivities = (0..n)
+        .map(|j| values[j].abs() * jacobian.column(j).norm() / (m.max(1) as f64).sqrt())
+        .collect();
+    Statistics {
+        residuals: m,
+        degrees_of_freedom: dof,
+        residual_variance: variance,
+        t_quantile: t,
+        standard_errors,
+        intervals,
+        correlations,
+        sensitivities,
+        rank_deficient,
+    }
+}
+
+/// The fitted values as an SSP parameter set (`component.variable` names, `ssv:Real`).
+pub fn parameter_set_xml(parameters: &[FitParameter], values: &[f64]) -> String {
+    let system = System {
+        name: "fitted".into(),
+        parameters: parameters
+            .iter()
+            .zip(values)
+            .map(|(p, v)| {
+                let (component, variable) = p.name.split_once('.').unwrap_or(("", &p.name));
+                Parameter {
+                    component: component.into(),
+                    variable: variable.into(),
+                    value_type: SspType::Real,
+                    value: format!("{v:?}"),
+                }
+            })
+            .collect(),
+        ..System::default()
+    };
+    ssv_xml(&system)
+}
+
+fn write(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::io(path, e))
+}
+
+/// Everything a report needs.
+#[derive(Debug)]
+pub struct ReportInput<'a> {
+    pub config_path: &'a Path,
+    pub system: &'a Path,
+    pub measured: &'a [(String, Option<PathBuf>)],
+    pub parameters: &'a [FitParameter],
+    pub search: &'a Search,
+    pub statistics: &'a Statistics,
+    pub outcomes: &'a [ExperimentOutcome],
+    pub history: &'a [LoggedEvaluation],
+    pub evaluations: usize,
+    pub wall_seconds: f64,
+}
+
+fn relative(value: f64, reference: f64) -> String {
+    if reference != 0.0 {
+        format!("{:.2} %", 100.0 * value / reference.abs())
+    } else {
+        "-".into()
+    }
+}
+
+/// Writes fitted.ssv, parameters.csv, correlations.csv, report.md and the plots; returns the files.
+pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    let statistics = input.statistics;
+    let best = &input.search.best;
+    let ssv = out.join("fitted.ssv");
+    write(&ssv, &parameter_set_xml(input.parameters, best))?;
+    written.push(ssv);
+
+    let mut csv = String::from(
+        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound\n",
+    );
+    for (j, p) in input.parameters.iter().enumerate() {
+        let at_bound = p.to_unit(best[j]) < 1e-3 || p.to_unit(best[j]) > 1.0 - 1e-3;
+        csv.push_str(&format!(
+            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{}\n",
+            p.name,
+            input.search.start[j],
+            best[j],
+            p.lower,
+            p.upper,
+            p.log,
+            statistics.standard_errors[j],
+            statistics.intervals[j].0,
+            statistics.intervals[j].1,
+            statistics.sensitivities[j],
+            at_bound
+        ));
+    }
+    let path = out.join("parameters.csv");
+    write(&path, &csv)?;
+    written.push(path);
+
+    let n = input.parameters.len();
+    let mut correlations = String::from("name");
+    for p in input.parameters {
+        correlations.push_str(&format!(",\"{}\"", p.name));
+    }
+    correlations.push('\n');
+    for (i, p) in input.parameters.iter().enumerate() {
+        correlations.push_str(&format!("\"{}\"", p.name));
+        for j in 0..n {
+            correlations.push_str(&format!(",{:.6}", statistics.correlations[(i, j)]));
+        }
+        correlations.push('\n');
+    }
+    let path = out.join("correlations.csv");
+    write(&path, &correlations)?;
+    written.push(path);
+
+    let path = out.join("report.md");
+    write(&path, &markdown(input))?;
+    written.push(path);
+
+    for outcome in input.outcomes {
+        if outcome.signals.is_empty() {
+            continue;
+        }
+        let path = out.join(format!("fit-{}.png", file_safe(&outcome.name)));
+        plot_fit(&path, outcome)?;
+        written.push(path);
+    }
+    let path = out.join("objective.png");
+    plot_objective(&path, input.history)?;
+    written.push(path);
+    Ok(written)
+}
+
+fn file_safe(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+fn markdown(input: &ReportInput) -> String {
+    let s = input.statistics;
+    let search = input.search;
+    let mut md = format!(
+        "# Calibration report\n\nconfig `{}`, system `{}`\n\n",
+        input.config_path.display(),
+        input.system.display()
+    );
+    for (name, path) in input.measured {
+        if let Some(path) = path {
+            md.push_str(&format!(
+                "- experiment `{name}`: measured `{}`\n",
+                path.display()
+            ));
+        } else {
+            md.push_str(&format!("- experiment `{name}`: scalar targets only\n"));
+        }
+    }
+    md.push_str(&format!(
+        "\n{} evaluations in {:.1} s; {}.\n\ncost (half sum of squared residuals): start {:.6e}, best of the global sample {:.6e}, final {:.6e}\n\n",
+        input.evaluations, input.wall_seconds, search.termination, search.start_cost, search.global_best_cost, search.cost
+    ));
+    md.push_str(&format!(
+        "{} residuals, {} degrees of freedom, residual variance s^2 = {:.6e} (1 if the residual scales are the noise's standard deviations), t(0.975) = {:.4}{}\n\n",
+        s.residuals,
+        s.degrees_of_freedom,
+        s.residual_variance,
+        s.t_quantile,
+        if s.rank_deficient {
+            "; **J^T J is singular: some parameters are not identifiable from these experiments (pseudo-inverse used)**"
+        } else {
+            ""
+        }
+    ));
+    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | sensitivity | bounds |\n|---|---|---|---|---|---|---|---|\n");
+    for (j, p) in input.parameters.iter().enumerate() {
+        let value = search.best[j];
+        let (low, high) = s.intervals[j];
+        let unit = p.to_unit(value);
+        let bound_note = if !(1e-3..=1.0 - 1e-3).contains(&unit) {
+            " **at a bound**"
+        } else {
+            ""
+        };
+        md.push_str(&format!(
+            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | {:.3e} | [{:e}, {:e}]{}{bound_note} |\n",
+            p.name,
+            search.start[j],
+            value,
+            s.standard_errors[j],
+            low,
+            high,
+            relative(s.t_quantile * s.standard_errors[j], value),
+            s.sensitivities[j],
+            p.lower,
+            p.upper,
+            if p.log { " log" } else { "" },
+        ));
+    }
+    md.push_str("\n## Correlations\n\n|   |");
+    for j in 0..input.parameters.len() {
+        md.push_str(&format!(" {} |", j + 1));
+    }
+    md.push_str("\n|---|");
+    for _ in input.parameters {
+        md.push_str("---|");
+    }
+    md.push('\n');
+    for (i, p) in input.parameters.iter().enumerate() {
+        md.push_str(&format!("| {} `{}` |", i + 1, p.name));
+        for j in 0..input.parameters.len() {
+            md.push_str(&format!(" {:+.3} |", s.correlations[(i, j)]));
+        }
+        md.push('\n');
+    }
+    md.push_str("\n## Experiments at the optimum\n\n");
+    for outcome in input.outcomes {
+        md.push_str(&format!("### {}\n\n", outcome.name));
+        if !outcome.signals.is_empty() {
+            md.push_str("| signal | points | RMS(model - measured) |\n|---|---|---|\n");
+            for signal in &outcome.signals {
+                md.push_str(&format!(
+                    "| `{}` | {} | {:.6e} |\n",
+                    signal.label,
+                    signal.time.len(),
+                    signal.rms_error()
+                ));
+            }
+            md.push('\n');
+        }
+        if !outcome.targets.is_empty() {
+            md.push_str(
+                "| target | value | target | tolerance | within |\n|---|---|---|---|---|\n",
+            );
+            for t in &outcome.targets {
+                md.push_str(&format!(
+                    "| {} | {:.6} | {:.6} | {:.6} | {} |\n",
+                    t.label,
+                    t.value,
+                    t.target,
+                    t.tolerance,
+                    if (t.value - t.target).abs() <= t.tolerance {
+                        "yes"
+                    } else {
+                        "no"
+                    }
+                ));
+            }
+            md.push('\n');
+        }
+    }
+    md.push_str("Files: `fitted.ssv` (for `pamsim run --parameter-set` and FMPy's `read_ssv`), `parameters.csv`, `correlations.csv`, `evaluations.csv` (every evaluation; `--resume` continues from it), `fit-*.png`, `objective.png`.\n");
+    md
+}
+
+fn plot_fit(path: &Path, outcome: &ExperimentOutcome) -> Result<()> {
+    register_fonts();
+    let signals: Vec<_> = outcome.signals.iter().take(8).collect();
+    let (width, row, title) = (1800u32, 340u32, 56u32);
+    let root =
+        BitMapBackend::new(path, (width, title + row * signals.len() as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
+    let (top, body) = root.split_vertically(title);
+    title_bar(
+        &top,
+        path,
+        &format!(
+            "{}: measured vs fitted, and residuals (model - measured)",
+            outcome.name
+        ),
+    )?;
+    let panels = body.split_evenly((signals.len(), 2));
+    for (index, signal) in signals.iter().enumerate() {
+        draw_series(
+            &panels[2 * index],
+            path,
+            &signal.label,
+            "value",
+            &signal.time,
+            &[
+                ("measured", &signal.measured, COLOURS[0], 1),
+                ("fitted", &signal.model, COLOURS[1], 2),
+            ],
+            None,
+        )?;
+        let difference: Vec<f64> = signal
+            .model
+            .iter()
+            .zip(&signal.measured)
+            .map(|(m, y)| m - y)
+            .collect();
+        draw_series(
+            &panels[2 * index + 1],
+            path,
+            &format!("residual, RMS {:.3e}", signal.rms_error()),
+            "model - measured",
+            &signal.time,
+            &[("residual", &difference, COLOURS[2], 1)],
+            None,
+        )?;
+    }
+    root.present().map_err(|e| plot_error(path, e))
+}
+
+fn plot_objective(path: &Path, history: &[LoggedEvaluation]) -> Result<()> {
+    register_fonts();
+    let points: Vec<(f64, f64)> = history
+        .iter()
+        .filter(|r| r.cost.is_finite() && r.cost > 0.0)
+        .map(|r| (r.evaluation as f64, r.cost.log10()))
+        .collect();
+    let mut best = f64::INFINITY;
+    let best_line: Vec<(f64, f64)> = points
+        .iter()
+        .map(|(x, y)| {
+            best = best.min(*y);
+            (*x, best)
+        })
+        .collect();
+    let root = BitMapBackend::new(path, (1200, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| plot_error(path, e))?;
+    let x_max = points.iter().map(|p| p.0).fold(1.0, f64::max);
+    let (y_min, y_max) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let (y_min, y_max) = if y_min.is_finite() {
+        (y_min - 0.2, y_max + 0.2)
+    } else {
+        (0.0, 1.0)
+    };
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "objective over evaluations (log10 of half the sum of squares)",
+            (FONT, 24).into_font().style(FontStyle::Bold),
+        )
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(78)
+        .build_cartesian_2d(0.0..x_max + 1.0, y_min..y_max)
+        .map_err(|e| plot_error(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc("evaluation")
+        .y_desc("log10 cost")
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(|e| plot_error(path, e))?;
+    chart
+        .draw_series(
+            points
+                .iter()
+                .map(|p| Circle::new(*p, 3, COLOURS[0].filled())),
+        )
+        .map_err(|e| plot_error(path, e))?
+        .label("evaluation")
+        .legend(|(x, y)| Circle::new((x + 12, y), 3, COLOURS[0].filled()));
+    chart
+        .draw_series(LineSeries::new(best_line, COLOURS[1].stroke_width(2)))
+        .map_err(|e| plot_error(path, e))?
+        .label("best so far")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], COLOURS[1].stroke_width(3)));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FONT, 16))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| plot_error(path, e))?;
+    root.present().map_err(|e| plot_error(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn straight_line_statistics_match_the_textbook_formulas() {
+        // y = a + b x with residuals e: J = [1, x]; se(b) = s / sqrt(sum (x - mean)^2).
+        let x = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let e = [0.1, -0.2, 0.05, 0.15, -0.1];
+        let jacobian = DMatrix::from_fn(5, 2, |i, j| if j == 0 { 1.0 } else { x[i] });
+        let stats = statistics(&jacobian, &e, &[1.0, 2.0]);
+        let s2 = e.iter().map(|r| r * r).sum::<f64>() / 3.0;
+        let sxx: f64 = x.iter().map(|v| (v - 2.0) * (v - 2.0)).sum();
+        assert!((stats.residual_variance - s2).abs() < 1e-15);
+        assert!((stats.standard_errors[1] - (s2 / sxx).sqrt()).abs() < 1e-12);
+        // se(a) = s sqrt(1/n + mean^2 / sxx); corr(a, b) = -mean / sqrt(sum x^2 / n).
+        assert!((stats.standard_errors[0] - (s2 * (0.2 + 4.0 / sxx)).sqrt()).abs() < 1e-12);
+        let corr = -2.0 / (30.0f64 / 5.0).sqrt();
+        assert!((stats.correlations[(0, 1)] - corr).abs() < 1e-12);
+        assert!((stats.t_quantile - 3.182446305).abs() < 1e-9);
+        let (low, high) = stats.intervals[1];
+        assert!((high - low - 2.0 * 3.182446305 * stats.standard_errors[1]).abs() < 1e-12);
+        assert!(!stats.rank_deficient);
+        // A duplicated column is not identifiable.
+        let twice = DMatrix::from_fn(5, 2, |_, _| 1.0);
+        assert!(statistics(&twice, &e, &[1.0, 1.0]).rank_deficient);
+    }
+
+    #[test]
+    fn t_quantiles_are_close_to_the_tables() {
+        for (dof, table) in [
+            (5, 2.570582),
+            (10, 2.228139),
+            (30, 2.042272),
+            (1000, 1.962339),
+        ] {
+            assert!((t_quantile_975(dof) - table).abs() < 2e-4, "{dof}");
+        }
+    }
+
+    #[test]
+    fn the_parameter_set_reads_back() {
+        let parameters = vec![FitParameter {
+            name: "plant.axis[2].viscous_friction".into(),
+            lower: 0.0,
+            upper: 1.0,
+            start: None,
+            log: false,
+        }];
+        let xml = parameter_set_xml(&parameters, &[0.125]);
+        let read = crate::system::read_ssv_text(&xml).unwrap();
+        assert_eq!(
+            read,
+            vec![(
+                "plant.axis[2].viscous_friction".to_string(),
+                SspType::Real,
+                "0.125".to_string()
+            )]
+        );
+    }
+}
