@@ -97,7 +97,7 @@ fn default_difference_step() -> f64 {
     1e-4
 }
 fn default_tolerance() -> f64 {
-    1e-10
+    1e-8
 }
 
 impl Default for OptimizerConfig {
