@@ -343,7 +343,7 @@ impl Config {
             ));
         }
         if let Some(budget) = o.time_budget
-            && !(budget > 0.0)
+            && (budget.is_nan() || budget <= 0.0)
         {
             return Err(bad(
                 "optimizer.time_budget",
@@ -356,7 +356,7 @@ impl Config {
                 format!("expected 0 < step < 0.1, got {}", o.difference_step),
             ));
         }
-        if !(o.tolerance > 0.0) {
+        if o.tolerance.is_nan() || o.tolerance <= 0.0 {
             return Err(bad(
                 "optimizer.tolerance",
                 format!("expected > 0, got {}", o.tolerance),
@@ -430,7 +430,7 @@ impl Config {
                 ));
             }
             if let Some(step) = e.step
-                && !(step > 0.0)
+                && (step.is_nan() || step <= 0.0)
             {
                 return Err(bad(
                     &format!("{key}.step"),

@@ -82,7 +82,7 @@ fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
 pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
     let mut config = Config::read(&args.config)?;
     if let Some(budget) = args.time_budget {
-        if !(budget > 0.0) {
+        if budget.is_nan() || budget <= 0.0 {
             return Err(Error::Usage(format!(
                 "--time-budget: expected seconds > 0, got {budget}"
             )));

@@ -253,14 +253,20 @@ impl<'a> Evaluator<'a> {
         self.progress.finish_and_clear();
     }
 
-    fn refusal(&self) -> Option<Refusal> {
+    /// Reserves the next evaluation number, or says which limit refuses it.
+    fn reserve(&self, limited: bool) -> std::result::Result<usize, Refusal> {
+        if !limited {
+            return Ok(self.count.fetch_add(1, Ordering::SeqCst) + 1);
+        }
         if self.budget.is_some_and(|b| self.began.elapsed() >= b) {
-            return Some(Refusal::Budget);
+            return Err(Refusal::Budget);
         }
-        if self.count.load(Ordering::SeqCst) >= self.max_evaluations {
-            return Some(Refusal::Limit);
-        }
-        None
+        self.count
+            .fetch_update(Ordering::SeqCst, Ordering::SeqCst, |done| {
+                (done < self.max_evaluations).then_some(done + 1)
+            })
+            .map(|done| done + 1)
+            .map_err(|_| Refusal::Limit)
     }
 
     /// One evaluation; `Ok(None)` when a limit refuses it (`limited`), `Err` when the run fails.
@@ -270,14 +276,16 @@ impl<'a> Evaluator<'a> {
         phase: &str,
         limited: bool,
     ) -> std::result::Result<Option<Vec<f64>>, String> {
-        if limited && let Some(refusal) = self.refusal() {
-            self.stopped.store(true, Ordering::SeqCst);
-            log::info!("evaluation refused: {refusal:?}");
-            return Ok(None);
-        }
+        let evaluation = match self.reserve(limited) {
+            Ok(evaluation) => evaluation,
+            Err(refusal) => {
+                self.stopped.store(true, Ordering::SeqCst);
+                log::info!("evaluation refused: {refusal:?}");
+                return Ok(None);
+            }
+        };
         let began = Instant::now();
         let outcome = self.objective.residuals(values);
-        let evaluation = self.count.fetch_add(1, Ordering::SeqCst) + 1;
         let (cost, note) = match &outcome {
             Ok(residuals) => (cost_of(residuals), String::new()),
             Err(error) => (f64::INFINITY, error.to_string()),

@@ -4,6 +4,7 @@
 
 mod algorithms;
 mod archives;
+mod calibrate;
 mod cli;
 mod demo;
 mod fmus;
