@@ -398,7 +398,7 @@ impl EmulatorHandle {
 const USAGE: &str = "\
 usage: pamsim rig [--bind ADDR:PORT] [--mode nrt|srt|both] [--drop P] [--delay-ms MAX --delay P]
                   [--duplicate P] [--seed N] [--dcpx OUT.dcpx] [--watchdog-ms N] [--uuid UUID]
-                  [--load-upper-arm KG] [--load-forearm KG] [--duration S]
+                  [--load-upper-arm KG] [--load-forearm KG] [--parameter-set FILE.ssv] [--duration S]
 
 A DCP 1.0 slave over UDP with the pam-arm plant physics behind it: the emulated rig that
 pam_arm_rig.fmu talks to. Prints `listening on ADDR` when ready, runs until killed (or --duration).
@@ -411,6 +411,8 @@ pam_arm_rig.fmu talks to. Prints `listening on ADDR` when ready, runs until kill
   --dcpx FILE          write the slave description (.dcpx) there
   --watchdog-ms N      master silence that centres the valves and errors the slave (default 2000; 0 = off)
   --load-upper-arm KG  load on the upper arm; --load-forearm KG on the forearm
+  --parameter-set F    plant parameters from an SSP parameter set (.ssv): the hidden arm; names as
+                       in the plant FMU, optionally prefixed by a component (`plant.valve.time_constant`)
 ";
 
 /// Parsed command line of `pamsim rig`.
@@ -436,6 +438,64 @@ fn probability(flag: &str, value: Option<&String>) -> Result<f64, String> {
     } else {
         Err(format!("{flag}: {p} is not a probability in 0..1"))
     }
+}
+
+/// Applies an SSP parameter set (`.ssv`) to the plant parameters. A name is looked up as it is,
+/// then without its first dotted part (the component name of an SSP, e.g. `plant.`).
+pub fn apply_parameter_set(
+    plant: &mut PlantParameters,
+    path: &std::path::Path,
+) -> Result<(), String> {
+    use quick_xml::events::Event;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("--parameter-set {}: {e}", path.display()))?;
+    let bad = |what: String| format!("--parameter-set {}: {what}", path.display());
+    let mut reader = quick_xml::Reader::from_str(&text);
+    let mut name: Option<String> = None;
+    loop {
+        let event = reader.read_event().map_err(|e| bad(e.to_string()))?;
+        let element = match &event {
+            Event::Start(e) | Event::Empty(e) => e.clone(),
+            Event::Eof => break,
+            _ => continue,
+        };
+        let attribute = |key: &str| {
+            element
+                .attributes()
+                .filter_map(|a| a.ok())
+                .find(|a| a.key.local_name().as_ref() == key.as_bytes())
+                .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
+        };
+        let local = String::from_utf8_lossy(element.local_name().as_ref()).into_owned();
+        match local.as_str() {
+            "Parameter" => name = attribute("name"),
+            "Real" | "Integer" | "Boolean" | "Enumeration" => {
+                let Some(full) = name.take() else { continue };
+                let value = attribute("value")
+                    .ok_or_else(|| bad(format!("parameter `{full}` has no value")))?;
+                let number = match value.trim() {
+                    "true" => 1.0,
+                    "false" => 0.0,
+                    v => v
+                        .parse::<f64>()
+                        .map_err(|_| bad(format!("parameter `{full}`: `{v}` is not a number")))?,
+                };
+                let target = if PlantParameters::spec(&full).is_some() {
+                    full.clone()
+                } else {
+                    full.split_once('.')
+                        .map(|(_, rest)| rest.to_string())
+                        .filter(|rest| PlantParameters::spec(rest).is_some())
+                        .ok_or_else(|| bad(format!("`{full}` is not a plant parameter")))?
+                };
+                plant
+                    .set(&target, number)
+                    .map_err(|e| bad(format!("`{full}`: {e}")))?;
+            }
+            _ => {}
+        }
+    }
+    Ok(())
 }
 
 /// Parses the arguments of `pamsim rig` (without the `rig`).
@@ -481,6 +541,10 @@ pub fn parse_args(args: &[String]) -> Result<CliOptions, String> {
             }
             "--load-upper-arm" => o.plant.load_upper_arm_kg = number(flag, it.next())?,
             "--load-forearm" => o.plant.load_forearm_kg = number(flag, it.next())?,
+            "--parameter-set" => {
+                let path = it.next().ok_or("--parameter-set needs an .ssv file")?;
+                apply_parameter_set(&mut o.plant, std::path::Path::new(path))?;
+            }
             "--duration" => {
                 let s: f64 = number(flag, it.next())?;
                 if !(s.is_finite() && s >= 0.0) {
@@ -542,6 +606,38 @@ pub fn run_cli(args: &[String]) -> ExitCode {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_parameter_set_sets_the_hidden_arm_and_names_what_it_refuses() {
+        let dir = std::env::temp_dir().join(format!("rig-ssv-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("truth.ssv");
+        let ssv = |body: &str| {
+            format!(
+                "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"t\"><ssv:Parameters>{body}</ssv:Parameters></ssv:ParameterSet>"
+            )
+        };
+        std::fs::write(
+            &path,
+            ssv("<ssv:Parameter name=\"plant.valve.time_constant\"><ssv:Real value=\"0.0028\"/></ssv:Parameter><ssv:Parameter name=\"sensor_noise\"><ssv:Boolean value=\"true\"/></ssv:Parameter>"),
+        )
+        .unwrap();
+        let options = parse_args(&["--parameter-set".into(), path.display().to_string()]).unwrap();
+        assert_eq!(
+            options.emulator.plant.get("valve.time_constant"),
+            Some(0.0028)
+        );
+        assert_eq!(options.emulator.plant.get("sensor_noise"), Some(1.0));
+        std::fs::write(
+            &path,
+            ssv("<ssv:Parameter name=\"plant.valve.no_such\"><ssv:Real value=\"1\"/></ssv:Parameter>"),
+        )
+        .unwrap();
+        let error =
+            parse_args(&["--parameter-set".into(), path.display().to_string()]).unwrap_err();
+        assert!(error.contains("plant.valve.no_such"), "{error}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn ten_steps_of_one_millisecond_are_exactly_a_hundredth() {

@@ -76,7 +76,10 @@ pub struct OptimizerConfig {
     pub seed: u64,
     #[serde(default)]
     pub jobs: usize,
-    /// Relative step of the finite-difference Jacobian (in the optimizer's bounded coordinates).
+    /// Step of the finite-difference Jacobian in the optimizer's bounded coordinates (about the
+    /// relative change of a parameter). 1e-3: smaller steps meet the adaptive plant integrator's
+    /// error control and give a Jacobian too rough for the local search (measured on synthetic.toml:
+    /// 1e-4 stalled at cost 3.6 with axis 3's viscous friction 70 % off; 1e-3 recovers all to 1e-4).
     #[serde(default = "default_difference_step")]
     pub difference_step: f64,
     /// Relative tolerance of the local search (cost and parameter changes).
@@ -94,7 +97,7 @@ fn default_seed() -> u64 {
     1
 }
 fn default_difference_step() -> f64 {
-    1e-4
+    1e-3
 }
 fn default_tolerance() -> f64 {
     1e-8
