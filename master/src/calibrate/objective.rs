@@ -538,6 +538,21 @@ fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
                 parameter.name
             )));
         };
+        // The typed parameter tables tag descriptions `[E; fittable] ...`: say so when a fit
+        // touches a parameter its model does not call fittable (allowed: the user decides).
+        if let Some(tag) = scalar
+            .description
+            .as_deref()
+            .and_then(|d| d.strip_prefix('['))
+            .and_then(|d| d.split_once(']'))
+            .map(|(tag, _)| tag)
+            && !tag.contains("fittable")
+        {
+            log::warn!(
+                "{}: the model does not mark this parameter fittable (its source tag is [{tag}])",
+                parameter.name
+            );
+        }
         if scalar.value.base_type() != BaseType::Real
             || !matches!(
                 scalar.causality,
