@@ -50,6 +50,7 @@ pub struct CalibrateArgs {
     /// Parallel runs (overrides optimizer.jobs; 0: all cores).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// No progress bar (it is shown only when stderr is a terminal anyway).
     #[arg(long)]
     pub no_progress: bool,
 }

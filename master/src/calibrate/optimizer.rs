@@ -533,9 +533,20 @@ pub fn search(evaluator: &Evaluator, optimizer: &OptimizerConfig) -> Result<Sear
             failures[0]
         );
     }
-    let (global_best_cost, global_best) = evaluator
-        .best()
-        .ok_or_else(|| Error::System("no point of the start sample ran".into()))?;
+    if evaluator.best().is_none() && evaluator.was_stopped() {
+        // A budget spent before anything ran still gets the start point (and its statistics).
+        if let Some(Err(error)) = evaluator.evaluate_batch(&points[..1], "start", false).pop() {
+            return Err(Error::System(format!(
+                "the start point does not run: {error}"
+            )));
+        }
+    }
+    let (global_best_cost, global_best) = evaluator.best().ok_or_else(|| {
+        Error::System(format!(
+            "no point of the start sample ran ({} failed)",
+            failures.len()
+        ))
+    })?;
     let mut termination = String::from("the evaluation limit or time budget ended the search");
     if !evaluator.was_stopped() {
         let u0 = evaluator.coordinates_of(&global_best);

@@ -148,6 +148,34 @@ fn a_stopped_calibration_resumes_from_its_log() {
 }
 
 #[test]
+fn a_spent_time_budget_still_reports_the_start_point() {
+    let (config, folder) = setup("budget", "");
+    let mut spent = args(&config, &folder.join("out"));
+    spent.time_budget = Some(1e-9);
+    let calibration = calibrate(&spent).unwrap();
+    assert!(
+        calibration.search.termination.contains("time budget"),
+        "{}",
+        calibration.search.termination
+    );
+    assert_eq!(calibration.search.best, vec![-1.0, 1.0]);
+    assert!(
+        calibration
+            .statistics
+            .standard_errors
+            .iter()
+            .all(|s| s.is_finite())
+    );
+    let mut bad = args(&config, &folder.join("out"));
+    bad.time_budget = Some(-3.0);
+    let error = calibrate(&bad).unwrap_err().to_string();
+    assert!(
+        error.contains("--time-budget") && error.contains("-3"),
+        "{error}"
+    );
+}
+
+#[test]
 fn config_and_data_errors_name_the_key_or_column() {
     let (config, folder) = setup("errors", "");
     let text = std::fs::read_to_string(&config).unwrap();
