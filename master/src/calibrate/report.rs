@@ -4,9 +4,9 @@
 //!
 //! Statistics are the linearised least-squares ones: with the residual Jacobian `J` (in the
 //! parameters' own units, central differences at the optimum), `m` residuals, `n` parameters and
-//! `s^2 = sum r^2 / (m - n)`, the covariance is `s^2 (J^T J)^-1` (pseudo-inverse when `J` is
-//! rank-deficient, and then flagged), the 95 % interval `p +- t(0.975, m - n) se`, the correlation
-//! `C_ij / (se_i se_j)`, and the local sensitivity `|p_j| ||J_j|| / sqrt(m)`: the RMS change of
+//! `s^2 = sum r^2 / (m - n)`, the covariance is `s^2 (J^T J)^-1` (computed on columns scaled
+//! by |p|; when `J` is rank-deficient a parameter in the null space gets an infinite interval),
+//! the 95 % interval `p +- t(0.975, m - n) se`, the correlation `C_ij / (se_i se_j)`, and the local sensitivity `|p_j| ||J_j|| / sqrt(m)`: the RMS change of
 //! the (scaled) residuals for a 100 % change of the parameter.
 
 use std::path::{Path, PathBuf};
@@ -77,18 +77,39 @@ pub fn statistics(jacobian: &DMatrix<f64>, residuals: &[f64], values: &[f64]) ->
     } else {
         f64::NAN
     };
-    let normal = jacobian.transpose() * jacobian;
-    let svd = normal.clone().svd(true, true);
-    let largest = svd.singular_values.max();
-    let rank_deficient = svd
-        .singular_values
+    // Columns scaled by the parameters' magnitudes first: a pressure in Pa beside a volume in m3
+    // makes J^T J's entries differ by 1e18, beyond double precision's view of a rank.
+    let scales: Vec<f64> = values
         .iter()
-        .any(|s| *s <= largest * 1e-13 || !s.is_finite());
+        .map(|v| if v.abs() > 0.0 { v.abs() } else { 1.0 })
+        .collect();
+    let scaled = DMatrix::from_fn(m, n, |i, j| jacobian[(i, j)] * scales[j]);
+    let normal = scaled.transpose() * &scaled;
+    let svd = normal.svd(true, true);
+    let largest = svd.singular_values.max();
+    let threshold = largest * 1e-12;
+    let singular: Vec<usize> = (0..n)
+        .filter(|&k| !(svd.singular_values[k] > threshold))
+        .collect();
+    let rank_deficient = !singular.is_empty();
     let inverse = svd
-        .pseudo_inverse(largest * 1e-13)
+        .clone()
+        .pseudo_inverse(threshold)
         .unwrap_or_else(|_| DMatrix::from_element(n, n, f64::NAN));
-    let covariance = inverse * variance;
-    let standard_errors: Vec<f64> = (0..n).map(|j| covariance[(j, j)].max(0.0).sqrt()).collect();
+    let covariance = DMatrix::from_fn(n, n, |i, j| {
+        inverse[(i, j)] * variance * scales[i] * scales[j]
+    });
+    // A parameter with a share in an unidentifiable direction has no finite interval.
+    let v_t = svd.v_t.unwrap_or_else(|| DMatrix::zeros(n, n));
+    let standard_errors: Vec<f64> = (0..n)
+        .map(|j| {
+            if singular.iter().any(|&k| v_t[(k, j)].abs() > 1e-6) {
+                f64::INFINITY
+            } else {
+                covariance[(j, j)].max(0.0).sqrt()
+            }
+        })
+        .collect();
     let t = t_quantile_975(dof);
     let intervals = values
         .iter()
@@ -272,7 +293,7 @@ fn markdown(input: &ReportInput) -> String {
         s.residual_variance,
         s.t_quantile,
         if s.rank_deficient {
-            "; **J^T J is singular: some parameters are not identifiable from these experiments (pseudo-inverse used)**"
+            "; **J^T J is singular: some parameters are not identifiable from these experiments (they get no finite interval)**"
         } else {
             ""
         }
@@ -502,9 +523,19 @@ mod tests {
         let (low, high) = stats.intervals[1];
         assert!((high - low - 2.0 * 3.182446305 * stats.standard_errors[1]).abs() < 1e-12);
         assert!(!stats.rank_deficient);
-        // A duplicated column is not identifiable.
+        // A duplicated column is not identifiable: no finite interval.
         let twice = DMatrix::from_fn(5, 2, |_, _| 1.0);
-        assert!(statistics(&twice, &e, &[1.0, 1.0]).rank_deficient);
+        let stats = statistics(&twice, &e, &[1.0, 1.0]);
+        assert!(stats.rank_deficient);
+        assert!(stats.standard_errors.iter().all(|s| s.is_infinite()));
+        // Regression (synthetic.toml with a ripple in Pa beside a volume in m3): columns 1e9 apart
+        // in magnitude are not called singular, and the errors scale with the units.
+        let units = [1e-5, 6000.0];
+        let scaled = DMatrix::from_fn(5, 2, |i, j| jacobian[(i, j)] / units[j]);
+        let stats = statistics(&scaled, &e, &[units[0], 2.0 * units[1]]);
+        assert!(!stats.rank_deficient);
+        let plain = statistics(&jacobian, &e, &[1.0, 2.0]);
+        assert!((stats.standard_errors[1] / units[1] - plain.standard_errors[1]).abs() < 1e-9);
     }
 
     #[test]
