@@ -1,6 +1,6 @@
 """`pamsim calibrate` on synthetic truth, the CI-sized version of examples/calibrate/synthetic.toml
 (issue 11 item 4): examples/calibrate/make-synthetic-log makes a 20 s excitation log from a truth
-with perturbed [E] parameters; four of them are fitted. Noise-free, each is recovered within 5 %;
+with perturbed [E] parameters and disturbances on; four of the first and the valve dead band are fitted. Noise-free, each is recovered within 5 %;
 with sensor noise, each truth lies in its reported 95 % interval. The fitted parameter set is
 valid SSV for FMPy and runs in `pamsim run --parameter-set`.
 """
@@ -17,12 +17,13 @@ from test_pamsim_fmpy import pamsim_binary
 SCRIPT = ROOT / "examples" / "calibrate" / "make-synthetic-log"
 DURATION = 20.0
 
-# name, lower, upper (the datasheet start is the geometric middle)
+# name, lower, upper, log scale, start (None: the datasheet value, the geometric middle)
 FITTED = [
-    ("axis[2].viscous_friction", 0.1, 0.4),
-    ("axis[4].coulomb_friction", 0.05, 0.2),
-    ("muscle.dead_volume", 1e-5, 4e-5),
-    ("valve.time_constant", 0.001, 0.004),
+    ("axis[2].viscous_friction", 0.1, 0.4, True, None),
+    ("axis[4].coulomb_friction", 0.05, 0.2, True, None),
+    ("muscle.dead_volume", 1e-5, 4e-5, True, None),
+    ("valve.time_constant", 0.001, 0.004, True, None),
+    ("valve.dead_band", 0.0, 0.3, False, 0.05),  # a disturbance, off in the datasheet set
 ]
 
 SIGNALS = [("joint[%d].angle" % i, "angle[%d]" % i, 4e-4) for i in (2, 3, 4)] + [
@@ -34,11 +35,12 @@ SIGNALS = [("joint[%d].angle" % i, "angle[%d]" % i, 4e-4) for i in (2, 3, 4)] + 
 def config_text(data):
     """The small config: the four fitted parameters start from the datasheet; the truth's other
     perturbed parameters are given their true values (known here, not fitted)."""
-    fitted = {"pam_arm_plant." + name for name, _, _ in FITTED}
+    fitted = {"pam_arm_plant." + name for name, *_ in FITTED}
     known = ", ".join(f'"{name}" = {value!r}' for name, value in truth_values(data).items() if name not in fitted)
     text = f'system = "{ROOT / "dist" / "pam_arm_plant.fmu"}"\n\n[optimizer]\nlhs_samples = 2\nmax_evaluations = 120\n\n'
-    for name, lower, upper in FITTED:
-        text += f'[[parameters]]\nname = "pam_arm_plant.{name}"\nlower = {lower!r}\nupper = {upper!r}\nlog = true\n\n'
+    for name, lower, upper, log, start in FITTED:
+        text += f'[[parameters]]\nname = "pam_arm_plant.{name}"\nlower = {lower!r}\nupper = {upper!r}\nlog = {str(log).lower()}\n'
+        text += f'start = {start!r}\n\n' if start is not None else '\n'
     text += (f'[[experiments]]\nname = "excitation"\ninput = "{data / "excitation-input.csv"}"\n'
              f'measured = "{data / "measured-clean.csv"}"\nstop_time = {DURATION!r}\nstep = 0.01\n'
              f'parameters = {{ "pam_arm_plant.sensor_noise" = false, {known} }}\n\n')
@@ -83,7 +85,7 @@ def test_noise_free_log_recovers_each_parameter_within_5_percent(synthetic):
     work, data, config = synthetic
     truth = truth_values(data)
     rows = calibrate(config, work / "clean")
-    for name, _, _ in FITTED:
+    for name, *_ in FITTED:
         full = "pam_arm_plant." + name
         fitted = float(rows[full]["fitted"])
         assert abs(fitted - truth[full]) <= 0.05 * truth[full], (full, fitted, truth[full])
@@ -93,7 +95,7 @@ def test_noisy_log_has_each_truth_in_its_95_percent_interval(synthetic):
     work, data, config = synthetic
     truth = truth_values(data)
     rows = calibrate(config, work / "noisy", "--data", f"excitation={data / 'measured-noisy.csv'}")
-    for name, _, _ in FITTED:
+    for name, *_ in FITTED:
         full = "pam_arm_plant." + name
         low, high = float(rows[full]["ci95_low"]), float(rows[full]["ci95_high"])
         assert low <= truth[full] <= high, (full, low, high, truth[full])
@@ -109,7 +111,7 @@ def test_fitted_parameter_set_is_read_by_fmpy_and_pamsim(synthetic, plant_fmu, t
         calibrate(config, out)
     parameters = read_ssv(str(out / "fitted.ssv"))
     names = {p.name for p in parameters.parameters}
-    assert names == {"pam_arm_plant." + name for name, _, _ in FITTED}
+    assert names == {"pam_arm_plant." + name for name, *_ in FITTED}
     result = subprocess.run([pamsim_binary(), "run", plant_fmu, "--parameter-set", str(out / "fitted.ssv"),
                              "--stop-time", "0.1", "--step", "0.01", "--no-progress"],
                             capture_output=True, text=True)
