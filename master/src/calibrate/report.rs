@@ -89,7 +89,7 @@ pub fn statistics(jacobian: &DMatrix<f64>, residuals: &[f64], values: &[f64]) ->
     let largest = svd.singular_values.max();
     let threshold = largest * 1e-12;
     let singular: Vec<usize> = (0..n)
-        .filter(|&k| !(svd.singular_values[k] > threshold))
+        .filter(|&k| svd.singular_values[k].is_nan() || svd.singular_values[k] <= threshold)
         .collect();
     let rank_deficient = !singular.is_empty();
     let inverse = svd
