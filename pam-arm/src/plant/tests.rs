@@ -350,6 +350,29 @@ fn integrator_matches_a_tight_reference_on_end_stop_contact() {
     );
 }
 
+/// Regression (merge of the adaptive integrator with the disturbances): the rate saved at the end of one
+/// `advance` (first-same-as-last) must not be reused when the wearer's torque, the supply ripple or the
+/// drift change the right-hand side for the next call.
+#[test]
+fn integrator_is_accurate_with_every_disturbance_on() {
+    let (mut params, u) = valve_step();
+    for (name, value) in [
+        ("wearer.torque_std", 0.5),
+        ("supply.ripple_amplitude", 20_000.0),
+        ("supply.droop_resistance", 1.0e7),
+        ("drift.temperature_std", 3.0),
+        ("drift.contraction_std", 0.005),
+        ("drift.time_constant", 2.0),
+    ] {
+        params.set(name, value).unwrap();
+    }
+    let error = error_against_reference(&params, u, 0.5, 4.0);
+    assert!(
+        error < ANGLE_ERROR_LIMIT_RAD,
+        "max angle difference {error} rad"
+    );
+}
+
 #[test]
 fn spool_lag_is_solved_exactly() {
     // The reference RK4 integrates τ ẋ = x_cmd − x; the adaptive integrator uses the closed form.
@@ -363,7 +386,7 @@ fn spool_lag_is_solved_exactly() {
     let tau = params.valve_time_constant_s;
     for i in 0..AXES {
         let target = spool_set_point(u[i], params.valve_centre_voltage);
-        let exact = target + (start[i] - target) * (-0.003 / tau).exp();
+        let exact = start[i] + (target - start[i]) * -(-0.003 / tau).exp_m1();
         assert_eq!(fast.state.spool[i], exact);
         // RK4's own error on this linear lag: about (h/τ)⁵/120 per substep, 2·10⁻⁷ here.
         let gap = (reference.state.spool[i] - exact).abs();
@@ -381,6 +404,8 @@ fn integrator_state_is_saved_and_restored() {
     assert!(control.next_step_s > 0.0);
     let mut copy: Plant = serde_json::from_str(&serde_json::to_string(&plant).unwrap()).unwrap();
     assert_eq!(copy.step_control(), control);
+    // The copy recomputes the first stage the original reuses (first same as last): same bits.
+    assert!(plant.end_rate.is_some() && copy.end_rate.is_none());
     for _ in 0..10 {
         plant.advance(u, HOLD_STEP_S).unwrap();
         copy.advance(u, HOLD_STEP_S).unwrap();
