@@ -21,6 +21,7 @@ fn written_system() -> System {
     };
     System {
         name: "seed".into(),
+        description: None,
         components: vec![
             Component {
                 name: "plant".into(),
