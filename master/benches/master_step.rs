@@ -9,7 +9,7 @@
 //! Throughput is reported in FMU-steps: time per element = cost per FMU per step.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use pamsim::algorithms::{Algorithm, RunOptions, Simulation};
+use pamsim::algorithms::{AlgorithmKind, RunOptions, Simulation};
 use pamsim::system::{SspWriter, SystemFile};
 
 #[path = "../tests/integration/support.rs"]
@@ -42,7 +42,7 @@ fn master_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("master_step");
     group.sample_size(20);
     group.throughput(Throughput::Elements(FMUS as u64 * STEPS));
-    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+    for algorithm in [AlgorithmKind::Jacobi, AlgorithmKind::GaussSeidel] {
         let options = RunOptions {
             algorithm,
             start_time: Some(0.0),

@@ -7,10 +7,17 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use model_description::{Causality, ModelDescription, VariableType};
 
-use crate::algorithms::{Algorithm, RunOptions, RunResult, Simulation, Stop};
+use crate::algorithms::AlgorithmKind;
 use crate::importer::{Fmu, read_model_description_from_fmu};
-use crate::results::InputTable;
-use crate::sweep::{SweepParameter, run_sweep};
+use crate::results::{CsvRecorder, InputTable};
+use crate::simulation::{
+    IlcObserver, MemoryRecorder, Observer, Outcome, ProgressObserver, RunOptions, Simulation, Stop,
+    interrupt,
+};
+use crate::sweep::{
+    Shard, SweepOptions, SweepParameter, merge_summaries, run_csv_name, run_sweep_with, shard_line,
+    summary_header, summary_line,
+};
 use crate::system::{SspWriter, SystemFile};
 use crate::{Error, Result};
 
@@ -50,23 +57,9 @@ pub enum Command {
         params: Vec<String>,
     },
     /// Run a system once per parameter combination, in parallel; one CSV per run and a summary.
-    Sweep {
-        system: PathBuf,
-        /// Sweep dimension `component.variable=v1,v2,...` (several: all combinations).
-        #[arg(long = "param", required = true)]
-        sweep: Vec<String>,
-        #[command(flatten)]
-        run: RunArgs,
-        /// Fixed parameter `component.variable=value` for every run.
-        #[arg(long = "set")]
-        fixed: Vec<String>,
-        /// Folder for run-NNN.csv and summary.csv.
-        #[arg(long, default_value = "sweep")]
-        out_dir: PathBuf,
-        /// Parallel runs (0: all cores).
-        #[arg(long, default_value_t = 0)]
-        jobs: usize,
-    },
+    /// `pamsim sweep merge` joins the summaries of the shards of a sweep.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+    Sweep(Box<SweepCommand>),
     /// The emulated PAM arm rig (a DCP 1.0 slave with the plant physics); `pamsim rig --help`.
     #[command(disable_help_flag = true)]
     Rig {
@@ -79,6 +72,52 @@ pub enum Command {
         #[command(subcommand)]
         command: SspCommand,
     },
+}
+
+#[derive(Debug, Args)]
+pub struct SweepCommand {
+    #[command(subcommand)]
+    pub merge: Option<SweepSubcommand>,
+    #[command(flatten)]
+    pub run: SweepArgs,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum SweepSubcommand {
+    /// Join the shard summaries (`summary-I-of-N.csv`, any order) of one sweep into the summary the
+    /// unsharded sweep writes; checks that every shard and every run is there exactly once.
+    Merge {
+        /// The shard summaries.
+        #[arg(required = true)]
+        summaries: Vec<PathBuf>,
+        /// The merged summary (e.g. DIR/summary.csv).
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The system (.ssp, .ssd or .fmu).
+    #[arg(required = true)]
+    pub system: Option<PathBuf>,
+    /// Sweep dimension `component.variable=v1,v2,...` (several: all combinations).
+    #[arg(long = "param", required = true)]
+    pub sweep: Vec<SweepParameter>,
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Fixed parameter `component.variable=value` for every run.
+    #[arg(long = "set")]
+    pub fixed: Vec<String>,
+    /// Folder for run-NNN.csv and summary.csv (summary-I-of-N.csv for a shard).
+    #[arg(long, default_value = "sweep")]
+    pub out_dir: PathBuf,
+    /// Parallel runs (0: all cores).
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
+    /// Run only shard I of N (runs n with (n - 1) mod N = I - 1), e.g. `--shard 2/8`.
+    #[arg(long)]
+    pub shard: Option<Shard>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -139,6 +178,10 @@ pub struct RunArgs {
     pub fmu_logging: bool,
     #[arg(long)]
     pub no_progress: bool,
+    /// Accept a run that a component ended early with fmi2Discard (exit 0 with a warning instead
+    /// of exit 1).
+    #[arg(long)]
+    pub accept_discard: bool,
 }
 
 fn key_value(text: &str) -> Result<(String, String)> {
@@ -152,8 +195,8 @@ impl RunArgs {
     fn options(&self, params: &[String]) -> Result<RunOptions> {
         Ok(RunOptions {
             algorithm: match self.algorithm {
-                AlgorithmArg::Jacobi => Algorithm::Jacobi,
-                AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
+                AlgorithmArg::Jacobi => AlgorithmKind::Jacobi,
+                AlgorithmArg::GaussSeidel => AlgorithmKind::GaussSeidel,
             },
             start_time: self.start_time,
             stop_time: self.stop_time,
@@ -168,7 +211,8 @@ impl RunArgs {
 }
 
 /// The one mapping from errors to exit codes: 2 usage, 3 validation problems, 4 files and archives,
-/// 5 FMU loading, 1 a failed simulation.
+/// 5 FMU loading, 1 a failed simulation (also one ended by fmi2Discard without
+/// `--accept-discard`), 130 interrupted by a signal.
 pub fn exit_code(error: &Error) -> i32 {
     match error {
         Error::Usage(_) => 2,
@@ -176,6 +220,7 @@ pub fn exit_code(error: &Error) -> i32 {
         Error::Io { .. } | Error::Archive { .. } | Error::System(_) => 4,
         Error::ModelDescription { .. } | Error::Library { .. } => 5,
         Error::Discard { .. } | Error::Fmi { .. } | Error::Unsupported { .. } => 1,
+        Error::Interrupted => interrupt::EXIT_CODE,
     }
 }
 
@@ -211,6 +256,14 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
     };
     let _ = log::set_logger(Box::leak(Box::new(StderrLogger { level })))
         .map(|_| log::set_max_level(level));
+    // Every archive is extracted below one private folder, removed on exit and on signals.
+    let _temporary = match interrupt::install() {
+        Ok(guard) => guard,
+        Err(error) => {
+            eprintln!("error: cannot create a temporary folder: {error}");
+            return 4;
+        }
+    };
     match run_command(cli.command) {
         Ok(code) => code,
         Err(error) => {
@@ -252,102 +305,28 @@ fn run_command(command: Command) -> Result<i32> {
         } => {
             let options = run.options(&params)?;
             let file = SystemFile::open_any(&system)?;
-            let outcome = Simulation::new(&file, options)?.run();
-            report_run(&outcome, out.as_deref(), plot.as_deref())
-        }
-        Command::Sweep {
-            system,
-            sweep,
-            run,
-            fixed,
-            out_dir,
-            jobs,
-        } => {
-            let options = run.options(&fixed)?;
-            let dimensions: Vec<SweepParameter> = sweep
-                .iter()
-                .map(|s| SweepParameter::parse(s))
-                .collect::<Result<_>>()?;
-            std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
-            let outcomes = run_sweep(&system, &options, &dimensions, jobs);
-            let mut summary = String::from("run,");
-            summary.push_str(
-                &dimensions
-                    .iter()
-                    .map(|d| d.name.clone())
-                    .collect::<Vec<_>>()
-                    .join(","),
-            );
-            summary.push_str(",steps,end_time,stop,wall_time_s,csv\n");
-            let mut failed = 0;
-            println!(
-                "{:>4}  {:<40} {:>8} {:>10} {:>10}  stop",
-                "run", "parameters", "steps", "end time", "wall s"
-            );
-            for (index, (combination, outcome)) in outcomes.iter().enumerate() {
-                let label = combination
-                    .iter()
-                    .map(|(n, v)| format!("{n}={v}"))
-                    .collect::<Vec<_>>()
-                    .join(" ");
-                let csv = out_dir.join(format!("run-{:03}.csv", index + 1));
-                let values = combination
-                    .iter()
-                    .map(|(_, v)| v.clone())
-                    .collect::<Vec<_>>()
-                    .join(",");
-                match outcome {
-                    Ok(result) => {
-                        result.results.write_csv(&csv)?;
-                        let stop = stop_text(&result.stop);
-                        if matches!(result.stop, Stop::Failed { .. }) {
-                            failed += 1;
-                        }
-                        let end = result.results.last_time().unwrap_or(f64::NAN);
-                        println!(
-                            "{:>4}  {:<40} {:>8} {:>10.4} {:>10.3}  {}",
-                            index + 1,
-                            label,
-                            result.steps,
-                            end,
-                            result.wall_time.as_secs_f64(),
-                            stop
-                        );
-                        summary.push_str(&format!(
-                            "{},{values},{},{end:?},\"{}\",{:.6},{}\n",
-                            index + 1,
-                            result.steps,
-                            stop.replace('"', "'"),
-                            result.wall_time.as_secs_f64(),
-                            csv.display()
-                        ));
-                        if let Some(ilc) = &result.ilc
-                            && let Some((trial, rmse)) = ilc.trials.last()
-                        {
-                            println!(
-                                "      last finished trial {trial}: RMSE {}",
-                                rmse.iter()
-                                    .map(|v| format!("{v:.4}"))
-                                    .collect::<Vec<_>>()
-                                    .join(" ")
-                            );
-                        }
-                    }
-                    Err(error) => {
-                        failed += 1;
-                        println!("{:>4}  {:<40} failed: {error}", index + 1, label);
-                        summary.push_str(&format!(
-                            "{},{values},,,\"{}\",,\n",
-                            index + 1,
-                            error.to_string().replace('"', "'")
-                        ));
-                    }
-                }
+            let mut outputs: Vec<(&str, PathBuf)> = Vec::new();
+            if let Some(out) = &out {
+                outputs.push(("--out", out.clone()));
             }
-            let summary_path = out_dir.join("summary.csv");
-            std::fs::write(&summary_path, summary).map_err(|e| Error::io(&summary_path, e))?;
-            Ok(if failed > 0 { 1 } else { 0 })
+            if let Some(plot) = &plot {
+                outputs.push(("--plot", plot.clone()));
+                outputs.push(("--plot (RMSE figure)", crate::plot::rmse_plot_path(plot)));
+            }
+            check_outputs(&outputs, &input_paths(&file, run.input.as_deref()))?;
+            let mut simulation = Simulation::new(&file, options)?;
+            run_and_report(&mut simulation, &run, out.as_deref(), plot.as_deref())
         }
+        Command::Sweep(command) => match command.merge {
+            Some(SweepSubcommand::Merge { summaries, out }) => {
+                check_outputs(&[("--out", out.clone())], &summaries)?;
+                let merged = merge_summaries(&summaries)?;
+                std::fs::write(&out, merged).map_err(|e| Error::io(&out, e))?;
+                println!("wrote {}", out.display());
+                Ok(0)
+            }
+            None => sweep_command(command.run),
+        },
         Command::Rig { args } => Ok(
             if rig_emulator::run_cli(&args) == std::process::ExitCode::SUCCESS {
                 0
@@ -450,40 +429,137 @@ fn run_command(command: Command) -> Result<i32> {
 }
 
 fn stop_text(stop: &Stop) -> String {
-    match stop {
-        Stop::Finished => "finished".into(),
-        Stop::Discarded {
-            component,
-            last_good_time,
-            message,
-        } => {
-            format!(
-                "discarded by {component} at t = {last_good_time}{}",
-                message
-                    .as_ref()
-                    .map(|m| format!(": {m}"))
-                    .unwrap_or_default()
-            )
-        }
-        Stop::Failed {
-            last_good_time,
-            error,
-        } => format!("failed at t = {last_good_time}: {error}"),
+    stop.describe()
+}
+
+/// Every file a run reads: the system, its components' FMUs and the input table.
+fn input_paths(file: &SystemFile, input: Option<&Path>) -> Vec<PathBuf> {
+    let mut inputs = vec![file.path.clone()];
+    inputs.extend(
+        file.system
+            .components
+            .iter()
+            .map(|c| file.component_path(c)),
+    );
+    inputs.extend(input.map(Path::to_path_buf));
+    inputs
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (std::fs::metadata(a), std::fs::metadata(b)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
     }
 }
 
-fn report_run(outcome: &RunResult, out: Option<&Path>, plot: Option<&Path>) -> Result<i32> {
-    if let Some(path) = out {
-        outcome.results.write_csv(path)?;
+/// The path as it will be opened: absolute, with `.` and `..` resolved through the real parent.
+fn resolved(path: &Path) -> PathBuf {
+    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    match (absolute.parent(), absolute.file_name()) {
+        (Some(parent), Some(name)) => std::fs::canonicalize(parent)
+            .map(|p| p.join(name))
+            .unwrap_or(absolute),
+        _ => absolute,
     }
-    if let Some(path) = plot {
-        for written in crate::plot::plot_results(&outcome.results, outcome.ilc.as_ref(), path)? {
+}
+
+/// Checks every output path before anything runs (issue 9 item 9): none is an input or another
+/// output, none is a folder, each one's folder exists and takes a new file.
+fn check_outputs(outputs: &[(&str, PathBuf)], inputs: &[PathBuf]) -> Result<()> {
+    for (k, (flag, path)) in outputs.iter().enumerate() {
+        if let Some(input) = inputs.iter().find(|input| same_file(path, input)) {
+            return Err(Error::Usage(format!(
+                "{flag} {} is an input of the run ({}); refusing to overwrite it",
+                path.display(),
+                input.display()
+            )));
+        }
+        if let Some((other, _)) = outputs[..k]
+            .iter()
+            .find(|(_, other)| resolved(other) == resolved(path))
+        {
+            return Err(Error::Usage(format!(
+                "{flag} {} is also the path of {other}",
+                path.display()
+            )));
+        }
+        if path.is_dir() {
+            return Err(Error::Usage(format!(
+                "{flag} {} is a folder, not a file",
+                path.display()
+            )));
+        }
+        let parent = match path.parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        if !parent.is_dir() {
+            return Err(Error::io(
+                path,
+                std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    format!("{flag}: the folder {} does not exist", parent.display()),
+                ),
+            ));
+        }
+        if path.exists() {
+            std::fs::OpenOptions::new()
+                .append(true)
+                .open(path)
+                .map_err(|e| Error::io(path, e))?;
+        } else {
+            // A probe file, removed at once: the folder takes new files.
+            tempfile::Builder::new()
+                .prefix(".pamsim-probe-")
+                .tempfile_in(&parent)
+                .map_err(|e| Error::io(path, e))?;
+        }
+    }
+    Ok(())
+}
+
+/// Runs with the observers the command line asked for (CSV streamed to `--out`, the columns of
+/// `--plot` in memory, the ILC summary, the progress bar) and reports the outcome.
+fn run_and_report(
+    simulation: &mut Simulation,
+    run: &RunArgs,
+    out: Option<&Path>,
+    plot: Option<&Path>,
+) -> Result<i32> {
+    let mut csv = out.map(CsvRecorder::create).transpose()?;
+    let mut plotted = plot
+        .map(|_| MemoryRecorder::columns(&crate::plot::columns_needed(&simulation.column_names())));
+    let mut ilc = IlcObserver::new();
+    let mut progress = ProgressObserver::new(
+        simulation.start_time(),
+        simulation.stop_time(),
+        !run.no_progress,
+    );
+    let outcome = {
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut ilc, &mut progress];
+        if let Some(csv) = csv.as_mut() {
+            observers.push(csv);
+        }
+        if let Some(plotted) = plotted.as_mut() {
+            observers.push(plotted);
+        }
+        simulation.run_with(&mut observers)
+    };
+    if let (Some(path), Some(plotted)) = (plot, plotted.as_ref())
+        && !plotted.results().is_empty()
+    {
+        for written in crate::plot::plot_results(plotted.results(), ilc.summary(), path)? {
             println!("wrote {}", written.display());
         }
     }
-    if let Some(ilc) = &outcome.ilc {
-        print!("{}", ilc.table());
+    if let Some(summary) = ilc.summary() {
+        print!("{}", summary.table());
     }
+    report_outcome(&outcome, run.accept_discard)
+}
+
+fn report_outcome(outcome: &Outcome, accept_discard: bool) -> Result<i32> {
     let mut stdout = std::io::stdout();
     let _ = writeln!(
         stdout,
@@ -494,15 +570,131 @@ fn report_run(outcome: &RunResult, out: Option<&Path>, plot: Option<&Path>) -> R
     );
     match &outcome.stop {
         Stop::Finished => Ok(0),
-        Stop::Discarded { .. } => {
-            eprintln!("warning: {}", stop_text(&outcome.stop));
+        Stop::Discarded { .. } if accept_discard => {
+            eprintln!(
+                "warning: {} (accepted: --accept-discard)",
+                stop_text(&outcome.stop)
+            );
             Ok(0)
+        }
+        Stop::Discarded { .. } => {
+            eprintln!(
+                "error: {}; the results end there (--accept-discard accepts a run ended early)",
+                stop_text(&outcome.stop)
+            );
+            Ok(1)
         }
         Stop::Failed { error, .. } => {
             eprintln!("error: {error}");
             Ok(exit_code(error))
         }
+        Stop::Interrupted { .. } => {
+            eprintln!("error: {}", stop_text(&outcome.stop));
+            Ok(interrupt::EXIT_CODE)
+        }
     }
+}
+
+fn sweep_command(args: SweepArgs) -> Result<i32> {
+    let system = args
+        .system
+        .ok_or_else(|| Error::Usage("sweep: the system is missing".into()))?;
+    let options = args.run.options(&args.fixed)?;
+    let file = SystemFile::open_any(&system)?;
+    let inputs = input_paths(&file, args.run.input.as_deref());
+    let total = crate::sweep::combinations(&args.sweep).len();
+    let summary_path = args.out_dir.join(match args.shard {
+        Some(shard) => shard.summary_name(),
+        None => "summary.csv".into(),
+    });
+    if args.out_dir.is_file() {
+        return Err(Error::Usage(format!(
+            "--out-dir {} is a file, not a folder",
+            args.out_dir.display()
+        )));
+    }
+    std::fs::create_dir_all(&args.out_dir).map_err(|e| Error::io(&args.out_dir, e))?;
+    let mut outputs = vec![("summary", summary_path.clone())];
+    outputs.extend(
+        (1..=total)
+            .filter(|n| args.shard.is_none_or(|s| s.contains(*n)))
+            .map(|n| ("run CSV", args.out_dir.join(run_csv_name(n)))),
+    );
+    check_outputs(&outputs, &inputs)?;
+    let runs = run_sweep_with(
+        &system,
+        &options,
+        &args.sweep,
+        &SweepOptions {
+            jobs: args.jobs,
+            out_dir: Some(args.out_dir.clone()),
+            shard: args.shard,
+            progress: !args.run.no_progress,
+        },
+    )?;
+    let mut summary = String::new();
+    if let Some(shard) = args.shard {
+        summary.push_str(&shard_line(shard, total));
+    }
+    summary.push_str(&summary_header(&args.sweep));
+    let mut failed = 0;
+    let mut interrupted = false;
+    println!(
+        "{:>4}  {:<40} {:>8} {:>10} {:>10}  stop",
+        "run", "parameters", "steps", "end time", "wall s"
+    );
+    for run in &runs {
+        summary.push_str(&summary_line(run));
+        let label = run
+            .parameters
+            .iter()
+            .map(|(n, v)| format!("{n}={v}"))
+            .collect::<Vec<_>>()
+            .join(" ");
+        match &run.outcome {
+            Ok(outcome) => {
+                match &outcome.stop {
+                    Stop::Finished => {}
+                    Stop::Discarded { .. } if args.run.accept_discard => {}
+                    Stop::Interrupted { .. } => interrupted = true,
+                    _ => failed += 1,
+                }
+                println!(
+                    "{:>4}  {:<40} {:>8} {:>10.4} {:>10.3}  {}",
+                    run.number,
+                    label,
+                    outcome.steps,
+                    outcome.end_time,
+                    outcome.wall_time.as_secs_f64(),
+                    stop_text(&outcome.stop)
+                );
+                if let Some(ilc) = &outcome.ilc
+                    && let Some((trial, rmse)) = ilc.trials.last()
+                {
+                    println!(
+                        "      last finished trial {trial}: RMSE {}",
+                        rmse.iter()
+                            .map(|v| format!("{v:.4}"))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    );
+                }
+            }
+            Err(Error::Interrupted) => interrupted = true,
+            Err(error) => {
+                failed += 1;
+                println!("{:>4}  {:<40} failed: {error}", run.number, label);
+            }
+        }
+    }
+    std::fs::write(&summary_path, summary).map_err(|e| Error::io(&summary_path, e))?;
+    Ok(if interrupted {
+        interrupt::EXIT_CODE
+    } else if failed > 0 {
+        1
+    } else {
+        0
+    })
 }
 
 fn variable_type(value: &VariableType) -> (&'static str, Option<String>) {

@@ -65,6 +65,9 @@ pub enum Error {
     Usage(String),
     #[error("{0}")]
     Validation(String),
+    /// A signal (Ctrl-C, SIGTERM, SIGHUP) asked the run to stop.
+    #[error("interrupted")]
+    Interrupted,
 }
 
 fn message_suffix(message: &Option<String>) -> String {

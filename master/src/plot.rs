@@ -13,8 +13,8 @@ use std::sync::Once;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::algorithms::IlcSummary;
 use crate::results::Results;
+use crate::simulation::IlcSummary;
 use crate::{Error, Result};
 
 const FONT: &str = "sans-serif";
@@ -339,6 +339,28 @@ fn title_bar(area: &Area, path: &Path, text: &str) -> Result<()> {
         (FONT, 26).into_font().style(FontStyle::Bold),
     ))
     .map_err(|e| plot_error(path, e))
+}
+
+/// The columns [`plot_results`] draws from, in the order of `names`: a recorder for a plot keeps
+/// only these (the arm's reference, joint and error columns; else the first 16).
+pub fn columns_needed(names: &[String]) -> Vec<String> {
+    let Some(controller) = names
+        .iter()
+        .find_map(|n| n.strip_suffix(".reference[1].angle"))
+    else {
+        return names.iter().take(16).cloned().collect();
+    };
+    let reference = format!("{controller}.reference[");
+    let error = format!("{controller}.error[");
+    names
+        .iter()
+        .filter(|n| {
+            (n.starts_with(&reference) && n.ends_with("].angle"))
+                || (n.contains(".joint[") && n.ends_with("].angle"))
+                || n.starts_with(&error)
+        })
+        .cloned()
+        .collect()
 }
 
 /// The path of the separate RMSE plot next to `path`: `<stem>-rmse.png`.

@@ -1,10 +1,13 @@
 //! Simulation results and their CSV form: a `time` column and one column per variable, named
 //! `component.variable`, header names quoted, values as shortest round-trip decimals (Booleans 0/1).
-//! FMPy's `fmpy.util.read_csv` reads these files.
+//! FMPy's `fmpy.util.read_csv` reads these files. [`CsvRecorder`] streams a run's rows to such a
+//! file as they are produced; [`Results`] holds rows in memory (tests, in-process callers).
 
-use std::io::{BufRead, Write};
-use std::path::Path;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
+use crate::simulation::{Column, Observer, Stop};
 use crate::{Error, Result};
 
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -65,72 +68,247 @@ impl Results {
     }
 
     pub fn write_csv(&self, path: &Path) -> Result<()> {
-        let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
-        let mut out = std::io::BufWriter::new(file);
-        self.write_csv_to(&mut out)
-            .map_err(|e| Error::io(path, e))?;
-        out.flush().map_err(|e| Error::io(path, e))
+        let mut recorder = CsvRecorder::create(path)?;
+        recorder.write_header(&self.names)?;
+        for index in 0..self.len() {
+            let row = self.row(index);
+            recorder.write_row(row[0], &row[1..])?;
+        }
+        recorder.close()
     }
 
     pub fn write_csv_to(&self, out: &mut dyn Write) -> std::io::Result<()> {
-        write!(out, "\"time\"")?;
-        for name in &self.names {
-            write!(out, ",\"{}\"", name.replace('"', "'"))?;
-        }
-        writeln!(out)?;
+        let mut writer = RowWriter::new(out);
+        writer.header(&self.names)?;
         for index in 0..self.len() {
-            for (column, value) in self.row(index).iter().enumerate() {
-                if column > 0 {
-                    write!(out, ",")?;
-                }
-                write!(out, "{value:?}")?;
-            }
-            writeln!(out)?;
+            let row = self.row(index);
+            writer.row(row[0], &row[1..])?;
         }
-        Ok(())
+        writer.flush()
     }
 
     /// Reads a CSV with a header of (optionally quoted) names and numeric values; the first column is time.
     pub fn read_csv(path: &Path) -> Result<Results> {
-        let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
-        let mut lines = std::io::BufReader::new(file).lines();
+        Results::read_csv_columns(path, None)
+    }
+
+    /// Reads only the named columns (and time) of a results CSV, in the order asked; a name that is
+    /// not in the file is an error. `None` reads every column.
+    pub fn read_csv_columns(path: &Path, columns: Option<&[String]>) -> Result<Results> {
         let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
-        let header = lines
-            .next()
-            .ok_or_else(|| bad("empty file".into()))?
-            .map_err(|e| Error::io(path, e))?;
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .trim(csv::Trim::All)
+            .from_path(path)
+            .map_err(|e| csv_error(path, e))?;
+        let header = reader.headers().map_err(|e| csv_error(path, e))?.clone();
         let names: Vec<String> = header
-            .split(',')
-            .map(|n| n.trim().trim_matches('"').to_string())
+            .iter()
+            .map(|n| n.trim_matches('"').to_string())
             .collect();
-        if names.is_empty() {
-            return Err(bad("no columns".into()));
+        if names.is_empty() || names.iter().all(|n| n.is_empty()) {
+            return Err(bad("empty file".into()));
         }
-        let mut results = Results::new(names[1..].to_vec());
-        for (number, line) in lines.enumerate() {
-            let line = line.map_err(|e| Error::io(path, e))?;
-            if line.trim().is_empty() {
+        let picked: Vec<usize> = match columns {
+            None => (1..names.len()).collect(),
+            Some(wanted) => wanted
+                .iter()
+                .map(|name| {
+                    names[1..]
+                        .iter()
+                        .position(|n| n == name)
+                        .map(|k| k + 1)
+                        .ok_or_else(|| bad(format!("no column `{name}`")))
+                })
+                .collect::<Result<_>>()?,
+        };
+        let mut results = Results::new(picked.iter().map(|&k| names[k].clone()).collect());
+        let mut record = csv::StringRecord::new();
+        let mut row = Vec::with_capacity(picked.len());
+        let mut line = 1;
+        loop {
+            match reader.read_record(&mut record) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(error) => return Err(csv_error(path, error)),
+            }
+            line += 1;
+            if record.len() == 1 && record[0].is_empty() {
                 continue;
             }
-            let row: Vec<f64> = line
-                .split(',')
-                .map(|v| {
-                    v.trim()
-                        .parse::<f64>()
-                        .map_err(|_| bad(format!("line {}: `{v}` is not a number", number + 2)))
-                })
-                .collect::<Result<_>>()?;
-            if row.len() != names.len() {
+            if record.len() != names.len() {
                 return Err(bad(format!(
-                    "line {}: {} values for {} columns",
-                    number + 2,
-                    row.len(),
+                    "line {line}: {} values for {} columns",
+                    record.len(),
                     names.len()
                 )));
             }
-            results.push_row(row[0], &row[1..]);
+            let number = |k: usize| {
+                record[k]
+                    .parse::<f64>()
+                    .map_err(|_| bad(format!("line {line}: `{}` is not a number", &record[k])))
+            };
+            row.clear();
+            for &k in &picked {
+                row.push(number(k)?);
+            }
+            results.push_row(number(0)?, &row);
         }
         Ok(results)
+    }
+}
+
+fn csv_error(path: &Path, error: csv::Error) -> Error {
+    match error.into_kind() {
+        csv::ErrorKind::Io(source) => Error::io(path, source),
+        csv::ErrorKind::UnequalLengths {
+            pos,
+            expected_len,
+            len,
+        } => Error::Usage(format!(
+            "{}: line {}: {len} values for {expected_len} columns",
+            path.display(),
+            pos.map(|p| p.line()).unwrap_or(0)
+        )),
+        other => Error::Usage(format!("{}: {other:?}", path.display())),
+    }
+}
+
+/// The one place rows become CSV text: a header of quoted names (`"time","c.v",...`, a `"` in a
+/// name becomes `'`), then per row the time and every value as the shortest decimal that reads
+/// back to the same `f64` (ryu; `NaN`, `inf`, `-inf` for the others), through a `csv::Writer`.
+pub struct RowWriter<W: Write> {
+    writer: csv::Writer<W>,
+    number: ryu::Buffer,
+}
+
+impl<W: Write> std::fmt::Debug for RowWriter<W> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RowWriter")
+    }
+}
+
+impl<W: Write> RowWriter<W> {
+    pub fn new(out: W) -> RowWriter<W> {
+        RowWriter {
+            writer: csv::WriterBuilder::new()
+                .has_headers(false)
+                .quote_style(csv::QuoteStyle::Never)
+                .buffer_capacity(1 << 16)
+                .from_writer(out),
+            number: ryu::Buffer::new(),
+        }
+    }
+
+    pub fn header(&mut self, names: &[String]) -> std::io::Result<()> {
+        self.writer.write_field("\"time\"")?;
+        for name in names {
+            self.writer
+                .write_field(format!("\"{}\"", name.replace('"', "'")))?;
+        }
+        self.writer.write_record(None::<&[u8]>)?;
+        Ok(())
+    }
+
+    pub fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
+        self.writer.write_field(self.number.format(time))?;
+        for &value in values {
+            self.writer.write_field(self.number.format(value))?;
+        }
+        self.writer.write_record(None::<&[u8]>)?;
+        Ok(())
+    }
+
+    pub fn flush(&mut self) -> std::io::Result<()> {
+        self.writer.flush()
+    }
+}
+
+/// Streams the recorded rows of a run to a CSV file as they are produced: the file is created
+/// (and so checked) before the run, written through a 64 KiB buffer, and flushed at least every
+/// [`CsvRecorder::FLUSH_EVERY`] of wall time and at the end, so an interrupted run leaves a
+/// complete, readable file with every row up to the stop. Memory does not grow with the run.
+pub struct CsvRecorder {
+    path: PathBuf,
+    writer: RowWriter<std::fs::File>,
+    last_flush: Instant,
+    rows: u64,
+}
+
+impl std::fmt::Debug for CsvRecorder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CsvRecorder")
+            .field("path", &self.path)
+            .field("rows", &self.rows)
+            .finish()
+    }
+}
+
+impl CsvRecorder {
+    pub const FLUSH_EVERY: Duration = Duration::from_millis(500);
+
+    /// Creates (truncates) the file.
+    pub fn create(path: &Path) -> Result<CsvRecorder> {
+        let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
+        Ok(CsvRecorder {
+            path: path.to_path_buf(),
+            writer: RowWriter::new(file),
+            last_flush: Instant::now(),
+            rows: 0,
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    pub fn write_header(&mut self, names: &[String]) -> Result<()> {
+        self.writer
+            .header(names)
+            .and_then(|()| self.writer.flush())
+            .map_err(|e| Error::io(&self.path, e))
+    }
+
+    pub fn write_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.writer
+            .row(time, values)
+            .map_err(|e| Error::io(&self.path, e))?;
+        self.rows += 1;
+        // The clock is read once every 256 rows.
+        if self.rows.is_multiple_of(256) && self.last_flush.elapsed() >= Self::FLUSH_EVERY {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    pub fn flush(&mut self) -> Result<()> {
+        self.last_flush = Instant::now();
+        self.writer.flush().map_err(|e| Error::io(&self.path, e))
+    }
+
+    /// Flushes and closes the file.
+    pub fn close(mut self) -> Result<()> {
+        self.flush()
+    }
+}
+
+impl Observer for CsvRecorder {
+    fn start(&mut self, columns: &[Column]) -> Result<()> {
+        let names: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
+        self.write_header(&names)
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.write_row(time, values)
+    }
+
+    fn finish(&mut self, _stop: &Stop) -> Result<()> {
+        self.flush()
     }
 }
 

@@ -1,11 +1,19 @@
-//! Parameter sweeps: the same system run once per parameter combination, in parallel on all cores,
-//! each run with its own extracted FMUs and instances.
+//! Parameter sweeps: the same system run once per parameter combination, in parallel on a rayon
+//! pool, each run with its own extracted FMUs and instances; sharded across machines with
+//! [`Shard`] and joined again with [`merge_summaries`].
+//!
+//! The summary (`summary.csv`) is deterministic (no wall times, run CSVs named relative to it),
+//! so the shards of a sweep merged are byte for byte the summary of the unsharded sweep.
 
-use std::path::Path;
-use std::sync::Mutex;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::path::{Path, PathBuf};
 
-use crate::algorithms::{RunOptions, RunResult, Simulation};
+use rayon::prelude::*;
+
+use crate::results::{CsvRecorder, Results};
+use crate::simulation::{
+    IlcObserver, IlcSummary, MemoryRecorder, Observer, RunOptions, RunResult, Simulation, Stop,
+    interrupt,
+};
 use crate::system::SystemFile;
 use crate::{Error, Result};
 
@@ -37,6 +45,16 @@ impl SweepParameter {
     }
 }
 
+impl std::str::FromStr for SweepParameter {
+    type Err = Error;
+    fn from_str(text: &str) -> Result<SweepParameter> {
+        SweepParameter::parse(text)
+    }
+}
+
+/// One run's parameter values: (`component.variable`, value text).
+pub type Combination = Vec<(String, String)>;
+
 /// All combinations (cartesian product, first parameter slowest).
 pub fn combinations(parameters: &[SweepParameter]) -> Vec<Vec<(String, String)>> {
     let mut all = vec![Vec::new()];
@@ -54,14 +72,135 @@ pub fn combinations(parameters: &[SweepParameter]) -> Vec<Vec<(String, String)>>
     all
 }
 
-/// Runs every combination; results in combination order. `jobs` 0 means all cores.
-pub fn run_sweep(
+/// Shard `index` of `count` (both from 1): the runs whose number `n` (from 1) has
+/// `(n - 1) % count == index - 1`. Deterministic, and the shards cover every run exactly once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// Whether run `number` (from 1) is in this shard.
+    pub fn contains(&self, number: usize) -> bool {
+        (number - 1) % self.count == self.index - 1
+    }
+
+    /// The summary's file name for this shard: `summary-I-of-N.csv`.
+    pub fn summary_name(&self) -> String {
+        format!("summary-{}-of-{}.csv", self.index, self.count)
+    }
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    /// `I/N` with 1 <= I <= N.
+    fn from_str(text: &str) -> std::result::Result<Shard, String> {
+        let (index, count) = text
+            .split_once('/')
+            .ok_or_else(|| format!("`{text}` is not I/N (e.g. 2/8)"))?;
+        let index: usize = index
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{index}` in `{text}` is not a whole number"))?;
+        let count: usize = count
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{count}` in `{text}` is not a whole number"))?;
+        if count == 0 || index == 0 || index > count {
+            return Err(format!(
+                "shard {index}/{count}: I must be from 1 to N and N at least 1"
+            ));
+        }
+        Ok(Shard { index, count })
+    }
+}
+
+/// How a sweep runs.
+#[derive(Debug, Clone, Default)]
+pub struct SweepOptions {
+    /// Parallel runs (0: all cores).
+    pub jobs: usize,
+    /// Stream each run's rows to `DIR/run-NNN.csv`; `None` keeps them in memory.
+    pub out_dir: Option<PathBuf>,
+    /// Only this shard's runs.
+    pub shard: Option<Shard>,
+    /// A progress bar of finished runs on stderr (when it is a terminal).
+    pub progress: bool,
+}
+
+/// One run of a sweep and how it went.
+#[derive(Debug)]
+pub struct SweepRun {
+    /// The run's number in the whole sweep (from 1), also its CSV's: `run-NNN.csv`.
+    pub number: usize,
+    pub parameters: Vec<(String, String)>,
+    /// The CSV the rows went to (with [`SweepOptions::out_dir`]).
+    pub csv: Option<PathBuf>,
+    pub outcome: Result<SweepOutcome>,
+}
+
+/// What a finished (or discarded, failed, interrupted) run of a sweep gave.
+#[derive(Debug)]
+pub struct SweepOutcome {
+    pub stop: Stop,
+    pub steps: u64,
+    pub end_time: f64,
+    pub wall_time: std::time::Duration,
+    pub ilc: Option<IlcSummary>,
+    /// The rows, when they were kept in memory (no `out_dir`).
+    pub results: Option<Results>,
+}
+
+/// The file name of run `number`'s CSV.
+pub fn run_csv_name(number: usize) -> String {
+    format!("run-{number:03}.csv")
+}
+
+fn run_one(
     path: &Path,
     base: &RunOptions,
-    parameters: &[SweepParameter],
-    jobs: usize,
-) -> Vec<(Vec<(String, String)>, Result<RunResult>)> {
-    let runs = combinations(parameters);
+    parameters: &[(String, String)],
+    csv: Option<&Path>,
+) -> Result<SweepOutcome> {
+    if interrupt::requested() {
+        return Err(Error::Interrupted);
+    }
+    let mut options = base.clone();
+    options.progress = false;
+    options.parameters.extend(parameters.iter().cloned());
+    let file = SystemFile::open_any(path)?;
+    let mut simulation = Simulation::new(&file, options)?;
+    let mut ilc = IlcObserver::new();
+    match csv {
+        Some(csv) => {
+            let mut recorder = CsvRecorder::create(csv)?;
+            let outcome = simulation.run_with(&mut [&mut recorder as &mut dyn Observer, &mut ilc]);
+            Ok(SweepOutcome {
+                stop: outcome.stop,
+                steps: outcome.steps,
+                end_time: outcome.end_time,
+                wall_time: outcome.wall_time,
+                ilc: ilc.into_summary(),
+                results: None,
+            })
+        }
+        None => {
+            let mut recorder = MemoryRecorder::all();
+            let outcome = simulation.run_with(&mut [&mut recorder as &mut dyn Observer, &mut ilc]);
+            Ok(SweepOutcome {
+                stop: outcome.stop,
+                steps: outcome.steps,
+                end_time: outcome.end_time,
+                wall_time: outcome.wall_time,
+                ilc: ilc.into_summary(),
+                results: Some(recorder.into_results()),
+            })
+        }
+    }
+}
+
+fn pool(jobs: usize, runs: usize) -> Result<rayon::ThreadPool> {
     let jobs = if jobs == 0 {
         std::thread::available_parallelism()
             .map(|n| n.get())
@@ -69,42 +208,273 @@ pub fn run_sweep(
     } else {
         jobs
     }
-    .min(runs.len())
+    .min(runs)
     .max(1);
-    let next = AtomicUsize::new(0);
-    let slots: Vec<Mutex<Option<Result<RunResult>>>> =
-        runs.iter().map(|_| Mutex::new(None)).collect();
-    std::thread::scope(|scope| {
-        for _ in 0..jobs {
-            scope.spawn(|| {
-                loop {
-                    let index = next.fetch_add(1, Ordering::SeqCst);
-                    if index >= runs.len() {
-                        break;
-                    }
-                    let mut options = base.clone();
-                    options.progress = false;
-                    options.parameters.extend(runs[index].iter().cloned());
-                    let outcome = SystemFile::open_any(path)
-                        .and_then(|file| Simulation::new(&file, options))
-                        .map(Simulation::run);
-                    *slots[index]
-                        .lock()
-                        .expect("no panics while holding the lock") = Some(outcome);
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .thread_name(|k| format!("pamsim-sweep-{k}"))
+        .build()
+        .map_err(|e| Error::System(format!("cannot start {jobs} sweep threads: {e}")))
+}
+
+/// Runs the sweep's runs (this shard's only, with `options.shard`), in run order.
+pub fn run_sweep_with(
+    path: &Path,
+    base: &RunOptions,
+    parameters: &[SweepParameter],
+    options: &SweepOptions,
+) -> Result<Vec<SweepRun>> {
+    let runs: Vec<(usize, Vec<(String, String)>)> = combinations(parameters)
+        .into_iter()
+        .enumerate()
+        .map(|(k, combination)| (k + 1, combination))
+        .filter(|(number, _)| options.shard.is_none_or(|s| s.contains(*number)))
+        .collect();
+    let bar = if options.progress {
+        indicatif::ProgressBar::new(runs.len() as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "[{bar:40}] {pos}/{len} runs, {elapsed}, ~{eta} left",
+        )
+        .expect("a valid template")
+        .progress_chars("#>."),
+    );
+    let pool = pool(options.jobs, runs.len())?;
+    let done = pool.install(|| {
+        runs.into_par_iter()
+            .map(|(number, combination)| {
+                let csv = options
+                    .out_dir
+                    .as_ref()
+                    .map(|dir| dir.join(run_csv_name(number)));
+                let outcome = run_one(path, base, &combination, csv.as_deref());
+                bar.inc(1);
+                SweepRun {
+                    number,
+                    parameters: combination,
+                    csv,
+                    outcome,
                 }
-            });
-        }
+            })
+            .collect::<Vec<_>>()
     });
-    runs.into_iter()
-        .zip(slots)
-        .map(|(combination, slot)| {
-            (
-                combination,
-                slot.into_inner()
-                    .ok()
-                    .flatten()
-                    .unwrap_or_else(|| Err(Error::System("run did not finish".into()))),
+    bar.finish_and_clear();
+    Ok(done)
+}
+
+/// Runs every combination with the rows in memory; results in combination order. `jobs` 0 means
+/// all cores.
+pub fn run_sweep(
+    path: &Path,
+    base: &RunOptions,
+    parameters: &[SweepParameter],
+    jobs: usize,
+) -> Vec<(Combination, Result<RunResult>)> {
+    let options = SweepOptions {
+        jobs,
+        ..SweepOptions::default()
+    };
+    match run_sweep_with(path, base, parameters, &options) {
+        Ok(runs) => runs
+            .into_iter()
+            .map(|run| {
+                // A failed run is reported in its stop (Ok), as before; Err only when it did not start.
+                let outcome = run.outcome.map(|o| RunResult {
+                    results: o.results.unwrap_or_default(),
+                    stop: o.stop,
+                    steps: o.steps,
+                    ilc: o.ilc,
+                    wall_time: o.wall_time,
+                });
+                (run.parameters, outcome)
+            })
+            .collect(),
+        Err(error) => {
+            let message = error.to_string();
+            combinations(parameters)
+                .into_iter()
+                .map(|c| (c, Err(Error::System(message.clone()))))
+                .collect()
+        }
+    }
+}
+
+fn quoted(text: &str) -> String {
+    format!("\"{}\"", text.replace('"', "'"))
+}
+
+/// The summary's header: `run,<parameter names>,steps,end_time,stop,csv`.
+pub fn summary_header(parameters: &[SweepParameter]) -> String {
+    let mut header = String::from("run");
+    for parameter in parameters {
+        header.push(',');
+        header.push_str(&quoted(&parameter.name));
+    }
+    header.push_str(",steps,end_time,stop,csv\n");
+    header
+}
+
+/// One run's summary line (deterministic: no wall time; the CSV by file name).
+pub fn summary_line(run: &SweepRun) -> String {
+    let values = run
+        .parameters
+        .iter()
+        .map(|(_, v)| quoted(v))
+        .collect::<Vec<_>>()
+        .join(",");
+    let csv = run
+        .csv
+        .as_ref()
+        .and_then(|p| p.file_name())
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    match &run.outcome {
+        Ok(outcome) => format!(
+            "{},{values},{},{},{},{csv}\n",
+            run.number,
+            outcome.steps,
+            ryu::Buffer::new().format(outcome.end_time),
+            quoted(&outcome.stop.describe()),
+        ),
+        Err(error) => format!(
+            "{},{values},,,{},{csv}\n",
+            run.number,
+            quoted(&format!("not run: {error}"))
+        ),
+    }
+}
+
+/// The first line of a shard's summary: which shard and how many runs the whole sweep has.
+pub fn shard_line(shard: Shard, total_runs: usize) -> String {
+    format!(
+        "# pamsim sweep shard {}/{} of {total_runs} runs\n",
+        shard.index, shard.count
+    )
+}
+
+fn parse_shard_line(line: &str) -> Option<(Shard, usize)> {
+    let rest = line.strip_prefix("# pamsim sweep shard ")?;
+    let (shard, rest) = rest.split_once(" of ")?;
+    let total = rest.strip_suffix(" runs")?.trim().parse().ok()?;
+    Some((shard.parse().ok()?, total))
+}
+
+/// Joins shard summaries (any order) into the summary of the unsharded sweep: checks that they
+/// are the shards 1..N of one sweep (same N, same number of runs, same header), that every run
+/// appears exactly once, and returns the header and the lines in run order.
+pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
+    if summaries.is_empty() {
+        return Err(Error::Usage("sweep merge: no shard summaries given".into()));
+    }
+    let mut header: Option<(String, PathBuf)> = None;
+    let mut plan: Option<(usize, usize)> = None;
+    let mut seen_shards = Vec::new();
+    let mut lines: Vec<(usize, String, PathBuf)> = Vec::new();
+    for path in summaries {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
+        let mut rows = text.split_inclusive('\n');
+        let first = rows.next().unwrap_or("");
+        let (shard, total) = parse_shard_line(first.trim_end()).ok_or_else(|| {
+            bad(
+                "not a shard summary (its first line is not `# pamsim sweep shard I/N of R runs`)"
+                    .into(),
             )
-        })
-        .collect()
+        })?;
+        match plan {
+            None => plan = Some((shard.count, total)),
+            Some((count, runs)) if count != shard.count || runs != total => {
+                return Err(bad(format!(
+                    "shard {}/{} of {total} runs does not belong to a sweep of {count} shards and {runs} runs",
+                    shard.index, shard.count
+                )));
+            }
+            Some(_) => {}
+        }
+        if seen_shards.contains(&shard.index) {
+            return Err(bad(format!(
+                "shard {}/{} given twice",
+                shard.index, shard.count
+            )));
+        }
+        seen_shards.push(shard.index);
+        let this_header = rows.next().ok_or_else(|| bad("no header line".into()))?;
+        match &header {
+            None => header = Some((this_header.to_string(), path.clone())),
+            Some((expected, from)) if expected != this_header => {
+                return Err(bad(format!(
+                    "its header differs from that of {}",
+                    from.display()
+                )));
+            }
+            Some(_) => {}
+        }
+        for row in rows {
+            if row.trim().is_empty() {
+                continue;
+            }
+            let number: usize = row
+                .split(',')
+                .next()
+                .and_then(|n| n.parse().ok())
+                .ok_or_else(|| {
+                    bad(format!(
+                        "line `{}` does not start with a run number",
+                        row.trim_end()
+                    ))
+                })?;
+            if !shard.contains(number) || number > total {
+                return Err(bad(format!(
+                    "run {number} is not in shard {}/{} of {total} runs",
+                    shard.index, shard.count
+                )));
+            }
+            let mut row = row.to_string();
+            if !row.ends_with('\n') {
+                row.push('\n');
+            }
+            lines.push((number, row, path.clone()));
+        }
+    }
+    let (count, total) = plan.expect("at least one summary was read");
+    let missing_shards: Vec<String> = (1..=count)
+        .filter(|k| !seen_shards.contains(k))
+        .map(|k| format!("{k}/{count}"))
+        .collect();
+    if !missing_shards.is_empty() {
+        return Err(Error::Usage(format!(
+            "sweep merge: shard(s) {} missing",
+            missing_shards.join(", ")
+        )));
+    }
+    lines.sort_by_key(|(number, _, _)| *number);
+    for pair in lines.windows(2) {
+        if pair[0].0 == pair[1].0 {
+            return Err(Error::Usage(format!(
+                "sweep merge: run {} appears in {} and {}",
+                pair[0].0,
+                pair[0].2.display(),
+                pair[1].2.display()
+            )));
+        }
+    }
+    let present: Vec<usize> = lines.iter().map(|(n, _, _)| *n).collect();
+    let missing: Vec<String> = (1..=total)
+        .filter(|n| present.binary_search(n).is_err())
+        .map(|n| n.to_string())
+        .collect();
+    if !missing.is_empty() {
+        return Err(Error::Usage(format!(
+            "sweep merge: run(s) {} missing from the shard summaries",
+            missing.join(", ")
+        )));
+    }
+    let mut merged = header.map(|(h, _)| h).unwrap_or_default();
+    for (_, line, _) in lines {
+        merged.push_str(&line);
+    }
+    Ok(merged)
 }

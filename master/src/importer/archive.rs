@@ -70,7 +70,8 @@ pub fn extract_to_temp(
 ) -> Result<tempfile::TempDir, Error> {
     let dir = tempfile::Builder::new()
         .prefix("pamsim-")
-        .tempdir()
+        // Below the process's private folder when the CLI installed one (removed on signals).
+        .tempdir_in(crate::simulation::interrupt::temp_root())
         .map_err(|e| Error::io(archive_path, e))?;
     extract_into(archive_path, dir.path(), limits)?;
     Ok(dir)

@@ -220,7 +220,9 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Result<()> {
-        if matches!(self.phase, Phase::Terminated | Phase::Failed) {
+        // FMI 2.0 allows fmi2Terminate only after initialisation (issue 9 item 12: an instance
+        // still in initialisation mode is only freed).
+        if self.phase != Phase::StepMode {
             return Ok(());
         }
         // SAFETY: valid component.
@@ -555,7 +557,7 @@ impl Instance {
 
 impl Drop for Instance {
     fn drop(&mut self) {
-        if matches!(self.phase, Phase::Initialization | Phase::StepMode) {
+        if self.phase == Phase::StepMode {
             // SAFETY: valid component in a state where fmi2Terminate is allowed; the result is ignored.
             let _ = unsafe { self.fmu.binding.fmi2Terminate(self.component) };
         }

@@ -5,7 +5,8 @@
  *   FEEDTHROUGH  Real/Integer/Boolean/String inputs copied to outputs (vr 1->2, 3->4, 5->6, 7->8)
  *   RESOURCE     reads resources/data.txt at instantiation: output `value` (vr 1) = the number in it
  *   DISCARD      doStep returns fmi2Discard when the step would pass parameter `x` (vr 1); `t` (vr 2)
- *   ERROR        doStep logs "deliberate failure at t=..." and returns fmi2Error once t >= `at` (vr 1)
+ *   ERROR        doStep logs "deliberate failure at t=..." and returns fmi2Error once t >= `at` (vr 1);
+ *                with `at` < 0 already fmi2ExitInitializationMode fails
  *   NOSTATE      feedthrough of one Real (vr 1->2) with canGetAndSetFMUstate="false"
  *   INTEGRATOR   y' = u by explicit Euler: parameter x0 (vr 1), input u (vr 2), output y (vr 3)
  *   GAIN         y = k * u with direct feedthrough: parameter k (vr 1), input u (vr 2), output y (vr 3)
@@ -26,6 +27,7 @@ typedef struct {
     int b[N];
     char *s[N];
     char resource_dir[4096];
+    int mode; /* 0 instantiated, 1 initialization mode, 2 step mode: fmi2Terminate only in 2 */
 } Instance;
 
 #define LOG(inst, status, category, ...) \
@@ -89,6 +91,7 @@ static fmi2Status model_step(Instance *m, double t, double h) {
     }
     return fmi2OK;
 }
+#define MODEL_EXIT_FAILS(m) ((m)->r[1] < 0.0)
 #elif defined(MODEL_NOSTATE)
 #define GUID "{pamsim-test-nostate}"
 static void model_start(Instance *m) { m->r[1] = 0.0; }
@@ -111,6 +114,9 @@ static fmi2Status model_step(Instance *m, double t, double h) { (void)t; (void)h
 
 #ifndef MODEL_INIT_EXIT
 #define MODEL_INIT_EXIT(m) model_calculate(m)
+#endif
+#ifndef MODEL_EXIT_FAILS
+#define MODEL_EXIT_FAILS(m) 0
 #endif
 
 /* ---- generic FMI 2.0 glue ---- */
@@ -159,10 +165,27 @@ void fmi2FreeInstance(fmi2Component c) {
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean td, fmi2Real tol, fmi2Real start, fmi2Boolean sd, fmi2Real stop) {
     (void)td; (void)tol; (void)sd; (void)stop; ((Instance *)c)->time = start; return fmi2OK;
 }
-fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
-fmi2Status fmi2ExitInitializationMode(fmi2Component c) { MODEL_INIT_EXIT((Instance *)c); return fmi2OK; }
-fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
-fmi2Status fmi2Reset(fmi2Component c) { model_start((Instance *)c); return fmi2OK; }
+fmi2Status fmi2EnterInitializationMode(fmi2Component c) { ((Instance *)c)->mode = 1; return fmi2OK; }
+fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
+    Instance *m = c;
+    if (MODEL_EXIT_FAILS(m)) {
+        LOG(m, fmi2Error, "logStatusError", "deliberate failure in fmi2ExitInitializationMode");
+        return fmi2Error;
+    }
+    MODEL_INIT_EXIT(m);
+    m->mode = 2;
+    return fmi2OK;
+}
+/* FMI 2.0: fmi2Terminate is allowed only after initialisation (step mode). */
+fmi2Status fmi2Terminate(fmi2Component c) {
+    Instance *m = c;
+    if (m->mode != 2) {
+        LOG(m, fmi2Error, "logStatusError", "fmi2Terminate called outside step mode (mode %d)", m->mode);
+        return fmi2Error;
+    }
+    return fmi2OK;
+}
+fmi2Status fmi2Reset(fmi2Component c) { model_start((Instance *)c); ((Instance *)c)->mode = 0; return fmi2OK; }
 
 #define CHECK_VR(vr) if ((vr) >= N) { LOG(m, fmi2Error, "logStatusError", "unknown value reference %u", (unsigned)(vr)); return fmi2Error; }
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) { Instance *m = c; size_t k; for (k = 0; k < n; k++) { CHECK_VR(vr[k]); v[k] = m->r[vr[k]]; } return fmi2OK; }

@@ -1,7 +1,7 @@
 //! Jacobi and Gauss-Seidel on two C FMUs with a known answer: an integrator y' = u (explicit Euler)
 //! whose input is fed back through a gain k = -1, so x' = -x.
 
-use pamsim::algorithms::{Algorithm, RunOptions, Simulation, Stop};
+use pamsim::algorithms::{AlgorithmKind, RunOptions, Simulation, Stop};
 use pamsim::system::{SspWriter, SystemFile};
 
 use crate::support::{out_dir, test_fmu};
@@ -26,7 +26,7 @@ pub fn loop_system(name: &str) -> std::path::PathBuf {
     path
 }
 
-fn run(algorithm: Algorithm) -> (Vec<f64>, Vec<f64>) {
+fn run(algorithm: AlgorithmKind) -> (Vec<f64>, Vec<f64>) {
     let file = SystemFile::open(loop_system(&format!("loop-{algorithm:?}"))).unwrap();
     let simulation = Simulation::new(
         &file,
@@ -36,7 +36,7 @@ fn run(algorithm: Algorithm) -> (Vec<f64>, Vec<f64>) {
         },
     )
     .unwrap();
-    if algorithm == Algorithm::GaussSeidel {
+    if algorithm == AlgorithmKind::GaussSeidel {
         assert_eq!(
             simulation.step_order(),
             vec!["integrator", "gain"],
@@ -53,7 +53,7 @@ fn run(algorithm: Algorithm) -> (Vec<f64>, Vec<f64>) {
 
 #[test]
 fn gauss_seidel_gives_explicit_euler_exactly() {
-    let (time, x) = run(Algorithm::GaussSeidel);
+    let (time, x) = run(AlgorithmKind::GaussSeidel);
     assert_eq!(x.len(), 11);
     for (k, value) in x.iter().enumerate() {
         let expected = 0.9f64.powi(k as i32);
@@ -67,7 +67,7 @@ fn gauss_seidel_gives_explicit_euler_exactly() {
 
 #[test]
 fn jacobi_follows_fmpy_recurrence_with_one_step_delay_per_component() {
-    let (_, x) = run(Algorithm::Jacobi);
+    let (_, x) = run(AlgorithmKind::Jacobi);
     // Connections start at 0; at step k the integrator gets the gain's output of step k-1, which saw
     // the integrator's output of step k-2 (0 before the first step).
     let h = 0.1;
@@ -93,8 +93,8 @@ fn jacobi_follows_fmpy_recurrence_with_one_step_delay_per_component() {
 
 #[test]
 fn gauss_seidel_is_closer_to_the_exact_solution_than_jacobi() {
-    let (time, gauss_seidel) = run(Algorithm::GaussSeidel);
-    let (_, jacobi) = run(Algorithm::Jacobi);
+    let (time, gauss_seidel) = run(AlgorithmKind::GaussSeidel);
+    let (_, jacobi) = run(AlgorithmKind::Jacobi);
     let error = |x: &[f64]| {
         x.iter()
             .zip(&time)
@@ -117,7 +117,7 @@ fn inputs_from_csv_and_decimation() {
     let options = RunOptions {
         stop_time: Some(1.0),
         step_size: Some(0.1),
-        algorithm: Algorithm::GaussSeidel,
+        algorithm: AlgorithmKind::GaussSeidel,
         decimation: 5,
         inputs: Some(pamsim::results::InputTable::read(&csv).unwrap()),
         parameters: vec![("gain.k".into(), "2".into())],

@@ -6,7 +6,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use pamsim::algorithms::{Algorithm, RunOptions, Simulation, Stop};
+use pamsim::algorithms::{AlgorithmKind, RunOptions, Simulation, Stop};
 use pamsim::sweep::{SweepParameter, run_sweep};
 use pamsim::system::{SspWriter, SystemFile};
 
@@ -60,7 +60,7 @@ fn gauss_seidel_run_of_the_demo_learns() {
         return;
     };
     let options = RunOptions {
-        algorithm: Algorithm::GaussSeidel,
+        algorithm: AlgorithmKind::GaussSeidel,
         stop_time: Some(90.0),
         step_size: Some(0.01),
         ..RunOptions::default()
