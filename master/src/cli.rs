@@ -537,7 +537,10 @@ fn run_and_report(
         !run.no_progress,
     );
     let outcome = {
-        let mut observers: Vec<&mut dyn Observer> = vec![&mut ilc, &mut progress];
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut ilc];
+        if progress.is_enabled() {
+            observers.push(&mut progress);
+        }
         if let Some(csv) = csv.as_mut() {
             observers.push(csv);
         }

@@ -333,6 +333,13 @@ impl ProgressObserver {
     }
 }
 
+impl ProgressObserver {
+    /// Whether it can show anything (asked for, and stderr is a terminal).
+    pub fn is_enabled(&self) -> bool {
+        self.enabled
+    }
+}
+
 impl Observer for ProgressObserver {
     fn step(&mut self, row: &Row<'_>) -> Result<()> {
         self.steps += 1;

@@ -7,6 +7,7 @@ mod archives;
 mod cli;
 mod demo;
 mod fmus;
+mod simulation;
 mod ssp;
 mod support;
 mod sweep;
