@@ -1,6 +1,6 @@
 //! The cost of writing results (issue 12 item 2): one CSV row of the demo's width (230 columns),
-//! formatted by ryu through `csv::Writer` (pamsim's [`RowWriter`]) against the `{:?}` formatting
-//! pamsim used before; and the streamed recorder ([`CsvRecorder`]) writing 10 000 such rows to a
+//! formatted by zmij into whole-row buffers (pamsim's [`RowWriter`]) against the `{:?}` formatting
+//! pamsim used before and ryu in the same buffers (through `csv::Writer` it measured 2x slower than `RowWriter`); and the streamed recorder ([`CsvRecorder`]) writing 10 000 such rows to a
 //! real file, flushes included.
 //!
 //!     cargo bench -p pamsim --bench csv_rows
@@ -28,12 +28,29 @@ fn csv_row(c: &mut Criterion) {
     let rows: Vec<Vec<f64>> = (0..64).map(row).collect();
     let mut group = c.benchmark_group("csv_row");
     group.throughput(Throughput::Elements(COLUMNS as u64));
-    group.bench_function("ryu_csv_writer_230_columns", |b| {
+    group.bench_function("row_writer_230_columns", |b| {
         let mut writer = RowWriter::new(std::io::sink());
         let mut k = 0usize;
         b.iter(|| {
             k = (k + 1) % rows.len();
             writer.row(k as f64 * 0.01, &rows[k]).unwrap();
+        });
+    });
+    group.bench_function("ryu_230_columns_same_buffers", |b| {
+        let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::sink());
+        let mut number = ryu::Buffer::new();
+        let mut line = Vec::with_capacity(8192);
+        let mut k = 0usize;
+        b.iter(|| {
+            k = (k + 1) % rows.len();
+            line.clear();
+            line.extend_from_slice(number.format(k as f64 * 0.01).as_bytes());
+            for &value in &rows[k] {
+                line.push(b',');
+                line.extend_from_slice(number.format(value).as_bytes());
+            }
+            line.push(b'\n');
+            out.write_all(&line).unwrap();
         });
     });
     group.bench_function("debug_format_230_columns_before", |b| {

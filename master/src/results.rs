@@ -176,10 +176,17 @@ fn csv_error(path: &Path, error: csv::Error) -> Error {
 
 /// The one place rows become CSV text: a header of quoted names (`"time","c.v",...`, a `"` in a
 /// name becomes `'`), then per row the time and every value as the shortest decimal that reads
-/// back to the same `f64` (ryu; `NaN`, `inf`, `-inf` for the others), through a `csv::Writer`.
+/// back to the same `f64` (zmij, the successor of ryu; `NaN`, `inf`, `-inf` for the others),
+/// comma-separated.
+///
+/// Rows are formatted into a 64 KiB buffer that goes to the writer only whole, so the file always
+/// ends with a complete row, whenever the process stops. (Numbers need no quoting; writing the
+/// bytes directly measured twice as fast as `csv::Writer`'s per-field path, `benches/csv_rows.rs`.
+/// Files are read back with the `csv` crate.)
 pub struct RowWriter<W: Write> {
-    writer: csv::Writer<W>,
-    number: ryu::Buffer,
+    out: W,
+    buffer: Vec<u8>,
+    number: zmij::Buffer,
 }
 
 impl<W: Write> std::fmt::Debug for RowWriter<W> {
@@ -188,39 +195,62 @@ impl<W: Write> std::fmt::Debug for RowWriter<W> {
     }
 }
 
+const ROW_BUFFER: usize = 1 << 16;
+
 impl<W: Write> RowWriter<W> {
     pub fn new(out: W) -> RowWriter<W> {
         RowWriter {
-            writer: csv::WriterBuilder::new()
-                .has_headers(false)
-                .quote_style(csv::QuoteStyle::Never)
-                .buffer_capacity(1 << 16)
-                .from_writer(out),
-            number: ryu::Buffer::new(),
+            out,
+            buffer: Vec::with_capacity(2 * ROW_BUFFER),
+            number: zmij::Buffer::new(),
         }
     }
 
     pub fn header(&mut self, names: &[String]) -> std::io::Result<()> {
-        self.writer.write_field("\"time\"")?;
+        self.buffer.extend_from_slice(b"\"time\"");
         for name in names {
-            self.writer
-                .write_field(format!("\"{}\"", name.replace('"', "'")))?;
+            self.buffer.extend_from_slice(b",\"");
+            self.buffer
+                .extend_from_slice(name.replace('"', "'").as_bytes());
+            self.buffer.push(b'"');
         }
-        self.writer.write_record(None::<&[u8]>)?;
-        Ok(())
+        self.buffer.push(b'\n');
+        self.spill()
     }
 
     pub fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
-        self.writer.write_field(self.number.format(time))?;
+        self.buffer
+            .extend_from_slice(self.number.format(time).as_bytes());
         for &value in values {
-            self.writer.write_field(self.number.format(value))?;
+            self.buffer.push(b',');
+            self.buffer
+                .extend_from_slice(self.number.format(value).as_bytes());
         }
-        self.writer.write_record(None::<&[u8]>)?;
+        self.buffer.push(b'\n');
+        self.spill()
+    }
+
+    /// Writes the buffer out once it holds 64 KiB (whole rows only).
+    fn spill(&mut self) -> std::io::Result<()> {
+        if self.buffer.len() >= ROW_BUFFER {
+            self.out.write_all(&self.buffer)?;
+            self.buffer.clear();
+        }
         Ok(())
     }
 
     pub fn flush(&mut self) -> std::io::Result<()> {
-        self.writer.flush()
+        if !self.buffer.is_empty() {
+            self.out.write_all(&self.buffer)?;
+            self.buffer.clear();
+        }
+        self.out.flush()
+    }
+}
+
+impl<W: Write> Drop for RowWriter<W> {
+    fn drop(&mut self) {
+        let _ = self.flush();
     }
 }
 
@@ -374,5 +404,48 @@ impl InputTable {
         }
         let w = (time - t(low)) / (t(high) - t(low));
         v(low) + w * (v(high) - v(low))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_read_back_bit_for_bit() {
+        let values = [
+            0.1,
+            1e-7,
+            -1.5e-300,
+            1e20,
+            3.0,
+            0.30000000000000004,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            -0.0,
+            123456.789,
+        ];
+        let mut results = Results::new(values.iter().map(|v| format!("c.v{v}")).collect());
+        results.push_row(0.0, &values);
+        results.push_row(f64::NAN, &values);
+        let path = tempfile::NamedTempFile::new().unwrap();
+        results.write_csv(path.path()).unwrap();
+        let back = Results::read_csv(path.path()).unwrap();
+        assert_eq!(back.names, results.names);
+        assert_eq!(back.row(0), results.row(0));
+        assert!(back.row(1)[0].is_nan());
+        assert_eq!(
+            back.row(1)[1..]
+                .iter()
+                .map(|v| v.to_bits())
+                .collect::<Vec<_>>(),
+            values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+        let text = std::fs::read_to_string(path.path()).unwrap();
+        assert!(text.starts_with("\"time\",\"c.v0.1\""), "{text}");
+        assert!(
+            text.lines().nth(1).unwrap().starts_with("0.0,0.1,"),
+            "{text}"
+        );
     }
 }

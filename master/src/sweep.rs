@@ -336,7 +336,7 @@ pub fn summary_line(run: &SweepRun) -> String {
             "{},{values},{},{},{},{csv}\n",
             run.number,
             outcome.steps,
-            ryu::Buffer::new().format(outcome.end_time),
+            zmij::Buffer::new().format(outcome.end_time),
             quoted(&outcome.stop.describe()),
         ),
         Err(error) => format!(
