@@ -1,7 +1,9 @@
 //! The demo in-process (issue 12 item 2): the 20 ILC trials of `dist/rehab-ilc.ssp` (600 s at
 //! 0.01 s), Jacobi, as `scripts/demo` runs them: once with nothing recorded but the ILC summary,
-//! once with every row streamed to a CSV. Extraction and loading are outside the measurement
-//! (each sample is the run's own wall time). Skipped when `dist/` is not built.
+//! once with every row streamed to a CSV. Extraction and loading are outside the measurement.
+//! `wall/...` samples are the run's own wall time; `cpu/...` samples the CPU time (user + system)
+//! of the thread that runs it (the FMUs run on it too), the steadier number on a shared machine.
+//! Skipped when `dist/` is not built.
 //!
 //!     scripts/build-fmus && cargo bench -p pamsim --bench demo
 
@@ -24,11 +26,11 @@ fn demo(c: &mut Criterion) {
     let csv = dir.path().join("rehab-ilc.csv");
     let mut group = c.benchmark_group("demo");
     group.sample_size(10);
-    for streamed in [false, true] {
+    for (clock, streamed) in [("cpu", false), ("cpu", true), ("wall", true)] {
         let name = if streamed {
-            "20_trials_csv_streamed"
+            format!("{clock}/20_trials_csv_streamed")
         } else {
-            "20_trials_ilc_summary_only"
+            format!("{clock}/20_trials_ilc_summary_only")
         };
         group.bench_function(name, |b| {
             b.iter_custom(|iterations| {
@@ -36,15 +38,21 @@ fn demo(c: &mut Criterion) {
                 for _ in 0..iterations {
                     let mut simulation = Simulation::new(&file, RunOptions::default()).unwrap();
                     let mut ilc = IlcObserver::new();
+                    let cpu = cpu_time::ThreadTime::now();
                     let outcome = if streamed {
                         let mut recorder = CsvRecorder::create(&csv).unwrap();
                         simulation.run_with(&mut [&mut ilc as &mut dyn Observer, &mut recorder])
                     } else {
                         simulation.run_with(&mut [&mut ilc as &mut dyn Observer])
                     };
+                    let cpu = cpu.elapsed();
                     assert!(matches!(outcome.stop, Stop::Finished), "{:?}", outcome.stop);
                     assert_eq!(ilc.summary().map(|s| s.trials.len()), Some(20));
-                    total += outcome.wall_time;
+                    total += if clock == "cpu" {
+                        cpu
+                    } else {
+                        outcome.wall_time
+                    };
                 }
                 total
             })

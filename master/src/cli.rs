@@ -467,7 +467,9 @@ fn resolved(path: &Path) -> PathBuf {
 /// Checks every output path before anything runs (issue 9 item 9): none is an input or another
 /// output, none is a folder, each one's folder exists and takes a new file.
 fn check_outputs(outputs: &[(&str, PathBuf)], inputs: &[PathBuf]) -> Result<()> {
-    for (k, (flag, path)) in outputs.iter().enumerate() {
+    let mut probed: Vec<PathBuf> = Vec::new();
+    let mut seen: std::collections::HashMap<PathBuf, &str> = std::collections::HashMap::new();
+    for (flag, path) in outputs {
         if let Some(input) = inputs.iter().find(|input| same_file(path, input)) {
             return Err(Error::Usage(format!(
                 "{flag} {} is an input of the run ({}); refusing to overwrite it",
@@ -475,10 +477,7 @@ fn check_outputs(outputs: &[(&str, PathBuf)], inputs: &[PathBuf]) -> Result<()> 
                 input.display()
             )));
         }
-        if let Some((other, _)) = outputs[..k]
-            .iter()
-            .find(|(_, other)| resolved(other) == resolved(path))
-        {
+        if let Some(other) = seen.insert(resolved(path), flag) {
             return Err(Error::Usage(format!(
                 "{flag} {} is also the path of {other}",
                 path.display()
@@ -508,12 +507,13 @@ fn check_outputs(outputs: &[(&str, PathBuf)], inputs: &[PathBuf]) -> Result<()> 
                 .append(true)
                 .open(path)
                 .map_err(|e| Error::io(path, e))?;
-        } else {
+        } else if !probed.contains(&parent) {
             // A probe file, removed at once: the folder takes new files.
             tempfile::Builder::new()
                 .prefix(".pamsim-probe-")
                 .tempfile_in(&parent)
                 .map_err(|e| Error::io(path, e))?;
+            probed.push(parent);
         }
     }
     Ok(())
