@@ -2,7 +2,8 @@
 //! 0.01 s), Jacobi, as `scripts/demo` runs them: once with nothing recorded but the ILC summary,
 //! once with every row streamed to a CSV. Extraction and loading are outside the measurement.
 //! `wall/...` samples are the run's own wall time; `cpu/...` samples the CPU time (user + system)
-//! of the thread that runs it (the FMUs run on it too), the steadier number on a shared machine.
+//! of the process during the run (the FMUs run on the bench's thread, the CSV is formatted on the
+//! recorder's writer thread), the steadier number on a shared machine.
 //! Skipped when `dist/` is not built.
 //!
 //!     scripts/build-fmus && cargo bench -p pamsim --bench demo
@@ -38,7 +39,7 @@ fn demo(c: &mut Criterion) {
                 for _ in 0..iterations {
                     let mut simulation = Simulation::new(&file, RunOptions::default()).unwrap();
                     let mut ilc = IlcObserver::new();
-                    let cpu = cpu_time::ThreadTime::now();
+                    let cpu = cpu_time::ProcessTime::now();
                     let outcome = if streamed {
                         let mut recorder = CsvRecorder::create(&csv).unwrap();
                         simulation.run_with(&mut [&mut ilc as &mut dyn Observer, &mut recorder])

@@ -255,15 +255,30 @@ impl<W: Write> Drop for RowWriter<W> {
 }
 
 /// Streams the recorded rows of a run to a CSV file as they are produced: the file is created
-/// (and so checked) before the run, written through a 64 KiB buffer, and flushed at least every
-/// [`CsvRecorder::FLUSH_EVERY`] of wall time and at the end, so an interrupted run leaves a
-/// complete, readable file with every row up to the stop. Memory does not grow with the run.
+/// (and so checked) before the run; rows are handed in batches to a writer thread, which formats
+/// them ([`RowWriter`]) while the simulation goes on, so on two cores the CSV costs the run little
+/// wall time. A batch leaves after 256 rows or [`CsvRecorder::FLUSH_EVERY`] of wall time, and the
+/// thread flushes the file at least that often and at the end: an interrupted run leaves a
+/// complete, readable file with every row up to the stop. Memory is bounded (at most four batches
+/// in flight) and does not grow with the run.
 pub struct CsvRecorder {
     path: PathBuf,
-    writer: RowWriter<std::fs::File>,
-    last_flush: Instant,
+    sender: Option<std::sync::mpsc::SyncSender<Message>>,
+    recycled: std::sync::mpsc::Receiver<Vec<f64>>,
+    writer: Option<std::thread::JoinHandle<std::io::Result<()>>>,
+    batch: Vec<f64>,
+    batch_rows: usize,
+    last_send: Instant,
     rows: u64,
 }
+
+enum Message {
+    Header(Vec<String>),
+    Rows(Vec<f64>, usize),
+    Flush,
+}
+
+const BATCH_ROWS: usize = 256;
 
 impl std::fmt::Debug for CsvRecorder {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -274,16 +289,61 @@ impl std::fmt::Debug for CsvRecorder {
     }
 }
 
+fn write_messages(
+    file: std::fs::File,
+    messages: std::sync::mpsc::Receiver<Message>,
+    recycle: std::sync::mpsc::Sender<Vec<f64>>,
+) -> std::io::Result<()> {
+    let mut writer = RowWriter::new(file);
+    let mut last_flush = Instant::now();
+    for message in messages {
+        match message {
+            Message::Header(names) => {
+                writer.header(&names)?;
+                writer.flush()?;
+                last_flush = Instant::now();
+            }
+            Message::Rows(batch, rows) => {
+                if let Some(width) = batch.len().checked_div(rows) {
+                    for row in batch.chunks_exact(width) {
+                        writer.row(row[0], &row[1..])?;
+                    }
+                }
+                let _ = recycle.send(batch);
+                if last_flush.elapsed() >= CsvRecorder::FLUSH_EVERY {
+                    writer.flush()?;
+                    last_flush = Instant::now();
+                }
+            }
+            Message::Flush => {
+                writer.flush()?;
+                last_flush = Instant::now();
+            }
+        }
+    }
+    writer.flush()
+}
+
 impl CsvRecorder {
     pub const FLUSH_EVERY: Duration = Duration::from_millis(500);
 
-    /// Creates (truncates) the file.
+    /// Creates (truncates) the file and starts its writer thread.
     pub fn create(path: &Path) -> Result<CsvRecorder> {
         let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
+        let (sender, messages) = std::sync::mpsc::sync_channel(4);
+        let (recycle, recycled) = std::sync::mpsc::channel();
+        let writer = std::thread::Builder::new()
+            .name("pamsim-csv".into())
+            .spawn(move || write_messages(file, messages, recycle))
+            .map_err(|e| Error::io(path, e))?;
         Ok(CsvRecorder {
             path: path.to_path_buf(),
-            writer: RowWriter::new(file),
-            last_flush: Instant::now(),
+            sender: Some(sender),
+            recycled,
+            writer: Some(writer),
+            batch: Vec::new(),
+            batch_rows: 0,
+            last_send: Instant::now(),
             rows: 0,
         })
     }
@@ -292,38 +352,94 @@ impl CsvRecorder {
         &self.path
     }
 
-    /// Rows written so far.
+    /// Rows recorded so far.
     pub fn rows(&self) -> u64 {
         self.rows
     }
 
+    /// The writer thread stopped (an I/O error): collect its error.
+    fn writer_error(&mut self) -> Error {
+        self.sender = None;
+        let error = match self.writer.take().map(|w| w.join()) {
+            Some(Ok(Err(error))) => error,
+            Some(Err(_)) => std::io::Error::other("the CSV writer thread panicked"),
+            _ => std::io::Error::other("the CSV writer thread stopped"),
+        };
+        Error::io(&self.path, error)
+    }
+
+    fn send(&mut self, message: Message) -> Result<()> {
+        let sent = match &self.sender {
+            Some(sender) => sender.send(message).is_ok(),
+            None => false,
+        };
+        if sent {
+            Ok(())
+        } else {
+            Err(self.writer_error())
+        }
+    }
+
+    fn send_batch(&mut self) -> Result<()> {
+        let fresh = self.recycled.try_recv().unwrap_or_default();
+        let batch = std::mem::replace(&mut self.batch, fresh);
+        let rows = std::mem::take(&mut self.batch_rows);
+        self.last_send = Instant::now();
+        if rows == 0 {
+            return Ok(());
+        }
+        self.send(Message::Rows(batch, rows))
+    }
+
     pub fn write_header(&mut self, names: &[String]) -> Result<()> {
-        self.writer
-            .header(names)
-            .and_then(|()| self.writer.flush())
-            .map_err(|e| Error::io(&self.path, e))
+        self.send(Message::Header(names.to_vec()))
     }
 
     pub fn write_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
-        self.writer
-            .row(time, values)
-            .map_err(|e| Error::io(&self.path, e))?;
+        if self.batch_rows == 0 {
+            self.batch.clear();
+        }
+        self.batch.push(time);
+        self.batch.extend_from_slice(values);
+        self.batch_rows += 1;
         self.rows += 1;
-        // The clock is read once every 256 rows.
-        if self.rows.is_multiple_of(256) && self.last_flush.elapsed() >= Self::FLUSH_EVERY {
-            self.flush()?;
+        if self.batch_rows >= BATCH_ROWS || self.last_send.elapsed() >= Self::FLUSH_EVERY {
+            self.send_batch()?;
         }
         Ok(())
     }
 
+    /// Hands every row recorded so far to the writer and asks it to flush the file.
     pub fn flush(&mut self) -> Result<()> {
-        self.last_flush = Instant::now();
-        self.writer.flush().map_err(|e| Error::io(&self.path, e))
+        self.send_batch()?;
+        self.send(Message::Flush)
     }
 
-    /// Flushes and closes the file.
+    /// Writes every row, flushes and closes the file, and waits for the writer.
     pub fn close(mut self) -> Result<()> {
-        self.flush()
+        self.finish_writing()
+    }
+
+    fn finish_writing(&mut self) -> Result<()> {
+        if self.writer.is_none() {
+            return Ok(());
+        }
+        self.send_batch()?;
+        self.sender = None;
+        match self.writer.take().map(|w| w.join()) {
+            Some(Ok(Ok(()))) | None => Ok(()),
+            Some(Ok(Err(error))) => Err(Error::io(&self.path, error)),
+            Some(Err(_)) => Err(Error::io(
+                &self.path,
+                std::io::Error::other("the CSV writer thread panicked"),
+            )),
+        }
+    }
+}
+
+impl Drop for CsvRecorder {
+    fn drop(&mut self) {
+        let _ = self.finish_writing();
     }
 }
 
@@ -337,8 +453,9 @@ impl Observer for CsvRecorder {
         self.write_row(time, values)
     }
 
+    /// Every row written and the file flushed and closed (errors reported here).
     fn finish(&mut self, _stop: &Stop) -> Result<()> {
-        self.flush()
+        self.finish_writing()
     }
 }
 
