@@ -175,7 +175,8 @@ pub struct Simulation {
     time: f64,
     steps: u64,
     phase: Phase,
-    /// Whether the current observers saw the start (columns and first row).
+    /// Whether the observers were given the columns, and the first row after initialisation.
+    columns_given: bool,
     started: bool,
     last_recorded: Option<u64>,
     row: Vec<f64>,
@@ -418,6 +419,7 @@ impl Simulation {
             time: start,
             steps: 0,
             phase: Phase::Instantiated,
+            columns_given: false,
             started: false,
             last_recorded: None,
             _fmus: fmus,
@@ -545,15 +547,25 @@ impl Simulation {
         Ok(())
     }
 
-    /// Gives the observers the columns and the current row, once after initialisation.
+    /// Gives the observers the columns, once.
+    fn start_observers(&mut self, observers: &mut [&mut dyn Observer]) -> Result<()> {
+        if self.columns_given {
+            return Ok(());
+        }
+        self.columns_given = true;
+        for observer in observers.iter_mut() {
+            observer.start(&self.columns)?;
+        }
+        Ok(())
+    }
+
+    /// Gives the observers the columns (unless given) and the first row, once after initialisation.
     fn observe_start(&mut self, observers: &mut [&mut dyn Observer]) -> Result<()> {
+        self.start_observers(observers)?;
         if self.started {
             return Ok(());
         }
         self.started = true;
-        for observer in observers.iter_mut() {
-            observer.start(&self.columns)?;
-        }
         self.observe(observers, true)
     }
 
@@ -628,6 +640,7 @@ impl Simulation {
         self.phase = Phase::Instantiated;
         self.time = self.start;
         self.steps = 0;
+        self.columns_given = false;
         self.started = false;
         self.last_recorded = None;
         Ok(())
@@ -652,10 +665,14 @@ impl Simulation {
     /// failure: how it ended is in the [`Outcome`].
     pub fn run_with(&mut self, observers: &mut [&mut dyn Observer]) -> Outcome {
         let began = Instant::now();
-        let mut stop = match self.initialize().and_then(|()| {
-            self.observe_start(observers)?;
-            self.step_until(self.stop, observers)
-        }) {
+        // The columns first, so a recorder has its header even when initialisation fails.
+        let mut stop = match self
+            .start_observers(observers)
+            .and_then(|()| self.initialize())
+            .and_then(|()| {
+                self.observe_start(observers)?;
+                self.step_until(self.stop, observers)
+            }) {
             Ok(()) => Stop::Finished,
             Err(error) => Stop::from_error(error, self.time),
         };

@@ -244,8 +244,21 @@ fn cleanup_does_not_terminate_instances_in_initialization_mode() {
     ]);
     assert_eq!(code, 0, "{err}");
     // Gauss-Seidel enters initialisation mode on both, then `error` fails to exit it first.
-    let (code, out, err) = pamsim(&["run", ssp.to_str().unwrap(), "--algorithm", "gauss-seidel"]);
+    let csv = out_dir().join("cli-init-failure.csv");
+    let (code, out, err) = pamsim(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--algorithm",
+        "gauss-seidel",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1, "{out}{err}");
+    // The streamed CSV has its header even though no row could be recorded.
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        "\"time\",\"error.t\",\"gain.y\"\n"
+    );
     assert!(
         err.contains("deliberate failure in fmi2ExitInitializationMode"),
         "{err}"
