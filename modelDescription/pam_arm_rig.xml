@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{42f55515-6e03-bb8c-8eef-7b8187242ece}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{3830c7a8-e35c-9908-ceb2-c2e636a03d2a}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_rig" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -68,7 +68,9 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
-    <Unit name="Pa.s/kg"/>
+    <Unit name="Pa.s/kg">
+      <BaseUnit m="-1" s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="RigMode" description="how doStep is synchronised with the rig">
@@ -420,7 +422,7 @@
     <ScalarVariable name="noise_seed" valueReference="0" description="[S] seed of the sensor-noise generator" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1592598562"/>
     </ScalarVariable>
-    <ScalarVariable name="valve.dead_band" valueReference="106" description="[E; fittable] half-width of the valve spool's dead band around the centre voltage: no spool motion for |u - u_w| below it" causality="parameter" variability="tunable">
+    <ScalarVariable name="valve.dead_band" valueReference="106" description="[E; fittable] half-width of the valve spool's dead band around the centre voltage: no spool motion while the command is closer than this to it" causality="parameter" variability="tunable">
       <Real unit="V" min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="valve.hysteresis" valueReference="107" description="[E; fittable] width of the valve's hysteresis (play) loop on the command" causality="parameter" variability="tunable">

@@ -9,12 +9,12 @@
 use crate::dynamics::{ArmMasses, mass_matrix_and_bias};
 use crate::hysteresis::{bouc_wen_rate, hysteresis_factor};
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
-use crate::plant::{end_stop_torque, friction_torque};
+use crate::plant::end_stop_torque;
 use crate::pneumatics::{
-    GasConstants, chamber_in_out, iso6358_flow_function, pressure_rate, valve_path_conductances,
+    GasConstants, chamber_in_out, iso6358_flow_function, valve_path_conductances,
 };
 use crate::{AXES, PlantParameters};
-use nalgebra::Vector4;
+use nalgebra::Matrix4;
 
 /// Length of the integrated state vector: angles, velocities, pressures a and b, hysteresis a and b (the
 /// spool positions are not integrated: their first-order lag is solved exactly, see `integrator`).
@@ -84,7 +84,11 @@ pub(super) struct Model {
     sonic_conductance: f64,
     leakage_conductance: f64,
     pub valve_time_constant_s: f64,
-    friction_smoothing_rad_s: f64,
+    friction_smoothing_inverse: f64,
+    /// R T.
+    gas_rt: f64,
+    /// a/(3k) of the volume law.
+    volume_coefficient: f64,
     end_stop_stiffness: f64,
     end_stop_damping: f64,
     spring_preload_n: f64,
@@ -139,7 +143,9 @@ impl Model {
             sonic_conductance: p.valve_sonic_conductance,
             leakage_conductance: p.valve_leakage_conductance,
             valve_time_constant_s: p.valve_time_constant_s,
-            friction_smoothing_rad_s: p.friction_smoothing_rad_s,
+            friction_smoothing_inverse: 1.0 / p.friction_smoothing_rad_s,
+            gas_rt: p.gas_constant_j_kg_k * p.gas_temperature_k,
+            volume_coefficient: muscle.a / (3.0 * muscle.k),
             end_stop_stiffness: p.end_stop_stiffness_n_m_rad,
             end_stop_damping: p.end_stop_damping_n_m_s,
             spring_preload_n: p.spring_preload_n,
@@ -184,7 +190,7 @@ impl Model {
         let pneumatic = (m.area_m2 * gauge_pa * shape).max(0.0) * factor;
         let tension_n = (pneumatic + m.passive_stiffness_n * (-kappa).max(0.0)).max(0.0);
         let rest = self.axes[i].rest_volume_m3;
-        let volume_m3 = rest * (1.0 + m.a * (1.0 - s * s * s) / (3.0 * m.k) - m.b * clamped)
+        let volume_m3 = rest * (1.0 + self.volume_coefficient * (1.0 - s * s * s) - m.b * clamped)
             + self.dead_volume_m3;
         let volume_per_contraction_m3 = if (-MAX_STRETCH..=kappa_max).contains(&kappa) {
             rest * shape
@@ -231,6 +237,14 @@ impl Model {
         }
     }
 
+    /// Whether any joint of `y` is beyond its end stop.
+    pub fn in_contact(&self, y: &Vector) -> bool {
+        (0..AXES).any(|i| {
+            let q = y[ANGLE + i];
+            q > self.axes[i].angle_max_rad || q < self.axes[i].angle_min_rad
+        })
+    }
+
     /// Signed ISO 6358 mass flow from `p_from` to `p_to` through `conductance`, kg/s
     /// (`pneumatics::valve_mass_flow` with ρ₀√(T₀/T) cached; Eqs. 34-35 replaced).
     fn mass_flow(&self, conductance: f64, p_from: f64, p_to: f64) -> f64 {
@@ -269,14 +283,19 @@ impl Model {
             self.mass_flow(fill, self.supply_pa, pressure),
             self.mass_flow(vent, pressure, self.atmosphere_pa),
         );
-        pressure_rate(
-            pressure,
-            muscle.volume_m3,
-            muscle.volume_per_contraction_m3 * contraction_rate,
-            m_in,
-            m_out,
-            &self.gas,
-        )
+        // `pneumatics::pressure_rate` over one division.
+        let gas = &self.gas;
+        (self.gas_rt * (gas.alpha_in * m_in - gas.alpha_out * m_out)
+            - gas.alpha * pressure * muscle.volume_per_contraction_m3 * contraction_rate)
+            / muscle.volume_m3
+    }
+
+    /// Viscous plus tanh-smoothed Coulomb friction, N·m (`plant::friction_torque`, with 1/ω_s cached and
+    /// tanh x = e/(e + 2), e = expm1(2x), on |x| ≤ 20, where tanh rounds to ±1 beyond).
+    fn friction(&self, axis: &Axis, velocity: f64) -> f64 {
+        let x = (velocity * self.friction_smoothing_inverse).clamp(-20.0, 20.0);
+        let e = (2.0 * x).exp_m1();
+        -axis.viscous * velocity - axis.coulomb * (e / (e + 2.0))
     }
 
     /// ẏ = f(y) for spool positions `spool` (exact, a function of time given by the integrator) and the
@@ -296,7 +315,7 @@ impl Model {
             let forces =
                 self.axis_forces(i, q, (pa, pb), (y[HYSTERESIS_A + i], y[HYSTERESIS_B + i]));
             torque[i] = forces.torque
-                + friction_torque(axis.viscous, axis.coulomb, self.friction_smoothing_rad_s, v)
+                + self.friction(axis, v)
                 + end_stop_torque(
                     q,
                     v,
@@ -330,16 +349,55 @@ impl Model {
         let angle: [f64; AXES] = std::array::from_fn(|i| y[ANGLE + i]);
         let velocity: [f64; AXES] = std::array::from_fn(|i| y[VELOCITY + i]);
         let (mass, bias) = mass_matrix_and_bias(&angle, &velocity, &self.masses);
-        let rhs = Vector4::from(torque) - bias;
-        let acceleration = match mass.cholesky() {
-            Some(cholesky) => cholesky.solve(&rhs),
-            None => Vector4::repeat(f64::NAN),
-        };
-        for i in 0..AXES {
-            rate[VELOCITY + i] = acceleration[i];
-        }
+        let rhs: [f64; AXES] = std::array::from_fn(|i| torque[i] - bias[i]);
+        let acceleration = solve_symmetric_positive(&mass, &rhs);
+        rate[VELOCITY..VELOCITY + AXES].copy_from_slice(&acceleration);
         rate
     }
+}
+
+/// x with M x = b for a symmetric positive-definite 4×4 M, by Cholesky (M = L Lᵀ) unrolled for the fixed
+/// size; NaN where M is not positive definite (the integrator then rejects the step). Index loops are the
+/// clearest form of the triangular recurrences.
+#[allow(clippy::needless_range_loop)]
+fn solve_symmetric_positive(m: &Matrix4<f64>, b: &[f64; AXES]) -> [f64; AXES] {
+    let mut l = [[0.0; AXES]; AXES];
+    for j in 0..AXES {
+        let mut diagonal = m[(j, j)];
+        for k in 0..j {
+            diagonal -= l[j][k] * l[j][k];
+        }
+        if diagonal.is_nan() || diagonal <= 0.0 {
+            return [f64::NAN; AXES];
+        }
+        let pivot = diagonal.sqrt();
+        l[j][j] = pivot;
+        let inverse = 1.0 / pivot;
+        for i in j + 1..AXES {
+            let mut sum = m[(i, j)];
+            for k in 0..j {
+                sum -= l[i][k] * l[j][k];
+            }
+            l[i][j] = sum * inverse;
+        }
+    }
+    let mut y = [0.0; AXES];
+    for i in 0..AXES {
+        let mut sum = b[i];
+        for k in 0..i {
+            sum -= l[i][k] * y[k];
+        }
+        y[i] = sum / l[i][i];
+    }
+    let mut x = [0.0; AXES];
+    for i in (0..AXES).rev() {
+        let mut sum = y[i];
+        for k in i + 1..AXES {
+            sum -= l[k][i] * x[k];
+        }
+        x[i] = sum / l[i][i];
+    }
+    x
 }
 
 #[cfg(test)]
@@ -348,7 +406,22 @@ mod tests {
     use crate::muscle::{
         chamber_volume, chamber_volume_per_contraction, contraction_a, contraction_b, muscle_force,
     };
-    use crate::pneumatics::valve_mass_flow;
+    use crate::plant::friction_torque;
+    use crate::pneumatics::{pressure_rate, valve_mass_flow};
+
+    #[test]
+    fn cholesky_solve_matches_nalgebra() {
+        let masses = Model::new(&PlantParameters::default()).masses;
+        let (m, _) = mass_matrix_and_bias(&[0.3, 0.8, -0.1, 1.2], &[0.0; AXES], &masses);
+        let b = [0.3, -1.2, 2.0, 0.7];
+        let x = solve_symmetric_positive(&m, &b);
+        let expected = m.cholesky().unwrap().solve(&nalgebra::Vector4::from(b));
+        for i in 0..AXES {
+            assert!((x[i] - expected[i]).abs() <= 1e-12 * expected[i].abs().max(1.0));
+        }
+        let singular = Matrix4::from_diagonal_element(0.0);
+        assert!(solve_symmetric_positive(&singular, &b)[0].is_nan());
+    }
 
     #[test]
     fn cached_constants_give_the_equation_functions() {
@@ -381,6 +454,39 @@ mod tests {
                 }
             }
         }
+        for i in 0..AXES {
+            for v in [
+                -3.0, -0.2, -1e-3, -1e-9, 0.0, 1e-9, 1e-3, 0.04, 0.2, 3.0, 1e3,
+            ] {
+                let exact = friction_torque(
+                    p.viscous_friction_n_m_s[i],
+                    p.coulomb_friction_n_m[i],
+                    p.friction_smoothing_rad_s,
+                    v,
+                );
+                let fast = model.friction(&model.axes[i], v);
+                assert!(
+                    (exact - fast).abs() <= 1e-15 * exact.abs().max(1e-3),
+                    "{v}: {exact} vs {fast}"
+                );
+            }
+        }
+        // A sealed chamber (no flow) that is compressed: only the volume term of Eq. 31.
+        let muscle = model.muscle(3, 0.1, 3.0e5, 0.0);
+        let (pressure, rate) = (4.0e5, 0.3);
+        let exact = pressure_rate(
+            pressure,
+            muscle.volume_m3,
+            muscle.volume_per_contraction_m3 * rate,
+            0.0,
+            0.0,
+            &model.gas,
+        );
+        let fast = model.chamber_pressure_rate(pressure, 0.0, 0.0, &muscle, rate);
+        assert!(
+            (fast - exact).abs() <= 1e-12 * exact.abs(),
+            "{fast} vs {exact}"
+        );
         for (c, from, to) in [
             (3.3e-9, 6.0e5, 1.0e5),
             (3.3e-9, 6.0e5, 4.0e5),
