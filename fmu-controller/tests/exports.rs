@@ -218,7 +218,13 @@ fn a_huge_input_never_makes_an_output_nan() {
             let value = if huge { 1e308 } else { *q };
             inst.set_real(vr(&format!("joint[{}].angle", i + 1)), value);
         }
-        assert_eq!(inst.step(k as f64 * 0.01, 0.01), fmi2Status_fmi2OK);
+        // A saturated input is a warning: fmi2Warning (issue 9 item 10), fmi2OK once it is normal.
+        let expected = if k < 20 {
+            fmi2Status_fmi2Warning
+        } else {
+            fmi2Status_fmi2OK
+        };
+        assert_eq!(inst.step(k as f64 * 0.01, 0.01), expected);
         let values = inst.get_reals(&outputs);
         assert!(values.iter().all(|v| v.is_finite()), "step {k}: {values:?}");
         for i in 0..4 {

@@ -68,6 +68,14 @@ pub fn install() -> std::io::Result<Guard> {
     Ok(Guard { _dir: Some(dir) })
 }
 
+/// Removes the process's private folder (if [`install`] made one) with everything below it: for an
+/// exit that skips the destructors (the importer's call watchdog, a signal).
+pub fn remove_temp_root() {
+    if let Some(root) = ROOT.get() {
+        let _ = std::fs::remove_dir_all(root);
+    }
+}
+
 fn remove_and_exit(root: &Path) -> ! {
     let _ = std::fs::remove_dir_all(root);
     eprintln!("pamsim: interrupted; temporary files removed");

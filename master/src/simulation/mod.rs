@@ -267,7 +267,7 @@ impl Simulation {
         let fmus: Vec<Fmu> = system
             .components
             .iter()
-            .map(|c| Fmu::open(file.component_path(c)))
+            .map(|c| file.open_component(c))
             .collect::<Result<_>>()?;
         // Slots: every numeric output of every component, in SSD and variable order.
         let mut slot_of = std::collections::HashMap::new();

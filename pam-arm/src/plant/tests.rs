@@ -683,3 +683,32 @@ fn unreachable_initial_pose_is_a_parameter_error() {
     let err = Plant::new(params).unwrap_err();
     assert!(matches!(err, ParameterError::CannotHold { .. }), "{err}");
 }
+
+#[test]
+fn first_same_as_last_follows_the_disturbances() {
+    // Regression: the last stage of a step is reused as the first of the next only when the supply
+    // pressure and external torque it saw are unchanged. With the supply ripple and the wearer's torque
+    // moving them every call, a plant that keeps its end rate must still match, bit for bit, a copy that
+    // recomputes it (a restored state has none).
+    let params = PlantParameters {
+        supply_ripple_amplitude_pa: 2.0e4,
+        supply_ripple_frequency_hz: 3.0,
+        wearer_torque_std_n_m: 0.3,
+        wearer_bandwidth_hz: 2.0,
+        ..PlantParameters::default()
+    };
+    let mut plant = Plant::new(params).unwrap();
+    let u = plant.holding_valve_inputs();
+    for k in 0..30 {
+        let mut copy: Plant =
+            serde_json::from_str(&serde_json::to_string(&plant).unwrap()).unwrap();
+        assert!(copy.end_rate.is_none());
+        plant.advance(u, HOLD_STEP_S).unwrap();
+        copy.advance(u, HOLD_STEP_S).unwrap();
+        assert_eq!(
+            plant.state.vector().map(f64::to_bits),
+            copy.state.vector().map(f64::to_bits),
+            "step {k}"
+        );
+    }
+}
