@@ -83,6 +83,9 @@ fn rig_interface() -> &'static (Interface, RigVariables) {
         );
         b.default_experiment(0.0, 30.0, 0.01);
         b.capabilities(false, false, "the real arm cannot be rewound");
+        // The measurements of a step come back from the rig after the step: no direct
+        // feed-through from the valve commands (issue 10).
+        b.outputs_depend_on_state_only();
         let plant = declare_plant_variables(&mut b);
         b.enumeration(
             "RigMode",
@@ -420,9 +423,17 @@ impl CoSimModel for RigModel {
             .map_err(|e| error(format!("cannot open the link to the rig at {address}: {e}")))?;
         let u0 = valve_commands(values, &vars.plant);
         let y0 = master.start(&u0).map_err(|e| {
+            // A rig that does not answer may not be running; one that answers and refuses
+            // (another master holds it, a wrong uuid, a state it cannot leave) is told why.
+            let hint = match e {
+                DcpError::Timeout { .. } | DcpError::Io { .. } => {
+                    format!(" Is the rig, or `pamsim rig --bind {address}`, running?")
+                }
+                _ => String::new(),
+            };
             let _ = master.shutdown();
             error(format!(
-                "cannot start the rig at {address} (uuid {uuid}): {e}. Is the rig, or `pamsim rig --bind {address}`, running?"
+                "cannot start the rig at {address} (uuid {uuid}): {e}.{hint}"
             ))
         })?;
         context.log(

@@ -96,11 +96,12 @@ impl Results {
     /// not in the file is an error. `None` reads every column.
     pub fn read_csv_columns(path: &Path, columns: Option<&[String]>) -> Result<Results> {
         let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
+        // A regular file only (a FIFO would block the read forever, issue 9 item 4).
+        let file = crate::importer::archive::open_regular_file(path)?;
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .trim(csv::Trim::All)
-            .from_path(path)
-            .map_err(|e| csv_error(path, e))?;
+            .from_reader(std::io::BufReader::new(file));
         let header = reader.headers().map_err(|e| csv_error(path, e))?.clone();
         let names: Vec<String> = header
             .iter()

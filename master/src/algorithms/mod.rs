@@ -28,7 +28,7 @@ use crate::importer::Fmu;
 use crate::simulation::{Carried, Network};
 use crate::system::System;
 
-pub use graph::gauss_seidel_order;
+pub use graph::{AlgebraicLoop, algebraic_loop, gauss_seidel_order};
 // The loop and its options live in `simulation`; re-exported here for existing callers.
 pub use crate::simulation::{IlcSummary, RunOptions, RunResult, Simulation, Stop};
 

@@ -396,6 +396,13 @@ impl Simulation {
             columns.push(column);
             sources.push(source);
         }
+        // Neither algorithm iterates: a true algebraic loop would be broken by a silent delay.
+        if let Some(found) = crate::algorithms::algebraic_loop(system, &fmus) {
+            return Err(Error::System(format!(
+                "algebraic loop by the FMUs' ModelStructure dependencies: {found}; {:?} does not solve algebraic loops",
+                options.algorithm
+            )));
+        }
         let algorithm = options.algorithm.algorithm();
         let order = algorithm.order(system, &fmus);
         let network = Network {
