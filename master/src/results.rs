@@ -1,10 +1,13 @@
 //! Simulation results and their CSV form: a `time` column and one column per variable, named
 //! `component.variable`, header names quoted, values as shortest round-trip decimals (Booleans 0/1).
-//! FMPy's `fmpy.util.read_csv` reads these files.
+//! FMPy's `fmpy.util.read_csv` reads these files. [`CsvRecorder`] streams a run's rows to such a
+//! file as they are produced; [`Results`] holds rows in memory (tests, in-process callers).
 
-use std::io::{BufRead, Write};
-use std::path::Path;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
+use crate::simulation::{Column, Observer, Stop};
 use crate::{Error, Result};
 
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -65,73 +68,395 @@ impl Results {
     }
 
     pub fn write_csv(&self, path: &Path) -> Result<()> {
-        let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
-        let mut out = std::io::BufWriter::new(file);
-        self.write_csv_to(&mut out)
-            .map_err(|e| Error::io(path, e))?;
-        out.flush().map_err(|e| Error::io(path, e))
+        let mut recorder = CsvRecorder::create(path)?;
+        recorder.write_header(&self.names)?;
+        for index in 0..self.len() {
+            let row = self.row(index);
+            recorder.write_row(row[0], &row[1..])?;
+        }
+        recorder.close()
     }
 
     pub fn write_csv_to(&self, out: &mut dyn Write) -> std::io::Result<()> {
-        write!(out, "\"time\"")?;
-        for name in &self.names {
-            write!(out, ",\"{}\"", name.replace('"', "'"))?;
-        }
-        writeln!(out)?;
+        let mut writer = RowWriter::new(out);
+        writer.header(&self.names)?;
         for index in 0..self.len() {
-            for (column, value) in self.row(index).iter().enumerate() {
-                if column > 0 {
-                    write!(out, ",")?;
-                }
-                write!(out, "{value:?}")?;
-            }
-            writeln!(out)?;
+            let row = self.row(index);
+            writer.row(row[0], &row[1..])?;
         }
-        Ok(())
+        writer.flush()
     }
 
     /// Reads a CSV with a header of (optionally quoted) names and numeric values; the first column is time.
     pub fn read_csv(path: &Path) -> Result<Results> {
+        Results::read_csv_columns(path, None)
+    }
+
+    /// Reads only the named columns (and time) of a results CSV, in the order asked; a name that is
+    /// not in the file is an error. `None` reads every column.
+    pub fn read_csv_columns(path: &Path, columns: Option<&[String]>) -> Result<Results> {
+        let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
         // A regular file only (a FIFO would block the read forever, issue 9 item 4).
         let file = crate::importer::archive::open_regular_file(path)?;
-        let mut lines = std::io::BufReader::new(file).lines();
-        let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
-        let header = lines
-            .next()
-            .ok_or_else(|| bad("empty file".into()))?
-            .map_err(|e| Error::io(path, e))?;
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .trim(csv::Trim::All)
+            .from_reader(std::io::BufReader::new(file));
+        let header = reader.headers().map_err(|e| csv_error(path, e))?.clone();
         let names: Vec<String> = header
-            .split(',')
-            .map(|n| n.trim().trim_matches('"').to_string())
+            .iter()
+            .map(|n| n.trim_matches('"').to_string())
             .collect();
-        if names.is_empty() {
-            return Err(bad("no columns".into()));
+        if names.is_empty() || names.iter().all(|n| n.is_empty()) {
+            return Err(bad("empty file".into()));
         }
-        let mut results = Results::new(names[1..].to_vec());
-        for (number, line) in lines.enumerate() {
-            let line = line.map_err(|e| Error::io(path, e))?;
-            if line.trim().is_empty() {
+        let picked: Vec<usize> = match columns {
+            None => (1..names.len()).collect(),
+            Some(wanted) => wanted
+                .iter()
+                .map(|name| {
+                    names[1..]
+                        .iter()
+                        .position(|n| n == name)
+                        .map(|k| k + 1)
+                        .ok_or_else(|| bad(format!("no column `{name}`")))
+                })
+                .collect::<Result<_>>()?,
+        };
+        let mut results = Results::new(picked.iter().map(|&k| names[k].clone()).collect());
+        let mut record = csv::StringRecord::new();
+        let mut row = Vec::with_capacity(picked.len());
+        let mut line = 1;
+        loop {
+            match reader.read_record(&mut record) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(error) => return Err(csv_error(path, error)),
+            }
+            line += 1;
+            if record.len() == 1 && record[0].is_empty() {
                 continue;
             }
-            let row: Vec<f64> = line
-                .split(',')
-                .map(|v| {
-                    v.trim()
-                        .parse::<f64>()
-                        .map_err(|_| bad(format!("line {}: `{v}` is not a number", number + 2)))
-                })
-                .collect::<Result<_>>()?;
-            if row.len() != names.len() {
+            if record.len() != names.len() {
                 return Err(bad(format!(
-                    "line {}: {} values for {} columns",
-                    number + 2,
-                    row.len(),
+                    "line {line}: {} values for {} columns",
+                    record.len(),
                     names.len()
                 )));
             }
-            results.push_row(row[0], &row[1..]);
+            let number = |k: usize| {
+                record[k]
+                    .parse::<f64>()
+                    .map_err(|_| bad(format!("line {line}: `{}` is not a number", &record[k])))
+            };
+            row.clear();
+            for &k in &picked {
+                row.push(number(k)?);
+            }
+            results.push_row(number(0)?, &row);
         }
         Ok(results)
+    }
+}
+
+fn csv_error(path: &Path, error: csv::Error) -> Error {
+    match error.into_kind() {
+        csv::ErrorKind::Io(source) => Error::io(path, source),
+        csv::ErrorKind::UnequalLengths {
+            pos,
+            expected_len,
+            len,
+        } => Error::Usage(format!(
+            "{}: line {}: {len} values for {expected_len} columns",
+            path.display(),
+            pos.map(|p| p.line()).unwrap_or(0)
+        )),
+        other => Error::Usage(format!("{}: {other:?}", path.display())),
+    }
+}
+
+/// The one place rows become CSV text: a header of quoted names (`"time","c.v",...`, a `"` in a
+/// name becomes `'`), then per row the time and every value as the shortest decimal that reads
+/// back to the same `f64` (zmij, the successor of ryu; `NaN`, `inf`, `-inf` for the others),
+/// comma-separated.
+///
+/// Rows are formatted into a 64 KiB buffer that goes to the writer only whole, so the file always
+/// ends with a complete row, whenever the process stops. (Numbers need no quoting; writing the
+/// bytes directly measured twice as fast as `csv::Writer`'s per-field path, `benches/csv_rows.rs`.
+/// Files are read back with the `csv` crate.)
+pub struct RowWriter<W: Write> {
+    out: W,
+    buffer: Vec<u8>,
+    number: zmij::Buffer,
+}
+
+impl<W: Write> std::fmt::Debug for RowWriter<W> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RowWriter")
+    }
+}
+
+const ROW_BUFFER: usize = 1 << 16;
+
+impl<W: Write> RowWriter<W> {
+    pub fn new(out: W) -> RowWriter<W> {
+        RowWriter {
+            out,
+            buffer: Vec::with_capacity(2 * ROW_BUFFER),
+            number: zmij::Buffer::new(),
+        }
+    }
+
+    pub fn header(&mut self, names: &[String]) -> std::io::Result<()> {
+        self.buffer.extend_from_slice(b"\"time\"");
+        for name in names {
+            self.buffer.extend_from_slice(b",\"");
+            self.buffer
+                .extend_from_slice(name.replace('"', "'").as_bytes());
+            self.buffer.push(b'"');
+        }
+        self.buffer.push(b'\n');
+        self.spill()
+    }
+
+    pub fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
+        self.buffer
+            .extend_from_slice(self.number.format(time).as_bytes());
+        for &value in values {
+            self.buffer.push(b',');
+            self.buffer
+                .extend_from_slice(self.number.format(value).as_bytes());
+        }
+        self.buffer.push(b'\n');
+        self.spill()
+    }
+
+    /// Writes the buffer out once it holds 64 KiB (whole rows only).
+    fn spill(&mut self) -> std::io::Result<()> {
+        if self.buffer.len() >= ROW_BUFFER {
+            self.out.write_all(&self.buffer)?;
+            self.buffer.clear();
+        }
+        Ok(())
+    }
+
+    pub fn flush(&mut self) -> std::io::Result<()> {
+        if !self.buffer.is_empty() {
+            self.out.write_all(&self.buffer)?;
+            self.buffer.clear();
+        }
+        self.out.flush()
+    }
+}
+
+impl<W: Write> Drop for RowWriter<W> {
+    fn drop(&mut self) {
+        let _ = self.flush();
+    }
+}
+
+/// Streams the recorded rows of a run to a CSV file as they are produced: the file is created
+/// (and so checked) before the run; rows are handed in batches to a writer thread, which formats
+/// them ([`RowWriter`]) while the simulation goes on, so on two cores the CSV costs the run little
+/// wall time. A batch leaves after 256 rows or [`CsvRecorder::FLUSH_EVERY`] of wall time, and the
+/// thread flushes the file at least that often and at the end: an interrupted run leaves a
+/// complete, readable file with every row up to the stop. Memory is bounded (at most four batches
+/// in flight) and does not grow with the run.
+pub struct CsvRecorder {
+    path: PathBuf,
+    sender: Option<std::sync::mpsc::SyncSender<Message>>,
+    recycled: std::sync::mpsc::Receiver<Vec<f64>>,
+    writer: Option<std::thread::JoinHandle<std::io::Result<()>>>,
+    batch: Vec<f64>,
+    batch_rows: usize,
+    last_send: Instant,
+    rows: u64,
+}
+
+enum Message {
+    Header(Vec<String>),
+    Rows(Vec<f64>, usize),
+    Flush,
+}
+
+const BATCH_ROWS: usize = 256;
+
+impl std::fmt::Debug for CsvRecorder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CsvRecorder")
+            .field("path", &self.path)
+            .field("rows", &self.rows)
+            .finish()
+    }
+}
+
+fn write_messages(
+    file: std::fs::File,
+    messages: std::sync::mpsc::Receiver<Message>,
+    recycle: std::sync::mpsc::Sender<Vec<f64>>,
+) -> std::io::Result<()> {
+    let mut writer = RowWriter::new(file);
+    let mut last_flush = Instant::now();
+    for message in messages {
+        match message {
+            Message::Header(names) => {
+                writer.header(&names)?;
+                writer.flush()?;
+                last_flush = Instant::now();
+            }
+            Message::Rows(batch, rows) => {
+                if let Some(width) = batch.len().checked_div(rows) {
+                    for row in batch.chunks_exact(width) {
+                        writer.row(row[0], &row[1..])?;
+                    }
+                }
+                let _ = recycle.send(batch);
+                if last_flush.elapsed() >= CsvRecorder::FLUSH_EVERY {
+                    writer.flush()?;
+                    last_flush = Instant::now();
+                }
+            }
+            Message::Flush => {
+                writer.flush()?;
+                last_flush = Instant::now();
+            }
+        }
+    }
+    writer.flush()
+}
+
+impl CsvRecorder {
+    pub const FLUSH_EVERY: Duration = Duration::from_millis(500);
+
+    /// Creates (truncates) the file and starts its writer thread.
+    pub fn create(path: &Path) -> Result<CsvRecorder> {
+        let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
+        let (sender, messages) = std::sync::mpsc::sync_channel(4);
+        let (recycle, recycled) = std::sync::mpsc::channel();
+        let writer = std::thread::Builder::new()
+            .name("pamsim-csv".into())
+            .spawn(move || write_messages(file, messages, recycle))
+            .map_err(|e| Error::io(path, e))?;
+        Ok(CsvRecorder {
+            path: path.to_path_buf(),
+            sender: Some(sender),
+            recycled,
+            writer: Some(writer),
+            batch: Vec::new(),
+            batch_rows: 0,
+            last_send: Instant::now(),
+            rows: 0,
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Rows recorded so far.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// The writer thread stopped (an I/O error): collect its error.
+    fn writer_error(&mut self) -> Error {
+        self.sender = None;
+        let error = match self.writer.take().map(|w| w.join()) {
+            Some(Ok(Err(error))) => error,
+            Some(Err(_)) => std::io::Error::other("the CSV writer thread panicked"),
+            _ => std::io::Error::other("the CSV writer thread stopped"),
+        };
+        Error::io(&self.path, error)
+    }
+
+    fn send(&mut self, message: Message) -> Result<()> {
+        let sent = match &self.sender {
+            Some(sender) => sender.send(message).is_ok(),
+            None => false,
+        };
+        if sent {
+            Ok(())
+        } else {
+            Err(self.writer_error())
+        }
+    }
+
+    fn send_batch(&mut self) -> Result<()> {
+        let fresh = self.recycled.try_recv().unwrap_or_default();
+        let batch = std::mem::replace(&mut self.batch, fresh);
+        let rows = std::mem::take(&mut self.batch_rows);
+        self.last_send = Instant::now();
+        if rows == 0 {
+            return Ok(());
+        }
+        self.send(Message::Rows(batch, rows))
+    }
+
+    pub fn write_header(&mut self, names: &[String]) -> Result<()> {
+        self.send(Message::Header(names.to_vec()))
+    }
+
+    pub fn write_row(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        if self.batch_rows == 0 {
+            self.batch.clear();
+        }
+        self.batch.push(time);
+        self.batch.extend_from_slice(values);
+        self.batch_rows += 1;
+        self.rows += 1;
+        if self.batch_rows >= BATCH_ROWS || self.last_send.elapsed() >= Self::FLUSH_EVERY {
+            self.send_batch()?;
+        }
+        Ok(())
+    }
+
+    /// Hands every row recorded so far to the writer and asks it to flush the file.
+    pub fn flush(&mut self) -> Result<()> {
+        self.send_batch()?;
+        self.send(Message::Flush)
+    }
+
+    /// Writes every row, flushes and closes the file, and waits for the writer.
+    pub fn close(mut self) -> Result<()> {
+        self.finish_writing()
+    }
+
+    fn finish_writing(&mut self) -> Result<()> {
+        if self.writer.is_none() {
+            return Ok(());
+        }
+        self.send_batch()?;
+        self.sender = None;
+        match self.writer.take().map(|w| w.join()) {
+            Some(Ok(Ok(()))) | None => Ok(()),
+            Some(Ok(Err(error))) => Err(Error::io(&self.path, error)),
+            Some(Err(_)) => Err(Error::io(
+                &self.path,
+                std::io::Error::other("the CSV writer thread panicked"),
+            )),
+        }
+    }
+}
+
+impl Drop for CsvRecorder {
+    fn drop(&mut self) {
+        let _ = self.finish_writing();
+    }
+}
+
+impl Observer for CsvRecorder {
+    fn start(&mut self, columns: &[Column]) -> Result<()> {
+        let names: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
+        self.write_header(&names)
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> Result<()> {
+        self.write_row(time, values)
+    }
+
+    /// Every row written and the file flushed and closed (errors reported here).
+    fn finish(&mut self, _stop: &Stop) -> Result<()> {
+        self.finish_writing()
     }
 }
 
@@ -197,5 +522,48 @@ impl InputTable {
         }
         let w = (time - t(low)) / (t(high) - t(low));
         v(low) + w * (v(high) - v(low))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_read_back_bit_for_bit() {
+        let values = [
+            0.1,
+            1e-7,
+            -1.5e-300,
+            1e20,
+            3.0,
+            0.30000000000000004,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            -0.0,
+            123456.789,
+        ];
+        let mut results = Results::new(values.iter().map(|v| format!("c.v{v}")).collect());
+        results.push_row(0.0, &values);
+        results.push_row(f64::NAN, &values);
+        let path = tempfile::NamedTempFile::new().unwrap();
+        results.write_csv(path.path()).unwrap();
+        let back = Results::read_csv(path.path()).unwrap();
+        assert_eq!(back.names, results.names);
+        assert_eq!(back.row(0), results.row(0));
+        assert!(back.row(1)[0].is_nan());
+        assert_eq!(
+            back.row(1)[1..]
+                .iter()
+                .map(|v| v.to_bits())
+                .collect::<Vec<_>>(),
+            values.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+        let text = std::fs::read_to_string(path.path()).unwrap();
+        assert!(text.starts_with("\"time\",\"c.v0.1\""), "{text}");
+        assert!(
+            text.lines().nth(1).unwrap().starts_with("0.0,0.1,"),
+            "{text}"
+        );
     }
 }

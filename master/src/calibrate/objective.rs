@@ -305,6 +305,11 @@ impl Objective {
                 ))));
             }
             Stop::Failed { .. } => return Err(context(run.into_result().unwrap_err())),
+            Stop::Interrupted { last_good_time } => {
+                return Err(context(Error::System(format!(
+                    "the run was interrupted at t = {last_good_time}"
+                ))));
+            }
         }
         let mut signals = Vec::new();
         for signal in &experiment.signals {

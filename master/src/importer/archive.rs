@@ -32,7 +32,8 @@ impl TempFolder {
     fn new(archive_path: &Path) -> Result<TempFolder, Error> {
         let dir = tempfile::Builder::new()
             .prefix("pamsim-")
-            .tempdir()
+            // Below the process's private folder when the CLI installed one (removed on signals).
+            .tempdir_in(crate::simulation::interrupt::temp_root())
             .map_err(|e| Error::io(archive_path, e))?;
         if let Ok(mut folders) = TEMP_FOLDERS.lock() {
             folders.push(dir.path().to_path_buf());
@@ -61,6 +62,8 @@ pub fn remove_all_temp_folders() {
             let _ = fs::remove_dir_all(folder);
         }
     }
+    // The CLI's private folder that holds them (crate::simulation::interrupt).
+    crate::simulation::interrupt::remove_temp_root();
 }
 
 /// Opens `path` (an archive, a system or parameter file, an input CSV) for reading if it is a

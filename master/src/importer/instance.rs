@@ -291,7 +291,9 @@ impl Instance {
     }
 
     pub fn terminate(&mut self) -> Result<()> {
-        if matches!(self.phase, Phase::Terminated | Phase::Failed) {
+        // FMI 2.0 allows fmi2Terminate only after initialisation (issue 9 item 12: an instance
+        // still in initialisation mode is only freed).
+        if self.phase != Phase::StepMode {
             return Ok(());
         }
         self.call(
@@ -682,7 +684,7 @@ impl Drop for Instance {
                 );
             }
         }
-        if matches!(self.phase, Phase::Initialization | Phase::StepMode) {
+        if self.phase == Phase::StepMode {
             // SAFETY: valid component in a state where fmi2Terminate is allowed; the result is ignored.
             let _ = self.call(
                 Fmi2Call::Terminate,

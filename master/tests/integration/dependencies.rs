@@ -2,7 +2,7 @@
 //! that depend on inputs fed, around a cycle, from those outputs) is refused with the loop named;
 //! a cycle of components whose dependencies do not close is run.
 
-use pamsim::algorithms::{Algorithm, RunOptions, Simulation, Stop};
+use pamsim::algorithms::{AlgorithmKind, RunOptions, Simulation, Stop};
 use pamsim::system::{SspWriter, SystemFile};
 
 use crate::support::{out_dir, test_fmu};
@@ -25,7 +25,7 @@ fn two_gains_in_a_loop_are_an_algebraic_loop_refused_by_name() {
         w.connect("gain1", "y", "gain2", "u").unwrap();
         w.connect("gain2", "y", "gain1", "u").unwrap();
     });
-    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+    for algorithm in [AlgorithmKind::Jacobi, AlgorithmKind::GaussSeidel] {
         let options = RunOptions {
             algorithm,
             ..RunOptions::default()
@@ -49,13 +49,13 @@ fn a_cycle_of_components_whose_dependencies_do_not_close_runs() {
         w.connect("f1", "real_out", "f2", "real_in").unwrap();
         w.connect("f2", "integer_out", "f1", "integer_in").unwrap();
     });
-    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+    for algorithm in [AlgorithmKind::Jacobi, AlgorithmKind::GaussSeidel] {
         let options = RunOptions {
             algorithm,
             ..RunOptions::default()
         };
         let simulation = Simulation::new(&file, options).unwrap();
-        if algorithm == Algorithm::GaussSeidel {
+        if algorithm == AlgorithmKind::GaussSeidel {
             assert_eq!(simulation.step_order(), ["f1", "f2"]);
         }
         let outcome = simulation.run();
