@@ -170,7 +170,8 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
         }
     }
     evaluator.finish_progress();
-    let statistics = statistics(&jacobian, &residuals, &found.best);
+    let series = report::score_series(&outcomes);
+    let statistics = statistics(&jacobian, &residuals, &found.best, &series);
     let history = evaluator
         .history
         .lock()

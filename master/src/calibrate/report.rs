@@ -8,6 +8,13 @@
 //! by |p|; when `J` is rank-deficient a parameter in the null space gets an infinite interval),
 //! the 95 % interval `p +- t(0.975, m - n) se`, the correlation `C_ij / (se_i se_j)`, and the local sensitivity `|p_j| ||J_j|| / sqrt(m)`: the RMS change of
 //! the (scaled) residuals for a 100 % change of the parameter.
+//!
+//! That covariance (reported as `naive`) assumes independent residuals. Measured time series are
+//! not (encoder quantization of a slow angle, filtered noise, disturbances): the reported one is
+//! the heteroskedasticity-and-autocorrelation-consistent sandwich
+//! `m/(m-n) (J^T J)^-1 Omega (J^T J)^-1`, `Omega` the Newey-West (1987) Bartlett-kernel long-run
+//! covariance of the scores `J_t^T r_t` of each experiment's time series, bandwidth by Andrews
+//! (1991)'s AR(1) plug-in rule (see [`statistics`]).
 
 use std::path::{Path, PathBuf};
 
@@ -29,12 +36,131 @@ pub struct Statistics {
     pub degrees_of_freedom: usize,
     pub residual_variance: f64,
     pub t_quantile: f64,
+    /// The reported standard errors: the HAC sandwich (Newey-West, Bartlett kernel, Andrews'
+    /// bandwidth) over the time series of `series`; the naive ones when no series is given.
     pub standard_errors: Vec<f64>,
     pub intervals: Vec<(f64, f64)>,
+    /// `s^2 (J^T J)^-1`: independent residuals assumed.
+    pub naive_standard_errors: Vec<f64>,
+    pub naive_intervals: Vec<(f64, f64)>,
+    /// Andrews' Bartlett bandwidth of each series with more than one time point.
+    pub bandwidths: Vec<f64>,
+    /// The correlations of the reported (HAC) covariance.
     pub correlations: DMatrix<f64>,
     pub sensitivities: Vec<f64>,
     /// `J^T J` is singular to working precision: some combination of parameters is not identifiable.
     pub rank_deficient: bool,
+}
+
+/// One time series of residuals whose errors may be correlated in time: `series[t]` holds the
+/// indices (into the residual vector) of the residuals taken at its t-th time point, one per
+/// signal that shares the time grid. Different series are taken as independent.
+pub type ScoreSeries = Vec<Vec<usize>>;
+
+/// The series of an outcome set, indices in [`super::objective::flatten`]'s order: per experiment
+/// one series whose time points hold every signal's residual when all its signals share one grid
+/// (so errors correlated across signals, such as a disturbance seen in an angle and a pressure,
+/// are counted too), else one series per signal; every scalar target a series of one point.
+pub fn score_series(outcomes: &[ExperimentOutcome]) -> Vec<ScoreSeries> {
+    let layout: Vec<ExperimentLayout> = outcomes
+        .iter()
+        .map(|o| {
+            let signals = o
+                .signals
+                .iter()
+                .map(|s| (s.time.as_slice(), s.residuals.len()))
+                .collect();
+            (signals, o.targets.len())
+        })
+        .collect();
+    series_of_layout(&layout)
+}
+
+/// An experiment's signals (time grid, number of residuals) and its number of targets.
+type ExperimentLayout<'a> = (Vec<(&'a [f64], usize)>, usize);
+
+/// [`score_series`] from each experiment's signals (time grid, number of residuals) and number
+/// of targets.
+fn series_of_layout(experiments: &[ExperimentLayout]) -> Vec<ScoreSeries> {
+    let mut series = Vec::new();
+    let mut offset = 0;
+    for (signals, targets) in experiments {
+        let shared = signals
+            .first()
+            .is_some_and(|first| signals.iter().all(|s| s.0 == first.0 && s.1 == first.1));
+        if shared {
+            let points = signals[0].1;
+            let mut starts = Vec::new();
+            for signal in signals {
+                starts.push(offset);
+                offset += signal.1;
+            }
+            series.push(
+                (0..points)
+                    .map(|t| starts.iter().map(|s| s + t).collect())
+                    .collect(),
+            );
+        } else {
+            for signal in signals {
+                series.push((0..signal.1).map(|t| vec![offset + t]).collect());
+                offset += signal.1;
+            }
+        }
+        for _ in 0..*targets {
+            series.push(vec![vec![offset]]);
+            offset += 1;
+        }
+    }
+    series
+}
+
+/// Andrews' (1991, Econometrica 59(3), 817-858, eqs. 5.1, 6.2 and 6.4) automatic bandwidth of
+/// the Bartlett kernel from AR(1) fits of each score column a (slope rho_a, innovation variance
+/// sigma_a^2): `alpha(1) = sum_a 4 rho_a^2 sigma_a^4 / ((1 - rho_a)^6 (1 + rho_a)^2) / sum_a
+/// sigma_a^4 / (1 - rho_a)^4`, `S_T = 1.1447 (alpha(1) T)^(1/3)`, at most T - 1. |rho| is clipped
+/// at 0.99 (a unit root has no long-run variance).
+pub fn andrews_bartlett_bandwidth(scores: &DMatrix<f64>) -> f64 {
+    let (t_len, n) = scores.shape();
+    if t_len < 2 {
+        return 0.0;
+    }
+    let (mut numerator, mut denominator) = (0.0, 0.0);
+    for a in 0..n {
+        let g = scores.column(a);
+        let lagged: f64 = (1..t_len).map(|t| g[t - 1] * g[t - 1]).sum();
+        if lagged <= 0.0 || !lagged.is_finite() {
+            continue;
+        }
+        let rho = ((1..t_len).map(|t| g[t] * g[t - 1]).sum::<f64>() / lagged).clamp(-0.99, 0.99);
+        let sigma2 = (1..t_len)
+            .map(|t| (g[t] - rho * g[t - 1]).powi(2))
+            .sum::<f64>()
+            / (t_len - 1) as f64;
+        let sigma4 = sigma2 * sigma2;
+        numerator += 4.0 * rho * rho * sigma4 / ((1.0 - rho).powi(6) * (1.0 + rho).powi(2));
+        denominator += sigma4 / (1.0 - rho).powi(4);
+    }
+    if denominator <= 0.0 {
+        return 0.0;
+    }
+    (1.1447 * (numerator / denominator * t_len as f64).cbrt()).min((t_len - 1) as f64)
+}
+
+/// The Newey-West (1987, Econometrica 55(3), 703-708) estimate of the long-run covariance
+/// `Var(sum_t g_t)` of a score series `g` (T x n): `Omega = Gamma_0 + sum_{l=1}^{l < S}
+/// (1 - l/S) (Gamma_l + Gamma_l^T)`, `Gamma_l = sum_{t >= l} g_t g_{t-l}^T`, with the Bartlett
+/// bandwidth `S` (positive semi-definite for any S).
+pub fn bartlett_long_run_covariance(scores: &DMatrix<f64>, bandwidth: f64) -> DMatrix<f64> {
+    let t_len = scores.nrows();
+    let mut omega = scores.transpose() * scores;
+    let mut lag = 1;
+    while (lag as f64) < bandwidth && lag < t_len {
+        let weight = 1.0 - lag as f64 / bandwidth;
+        let gamma = scores.rows(lag, t_len - lag).transpose() * scores.rows(0, t_len - lag);
+        omega += (&gamma + gamma.transpose()) * weight;
+        lag += 1;
+    }
+    omega
 }
 
 /// The 97.5 % quantile of Student's t with `dof` degrees of freedom (a table to 10, then the
@@ -67,8 +193,21 @@ pub fn t_quantile_975(dof: usize) -> f64 {
     }
 }
 
-/// Statistics from the Jacobian `jacobian` (m x n, d residual / d parameter) and the residuals.
-pub fn statistics(jacobian: &DMatrix<f64>, residuals: &[f64], values: &[f64]) -> Statistics {
+/// Statistics from the Jacobian `jacobian` (m x n, d residual / d parameter), the residuals, the
+/// fitted values and the residuals' time series (see [`ScoreSeries`]; empty: independent
+/// residuals, the reported errors are the naive ones).
+///
+/// Naive: `C = s^2 (J^T J)^-1`, `s^2 = SSR / (m - n)`. Reported (HAC sandwich, White 1980 with
+/// Newey-West 1987 per series): `C = m / (m - n) (J^T J)^-1 (sum_b Omega_b) (J^T J)^-1`, where
+/// `Omega_b` is [`bartlett_long_run_covariance`] of the series b's scores `g_t = sum_{i at t}
+/// J_i^T r_i` with [`andrews_bartlett_bandwidth`]; `m / (m - n)` is the degrees-of-freedom factor
+/// that makes it equal the naive one for white residuals. Intervals `p +- t(0.975, m - n) se`.
+pub fn statistics(
+    jacobian: &DMatrix<f64>,
+    residuals: &[f64],
+    values: &[f64],
+    series: &[ScoreSeries],
+) -> Statistics {
     let (m, n) = jacobian.shape();
     let dof = m.saturating_sub(n);
     let sum_of_squares: f64 = residuals.iter().map(|r| r * r).sum();
@@ -96,28 +235,59 @@ pub fn statistics(jacobian: &DMatrix<f64>, residuals: &[f64], values: &[f64]) ->
         .clone()
         .pseudo_inverse(threshold)
         .unwrap_or_else(|_| DMatrix::from_element(n, n, f64::NAN));
-    let covariance = DMatrix::from_fn(n, n, |i, j| {
+    let naive = DMatrix::from_fn(n, n, |i, j| {
         inverse[(i, j)] * variance * scales[i] * scales[j]
     });
+    let mut bandwidths = Vec::new();
+    let robust = if series.is_empty() || dof == 0 {
+        naive.clone()
+    } else {
+        let mut omega = DMatrix::zeros(n, n);
+        for points in series {
+            let scores = DMatrix::from_fn(points.len(), n, |t, j| {
+                points[t]
+                    .iter()
+                    .filter(|&&i| i < m && i < residuals.len())
+                    .map(|&i| scaled[(i, j)] * residuals[i])
+                    .sum::<f64>()
+            });
+            let bandwidth = if points.len() > 1 {
+                let bandwidth = andrews_bartlett_bandwidth(&scores);
+                bandwidths.push(bandwidth);
+                bandwidth
+            } else {
+                0.0
+            };
+            omega += bartlett_long_run_covariance(&scores, bandwidth);
+        }
+        let sandwich = &inverse * omega * &inverse * (m as f64 / dof as f64);
+        DMatrix::from_fn(n, n, |i, j| sandwich[(i, j)] * scales[i] * scales[j])
+    };
     // A parameter with a share in an unidentifiable direction has no finite interval.
     let v_t = svd.v_t.unwrap_or_else(|| DMatrix::zeros(n, n));
-    let standard_errors: Vec<f64> = (0..n)
-        .map(|j| {
-            if singular.iter().any(|&k| v_t[(k, j)].abs() > 1e-6) {
-                f64::INFINITY
-            } else {
-                covariance[(j, j)].max(0.0).sqrt()
-            }
-        })
-        .collect();
+    let errors = |covariance: &DMatrix<f64>| -> Vec<f64> {
+        (0..n)
+            .map(|j| {
+                if singular.iter().any(|&k| v_t[(k, j)].abs() > 1e-6) {
+                    f64::INFINITY
+                } else {
+                    covariance[(j, j)].max(0.0).sqrt()
+                }
+            })
+            .collect()
+    };
     let t = t_quantile_975(dof);
-    let intervals = values
-        .iter()
-        .zip(&standard_errors)
-        .map(|(v, se)| (v - t * se, v + t * se))
-        .collect();
+    let intervals_of = |errors: &[f64]| -> Vec<(f64, f64)> {
+        values
+            .iter()
+            .zip(errors)
+            .map(|(v, se)| (v - t * se, v + t * se))
+            .collect()
+    };
+    let standard_errors = errors(&robust);
+    let naive_standard_errors = errors(&naive);
     let correlations = DMatrix::from_fn(n, n, |i, j| {
-        covariance[(i, j)] / (standard_errors[i] * standard_errors[j])
+        robust[(i, j)] / (standard_errors[i] * standard_errors[j])
     });
     let sensitivities = (0..n)
         .map(|j| values[j].abs() * jacobian.column(j).norm() / (m.max(1) as f64).sqrt())
@@ -127,8 +297,11 @@ pub fn statistics(jacobian: &DMatrix<f64>, residuals: &[f64], values: &[f64]) ->
         degrees_of_freedom: dof,
         residual_variance: variance,
         t_quantile: t,
+        intervals: intervals_of(&standard_errors),
+        naive_intervals: intervals_of(&naive_standard_errors),
         standard_errors,
-        intervals,
+        naive_standard_errors,
+        bandwidths,
         correlations,
         sensitivities,
         rank_deficient,
@@ -194,12 +367,12 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
     written.push(ssv);
 
     let mut csv = String::from(
-        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound\n",
+        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound,naive_standard_error,naive_ci95_low,naive_ci95_high\n",
     );
     for (j, p) in input.parameters.iter().enumerate() {
         let at_bound = p.to_unit(best[j]) < 1e-3 || p.to_unit(best[j]) > 1.0 - 1e-3;
         csv.push_str(&format!(
-            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{}\n",
+            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?}\n",
             p.name,
             input.search.start[j],
             best[j],
@@ -210,7 +383,10 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
             statistics.intervals[j].0,
             statistics.intervals[j].1,
             statistics.sensitivities[j],
-            at_bound
+            at_bound,
+            statistics.naive_standard_errors[j],
+            statistics.naive_intervals[j].0,
+            statistics.naive_intervals[j].1,
         ));
     }
     let path = out.join("parameters.csv");
@@ -298,7 +474,23 @@ fn markdown(input: &ReportInput) -> String {
             ""
         }
     ));
-    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | sensitivity | bounds |\n|---|---|---|---|---|---|---|---|\n");
+    if s.bandwidths.is_empty() {
+        md.push_str(
+            "Standard errors: naive, `s^2 (J^T J)^-1` (no time series to correct for).\n\n",
+        );
+    } else {
+        let (low, high) = s
+            .bandwidths
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), w| (a.min(*w), b.max(*w)));
+        md.push_str(&format!(
+            "Standard errors: HAC sandwich `m/(m-n) (J^T J)^-1 Omega (J^T J)^-1`, Omega the Newey-West (Bartlett kernel) long-run covariance of the scores `J_t^T r_t` per time series ({} series, Andrews' bandwidth {:.1} to {:.1} samples): honest when the residuals are correlated in time. The naive `s^2 (J^T J)^-1` (independent residuals assumed) is beside it; their ratio is the variance inflation from the correlation.\n\n",
+            s.bandwidths.len(),
+            low,
+            high
+        ));
+    }
+    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | naive standard error | naive 95 % interval | sensitivity | bounds |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for (j, p) in input.parameters.iter().enumerate() {
         let value = search.best[j];
         let (low, high) = s.intervals[j];
@@ -309,7 +501,7 @@ fn markdown(input: &ReportInput) -> String {
             ""
         };
         md.push_str(&format!(
-            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | {:.3e} | [{:e}, {:e}]{}{bound_note} |\n",
+            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | {:.3e} | [{:.6e}, {:.6e}] | {:.3e} | [{:e}, {:e}]{}{bound_note} |\n",
             p.name,
             search.start[j],
             value,
@@ -317,6 +509,9 @@ fn markdown(input: &ReportInput) -> String {
             low,
             high,
             relative(s.t_quantile * s.standard_errors[j], value),
+            s.naive_standard_errors[j],
+            s.naive_intervals[j].0,
+            s.naive_intervals[j].1,
             s.sensitivities[j],
             p.lower,
             p.upper,
@@ -510,7 +705,7 @@ mod tests {
         let x = [0.0, 1.0, 2.0, 3.0, 4.0];
         let e = [0.1, -0.2, 0.05, 0.15, -0.1];
         let jacobian = DMatrix::from_fn(5, 2, |i, j| if j == 0 { 1.0 } else { x[i] });
-        let stats = statistics(&jacobian, &e, &[1.0, 2.0]);
+        let stats = statistics(&jacobian, &e, &[1.0, 2.0], &[]);
         let s2 = e.iter().map(|r| r * r).sum::<f64>() / 3.0;
         let sxx: f64 = x.iter().map(|v| (v - 2.0) * (v - 2.0)).sum();
         assert!((stats.residual_variance - s2).abs() < 1e-15);
@@ -525,17 +720,105 @@ mod tests {
         assert!(!stats.rank_deficient);
         // A duplicated column is not identifiable: no finite interval.
         let twice = DMatrix::from_fn(5, 2, |_, _| 1.0);
-        let stats = statistics(&twice, &e, &[1.0, 1.0]);
+        let stats = statistics(&twice, &e, &[1.0, 1.0], &[]);
         assert!(stats.rank_deficient);
         assert!(stats.standard_errors.iter().all(|s| s.is_infinite()));
         // Regression (synthetic.toml with a ripple in Pa beside a volume in m3): columns 1e9 apart
         // in magnitude are not called singular, and the errors scale with the units.
         let units = [1e-5, 6000.0];
         let scaled = DMatrix::from_fn(5, 2, |i, j| jacobian[(i, j)] / units[j]);
-        let stats = statistics(&scaled, &e, &[units[0], 2.0 * units[1]]);
+        let stats = statistics(&scaled, &e, &[units[0], 2.0 * units[1]], &[]);
         assert!(!stats.rank_deficient);
-        let plain = statistics(&jacobian, &e, &[1.0, 2.0]);
+        let plain = statistics(&jacobian, &e, &[1.0, 2.0], &[]);
         assert!((stats.standard_errors[1] / units[1] - plain.standard_errors[1]).abs() < 1e-9);
+    }
+
+    /// AR(1) residuals `e_t = rho e_{t-1} + w_t` on a straight-line fit `y = a + b t`: the exact
+    /// variance of the least-squares slope is `c^T Sigma c` with `c_t = (t - mean) / Sxx` and
+    /// `Sigma_st = rho^|s-t| / (1 - rho^2)`; for a trend regressor the naive `s^2 / Sxx` is too
+    /// small by about `(1 - rho) / (1 + rho)` (1/9 at rho = 0.8). The HAC variance, averaged over
+    /// replicates, approaches the exact one (the Bartlett kernel's bias is a few % at this T).
+    #[test]
+    fn hac_slope_variance_of_ar1_residuals_approaches_the_analytic_one() {
+        use rand::{Rng, SeedableRng};
+        let (t_len, rho, replicates) = (6000usize, 0.8f64, 16);
+        let x: Vec<f64> = (0..t_len).map(|t| t as f64 / t_len as f64).collect();
+        let mean = x.iter().sum::<f64>() / t_len as f64;
+        let sxx: f64 = x.iter().map(|v| (v - mean).powi(2)).sum();
+        let c: Vec<f64> = x.iter().map(|v| (v - mean) / sxx).collect();
+        let mut exact = 0.0;
+        for s in 0..t_len {
+            let mut power = 1.0;
+            let mut row = c[s] * c[s];
+            for t in s + 1..t_len {
+                power *= rho;
+                row += 2.0 * c[s] * c[t] * power;
+            }
+            exact += row;
+        }
+        exact /= 1.0 - rho * rho;
+        let asymptotic = (1.0 + rho) / (1.0 - rho) / ((1.0 - rho * rho) * sxx);
+        assert!(
+            (exact / asymptotic - 1.0).abs() < 0.01,
+            "{exact} {asymptotic}"
+        );
+        let jacobian = DMatrix::from_fn(t_len, 2, |i, j| if j == 0 { 1.0 } else { x[i] });
+        let series: Vec<ScoreSeries> = vec![(0..t_len).map(|t| vec![t]).collect()];
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        let mut normal = move || {
+            let (u, v): (f64, f64) = (rng.random(), rng.random());
+            (-2.0 * (1.0 - u).ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+        };
+        let (mut hac, mut naive) = (0.0, 0.0);
+        for _ in 0..replicates {
+            let mut e = vec![normal() / (1.0 - rho * rho).sqrt()];
+            for t in 1..t_len {
+                e.push(rho * e[t - 1] + normal());
+            }
+            // The least-squares residuals of the line fit (the values are then a and b).
+            let e_mean = e.iter().sum::<f64>() / t_len as f64;
+            let b = x.iter().zip(&e).map(|(x, e)| (x - mean) * e).sum::<f64>() / sxx;
+            let r: Vec<f64> = x
+                .iter()
+                .zip(&e)
+                .map(|(x, e)| e - e_mean - b * (x - mean))
+                .collect();
+            let stats = statistics(&jacobian, &r, &[1.0, 2.0], &series);
+            assert_eq!(stats.bandwidths.len(), 1);
+            assert!(stats.bandwidths[0] > 10.0, "{:?}", stats.bandwidths);
+            hac += stats.standard_errors[1].powi(2) / replicates as f64;
+            naive += stats.naive_standard_errors[1].powi(2) / replicates as f64;
+        }
+        let (hac, naive) = (hac / exact, naive / exact);
+        assert!((0.85..1.1).contains(&hac), "HAC / exact = {hac}");
+        let factor = (1.0 - rho) / (1.0 + rho);
+        assert!(
+            (naive / factor - 1.0).abs() < 0.1,
+            "naive / exact = {naive}"
+        );
+        // White residuals: the HAC and the naive errors agree.
+        let r: Vec<f64> = (0..t_len).map(|_| normal()).collect();
+        let stats = statistics(&jacobian, &r, &[1.0, 2.0], &series);
+        let ratio = stats.standard_errors[1] / stats.naive_standard_errors[1];
+        assert!((ratio - 1.0).abs() < 0.15, "{ratio}");
+    }
+
+    #[test]
+    fn score_series_group_signals_on_a_shared_grid() {
+        let (grid, other, single) = ([0.0, 1.0, 2.0], [0.0, 1.0], [0.5]);
+        let layout: Vec<ExperimentLayout> = vec![
+            (vec![(&grid, 3), (&grid, 3)], 1),
+            (vec![(&other, 2), (&single, 1)], 0),
+        ];
+        assert_eq!(
+            series_of_layout(&layout),
+            vec![
+                vec![vec![0, 3], vec![1, 4], vec![2, 5]],
+                vec![vec![6]],
+                vec![vec![7], vec![8]],
+                vec![vec![9]],
+            ]
+        );
     }
 
     #[test]
