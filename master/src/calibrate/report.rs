@@ -43,6 +43,11 @@ pub struct Statistics {
     /// `s^2 (J^T J)^-1`: independent residuals assumed.
     pub naive_standard_errors: Vec<f64>,
     pub naive_intervals: Vec<(f64, f64)>,
+    /// Student's t quantile `t(1 - 0.025 / n, m - n)` of the simultaneous intervals.
+    pub simultaneous_quantile: f64,
+    /// Bonferroni's simultaneous 95 % intervals `p +- t(1 - 0.025 / n, m - n) se` (HAC se): all
+    /// n of them hold the truths together with probability at least 95 %.
+    pub simultaneous_intervals: Vec<(f64, f64)>,
     /// Andrews' Bartlett bandwidth of each series with more than one time point.
     pub bandwidths: Vec<f64>,
     /// The correlations of the reported (HAC) covariance.
@@ -193,6 +198,22 @@ pub fn t_quantile_975(dof: usize) -> f64 {
     }
 }
 
+/// The `probability` quantile of Student's t with `dof` degrees of freedom (crate `statrs`); NaN
+/// for no degrees of freedom.
+pub fn t_quantile(probability: f64, dof: usize) -> f64 {
+    use statrs::distribution::{ContinuousCDF, Normal, StudentsT};
+    if dof == 0 {
+        return f64::NAN;
+    }
+    if dof > 100_000 {
+        // Beyond the t table's use: the normal's (their difference is below 1e-4 at 0.9995).
+        return Normal::standard().inverse_cdf(probability);
+    }
+    StudentsT::new(0.0, 1.0, dof as f64)
+        .map(|t| t.inverse_cdf(probability))
+        .unwrap_or(f64::NAN)
+}
+
 /// Statistics from the Jacobian `jacobian` (m x n, d residual / d parameter), the residuals, the
 /// fitted values and the residuals' time series (see [`ScoreSeries`]; empty: independent
 /// residuals, the reported errors are the naive ones).
@@ -277,7 +298,8 @@ pub fn statistics(
             .collect()
     };
     let t = t_quantile_975(dof);
-    let intervals_of = |errors: &[f64]| -> Vec<(f64, f64)> {
+    let simultaneous_quantile = t_quantile(1.0 - 0.025 / n.max(1) as f64, dof);
+    let intervals_of = |errors: &[f64], t: f64| -> Vec<(f64, f64)> {
         values
             .iter()
             .zip(errors)
@@ -297,8 +319,10 @@ pub fn statistics(
         degrees_of_freedom: dof,
         residual_variance: variance,
         t_quantile: t,
-        intervals: intervals_of(&standard_errors),
-        naive_intervals: intervals_of(&naive_standard_errors),
+        intervals: intervals_of(&standard_errors, t),
+        naive_intervals: intervals_of(&naive_standard_errors, t),
+        simultaneous_quantile,
+        simultaneous_intervals: intervals_of(&standard_errors, simultaneous_quantile),
         standard_errors,
         naive_standard_errors,
         bandwidths,
@@ -367,12 +391,12 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
     written.push(ssv);
 
     let mut csv = String::from(
-        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound,naive_standard_error,naive_ci95_low,naive_ci95_high\n",
+        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound,naive_standard_error,naive_ci95_low,naive_ci95_high,simultaneous95_low,simultaneous95_high\n",
     );
     for (j, p) in input.parameters.iter().enumerate() {
         let at_bound = p.to_unit(best[j]) < 1e-3 || p.to_unit(best[j]) > 1.0 - 1e-3;
         csv.push_str(&format!(
-            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?}\n",
+            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{:?}\n",
             p.name,
             input.search.start[j],
             best[j],
@@ -387,6 +411,8 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
             statistics.naive_standard_errors[j],
             statistics.naive_intervals[j].0,
             statistics.naive_intervals[j].1,
+            statistics.simultaneous_intervals[j].0,
+            statistics.simultaneous_intervals[j].1,
         ));
     }
     let path = out.join("parameters.csv");
@@ -490,7 +516,8 @@ fn markdown(input: &ReportInput) -> String {
             high
         ));
     }
-    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | naive standard error | naive 95 % interval | sensitivity | bounds |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    md.push_str(&format!("Each 95 % interval holds its truth with probability 95 %; of n = {} such intervals some miss by chance (at n = 11 and independent estimates only 57 % of fits have every truth inside). The simultaneous ones (Bonferroni, `p +- t(1 - 0.025/n, m - n) se`, t = {:.4}) hold all n truths together with probability at least 95 %.\n\n", input.parameters.len(), s.simultaneous_quantile));
+    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | simultaneous 95 % interval | naive standard error | naive 95 % interval | sensitivity | bounds |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (j, p) in input.parameters.iter().enumerate() {
         let value = search.best[j];
         let (low, high) = s.intervals[j];
@@ -501,7 +528,7 @@ fn markdown(input: &ReportInput) -> String {
             ""
         };
         md.push_str(&format!(
-            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | {:.3e} | [{:.6e}, {:.6e}] | {:.3e} | [{:e}, {:e}]{}{bound_note} |\n",
+            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | [{:.6e}, {:.6e}] | {:.3e} | [{:.6e}, {:.6e}] | {:.3e} | [{:e}, {:e}]{}{bound_note} |\n",
             p.name,
             search.start[j],
             value,
@@ -509,6 +536,8 @@ fn markdown(input: &ReportInput) -> String {
             low,
             high,
             relative(s.t_quantile * s.standard_errors[j], value),
+            s.simultaneous_intervals[j].0,
+            s.simultaneous_intervals[j].1,
             s.naive_standard_errors[j],
             s.naive_intervals[j].0,
             s.naive_intervals[j].1,
@@ -830,7 +859,13 @@ mod tests {
             (1000, 1.962339),
         ] {
             assert!((t_quantile_975(dof) - table).abs() < 2e-4, "{dof}");
+            assert!((t_quantile(0.975, dof) - table).abs() < 2e-4, "{dof}");
         }
+        // Bonferroni over 11 parameters: the 1 - 0.025/11 quantiles (Simpson integration of the
+        // density and bisection; the normal 2.83760 plus Cornish-Fisher (z^3 + z) / (4 v) at large v).
+        assert!((t_quantile(1.0 - 0.025 / 11.0, 10) - 3.6388).abs() < 1e-3);
+        assert!((t_quantile(1.0 - 0.025 / 11.0, 99_000) - 2.8377).abs() < 1e-3);
+        assert!((t_quantile(1.0 - 0.025 / 11.0, 200_000) - 2.8376).abs() < 1e-3);
     }
 
     #[test]
