@@ -1,7 +1,8 @@
 """`pamsim calibrate` on synthetic truth, the CI-sized version of examples/calibrate/synthetic.toml
 (issue 11 item 4): examples/calibrate/make-synthetic-log makes a 20 s excitation log from a truth
 with perturbed [E] parameters and disturbances on; four of the first and the valve dead band are fitted. Noise-free, each is recovered within 5 %;
-with sensor noise, each truth lies in its reported 95 % interval. The fitted parameter set is
+with sensor noise, each truth lies in its reported 95 % interval (the HAC one, here equal to the
+naive one within 30 %: the noise is white). The fitted parameter set is
 valid SSV for FMPy and runs in `pamsim run --parameter-set`.
 """
 import csv
@@ -101,6 +102,11 @@ def test_noisy_log_has_each_truth_in_its_95_percent_interval(synthetic):
         assert low <= truth[full] <= high, (full, low, high, truth[full])
         # the interval is informative, not the whole search range
         assert high - low < 0.5 * truth[full], (full, low, high)
+        # the sensor noise is white at the 10 ms grid, so the HAC (autocorrelation-consistent)
+        # standard error agrees with the naive one; the simultaneous interval is the wider one
+        hac, naive = float(rows[full]["standard_error"]), float(rows[full]["naive_standard_error"])
+        assert 0.7 < hac / naive < 1.3, (full, hac, naive)
+        assert float(rows[full]["simultaneous95_low"]) < low and high < float(rows[full]["simultaneous95_high"])
 
 
 def test_fitted_parameter_set_is_read_by_fmpy_and_pamsim(synthetic, plant_fmu, tmp_path):
