@@ -9,22 +9,6 @@ use pam_control::{ArmController, ControllerConfig};
 
 const STEP_S: f64 = 0.01;
 
-fn reference(params: &PlantParameters, divisor: f64) -> Plant {
-    let h = Plant::new(params.clone()).unwrap().substep_limit_s();
-    let mut plant = Plant::new(PlantParameters {
-        max_substep_s: h / divisor,
-        ..params.clone()
-    })
-    .unwrap();
-    plant
-        .set_solver_settings(SolverSettings {
-            integrator: Integrator::FixedRk4,
-            ..SolverSettings::default()
-        })
-        .unwrap();
-    plant
-}
-
 /// Mean CPU µs per step over `repeats` runs of `inputs` from `start`, and evaluations per step.
 fn cost(start: &Plant, inputs: &[[f64; AXES]], repeats: usize) -> (f64, f64) {
     let clock = cpu_time::ThreadTime::now();
@@ -56,7 +40,7 @@ fn angles(mut plant: Plant, inputs: &[[f64; AXES]]) -> Vec<[f64; AXES]> {
 
 fn max_error(start: &Plant, params: &PlantParameters, inputs: &[[f64; AXES]]) -> f64 {
     let fast = angles(start.clone(), inputs);
-    let slow = angles(reference(params, 100.0), inputs);
+    let slow = angles(Plant::reference(params, 100.0).unwrap(), inputs);
     fast.iter()
         .zip(&slow)
         .flat_map(|(a, b)| (0..AXES).map(move |i| (a[i] - b[i]).abs()))

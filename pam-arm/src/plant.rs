@@ -310,6 +310,25 @@ impl RateKey {
 }
 
 impl Plant {
+    /// The same plant integrated by the reference RK4 ([`Integrator::FixedRk4`]) in substeps of h/`divisor`,
+    /// h being the default substep limit of [`substep_limit_s`](Self::substep_limit_s): the accuracy
+    /// reference of the tests, the benchmark and `examples/step_cost.rs`.
+    pub fn reference(params: &PlantParameters, divisor: f64) -> Result<Plant, ParameterError> {
+        let h = Plant::new(params.clone())?.substep_limit_s();
+        let mut plant = Plant::new(PlantParameters {
+            max_substep_s: h / divisor,
+            ..params.clone()
+        })?;
+        // What set_solver_settings does, for settings that are valid by construction.
+        plant.solver = SolverSettings {
+            integrator: Integrator::FixedRk4,
+            ..SolverSettings::default()
+        };
+        plant.step_control = StepControl::default();
+        plant.end_rate = None;
+        Ok(plant)
+    }
+
     /// The arm at rest at `initial_angles_rad`, in static equilibrium.
     ///
     /// Each axis gets the one spool position x (valve voltage u = u_w + 5 V·x) whose leak-and-flow

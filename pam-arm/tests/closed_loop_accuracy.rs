@@ -2,7 +2,7 @@
 //! RK4, in the closed loop of the controller's default robust ILC on rehabilitation trajectory 1 (30 s),
 //! and the determinism of the result across threads. Run in release: `cargo test --release -p pam-arm`.
 
-use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
+use pam_arm::{AXES, Plant, PlantParameters};
 use pam_control::{ArmController, ControllerConfig};
 
 const STEP_S: f64 = 0.01;
@@ -14,23 +14,6 @@ fn demo_parameters(controller: &ArmController) -> PlantParameters {
         initial_angles_rad: controller.initial_angles_rad(),
         ..PlantParameters::default()
     }
-}
-
-/// The plant with the reference RK4 in substeps of h/`divisor` (h: its default substep limit).
-fn reference_plant(params: &PlantParameters, divisor: f64) -> Plant {
-    let h = Plant::new(params.clone()).unwrap().substep_limit_s();
-    let mut plant = Plant::new(PlantParameters {
-        max_substep_s: h / divisor,
-        ..params.clone()
-    })
-    .unwrap();
-    plant
-        .set_solver_settings(SolverSettings {
-            integrator: Integrator::FixedRk4,
-            ..SolverSettings::default()
-        })
-        .unwrap();
-    plant
 }
 
 /// The closed loop for `steps` samples: the joint angles after each step and the valve inputs applied.
@@ -76,7 +59,7 @@ fn first_trial_matches_the_reference_rk4_at_a_quarter_step() {
     // on this trial), over the recorded valve inputs of the adaptive closed loop.
     let (params, steps) = first_trial();
     let (angles, inputs) = closed_loop(Plant::new(params.clone()).unwrap(), steps);
-    let reference = replay(reference_plant(&params, 4.0), &inputs);
+    let reference = replay(Plant::reference(&params, 4.0).unwrap(), &inputs);
     let error = max_difference(&angles, &reference);
     eprintln!("first trial ({steps} steps): adaptive vs RK4 h/4: {error:.3e} rad");
     assert!(error < ANGLE_ERROR_LIMIT_RAD, "{error} rad");
@@ -88,8 +71,11 @@ fn first_trial_matches_the_reference_rk4_at_a_hundredth_step() {
     let (params, steps) = first_trial();
     let (angles, inputs) = closed_loop(Plant::new(params.clone()).unwrap(), steps);
     // The same valve inputs (pure integration error), and each plant in its own closed loop.
-    let replayed = max_difference(&angles, &replay(reference_plant(&params, 100.0), &inputs));
-    let (reference_loop, _) = closed_loop(reference_plant(&params, 100.0), steps);
+    let replayed = max_difference(
+        &angles,
+        &replay(Plant::reference(&params, 100.0).unwrap(), &inputs),
+    );
+    let (reference_loop, _) = closed_loop(Plant::reference(&params, 100.0).unwrap(), steps);
     let looped = max_difference(&angles, &reference_loop);
     eprintln!(
         "first trial ({steps} steps) vs RK4 h/100: {replayed:.3e} rad on the same inputs, \

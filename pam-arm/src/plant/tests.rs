@@ -234,23 +234,6 @@ fn sealed_chambers_and_friction_do_not_create_energy() {
     assert!(moved > 1.0, "the arm hardly moved ({moved}°)");
 }
 
-/// A plant integrating with the reference RK4 in substeps of h/`divisor` (h: the default substep limit).
-pub(crate) fn reference_plant(params: &PlantParameters, divisor: f64) -> Plant {
-    let h = Plant::new(params.clone()).unwrap().substep_limit_s();
-    let mut plant = Plant::new(PlantParameters {
-        max_substep_s: h / divisor,
-        ..params.clone()
-    })
-    .unwrap();
-    plant
-        .set_solver_settings(SolverSettings {
-            integrator: Integrator::FixedRk4,
-            ..SolverSettings::default()
-        })
-        .unwrap();
-    plant
-}
-
 /// The largest joint-angle difference (rad) between the default adaptive integrator and the reference RK4
 /// at h/`divisor`, with the valve voltages held at `u` for `seconds`.
 fn error_against_reference(
@@ -260,7 +243,7 @@ fn error_against_reference(
     divisor: f64,
 ) -> f64 {
     let mut fast = Plant::new(params.clone()).unwrap();
-    let mut reference = reference_plant(params, divisor);
+    let mut reference = Plant::reference(params, divisor).unwrap();
     let mut worst = 0.0_f64;
     for _ in 0..(seconds / HOLD_STEP_S).round() as usize {
         fast.advance(u, HOLD_STEP_S).unwrap();
@@ -379,7 +362,7 @@ fn spool_lag_is_solved_exactly() {
     let (params, mut u) = valve_step();
     u[0] = 9.0;
     let mut fast = Plant::new(params.clone()).unwrap();
-    let mut reference = reference_plant(&params, 4.0);
+    let mut reference = Plant::reference(&params, 4.0).unwrap();
     let start = fast.state.spool;
     fast.advance(u, 0.003).unwrap();
     reference.advance(u, 0.003).unwrap();
