@@ -26,6 +26,7 @@
 //! stop_time = 60.0                        # optional: the system's own otherwise
 //! step = 0.01
 //! parameters = { "pam_arm_plant.sensor_noise" = false }   # fixed overrides of this experiment
+//! algorithm = "gauss-seidel"              # optional: jacobi (default) or gauss-seidel
 //!
 //! [[experiments.signals]]                 # time-series residuals on the communication grid
 //! model = "pam_arm_plant.joint[2].angle"
@@ -175,10 +176,30 @@ pub struct ExperimentConfig {
     pub step: Option<f64>,
     #[serde(default)]
     pub parameters: BTreeMap<String, toml::Value>,
+    /// The master algorithm of this experiment's runs (default: pamsim's, Jacobi).
+    #[serde(default)]
+    pub algorithm: Option<AlgorithmName>,
     #[serde(default)]
     pub signals: Vec<SignalConfig>,
     #[serde(default)]
     pub targets: Vec<TargetConfig>,
+}
+
+/// `algorithm = "jacobi" | "gauss-seidel"` of an experiment (pamsim run's `--algorithm`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AlgorithmName {
+    Jacobi,
+    GaussSeidel,
+}
+
+impl AlgorithmName {
+    pub fn algorithm(self) -> crate::algorithms::Algorithm {
+        match self {
+            Self::Jacobi => crate::algorithms::Algorithm::Jacobi,
+            Self::GaussSeidel => crate::algorithms::Algorithm::GaussSeidel,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -570,6 +591,28 @@ model = "plant.y"
         assert_eq!(
             config.experiments[0].signals[0].measured_column(),
             "plant.y"
+        );
+    }
+
+    #[test]
+    fn an_experiment_names_its_master_algorithm() {
+        let config = Config::parse(MINIMAL, Path::new("/base")).unwrap();
+        assert_eq!(config.experiments[0].algorithm, None);
+        let text = MINIMAL.replace(
+            "name = \"step\"\n",
+            "name = \"step\"\nalgorithm = \"gauss-seidel\"\n",
+        );
+        let config = Config::parse(&text, Path::new("/base")).unwrap();
+        assert_eq!(
+            config.experiments[0]
+                .algorithm
+                .map(AlgorithmName::algorithm),
+            Some(crate::algorithms::Algorithm::GaussSeidel)
+        );
+        let error = error_of(&text.replace("gauss-seidel", "newton"));
+        assert!(
+            error.contains("newton") && error.contains("gauss-seidel"),
+            "{error}"
         );
     }
 

@@ -155,6 +155,7 @@ impl Objective {
                 decimation: 1,
                 inputs,
                 parameters,
+                algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
                 ..RunOptions::default()
             };
             let measured_path = data
