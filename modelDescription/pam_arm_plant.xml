@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{e9cd8877-1319-63e6-3114-d30387564eb6}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{4f5a099e-5627-b4c4-da47-ca2c5139cbef}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_plant" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -277,7 +277,7 @@
     <ScalarVariable name="sensor.angle_noise_std" valueReference="64" description="[E] standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0.00034906585039886593"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_substep" valueReference="65" description="[E] largest integrator substep (also bounded by the stability limit)" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.max_substep" valueReference="65" description="[E] substep of the reference fixed-step RK4 integrator (also bounded by its stability limit); the default adaptive integrator chooses its own steps" causality="parameter" variability="fixed">
       <Real unit="s" min="0.000001" max="0.002" start="0.0005"/>
     </ScalarVariable>
     <ScalarVariable name="axis[1].initial_angle" valueReference="66" description="[P] initial joint angle, axis 1" causality="parameter" variability="fixed">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{754d8728-e235-ec17-2093-001e035a9ba4}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{3d670d1c-258c-18ac-b024-16e9e24aa8f1}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_rig" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -291,7 +291,7 @@
     <ScalarVariable name="sensor.angle_noise_std" valueReference="64" description="[E] standard deviation of the noise on the angle the encoder sees (coupling jitter), before quantization" causality="parameter" variability="tunable">
       <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0.00034906585039886593"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_substep" valueReference="65" description="[E] largest integrator substep (also bounded by the stability limit)" causality="parameter" variability="fixed">
+    <ScalarVariable name="solver.max_substep" valueReference="65" description="[E] substep of the reference fixed-step RK4 integrator (also bounded by its stability limit); the default adaptive integrator chooses its own steps" causality="parameter" variability="fixed">
       <Real unit="s" min="0.000001" max="0.002" start="0.0005"/>
     </ScalarVariable>
     <ScalarVariable name="axis[1].initial_angle" valueReference="66" description="[P] initial joint angle, axis 1" causality="parameter" variability="fixed">

@@ -483,7 +483,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     b.scalar(
         "solver.max_substep",
         Columns::real("s", 1.0e-6, 2.0e-3).source(Source::Estimate),
-        "largest integrator substep (also bounded by the stability limit)",
+        "substep of the reference fixed-step RK4 integrator (also bounded by its stability limit); the default adaptive integrator chooses its own steps",
         |p| p.max_substep_s,
         |p, v| p.max_substep_s = v,
     );
