@@ -184,11 +184,21 @@ fn csv_error(path: &Path, error: csv::Error) -> Error {
 /// ends with a complete row, whenever the process stops. (Numbers need no quoting; writing the
 /// bytes directly measured twice as fast as `csv::Writer`'s per-field path, `benches/csv_rows.rs`.
 /// Files are read back with the `csv` crate.)
+///
+/// Each column keeps the bits of its previous value and their text: a value whose bits did not
+/// change since the previous row (parameters, held inputs, integers, saturated signals) is copied,
+/// not formatted again. The output is the same bytes as formatting every value.
 pub struct RowWriter<W: Write> {
     out: W,
     buffer: Vec<u8>,
     number: zmij::Buffer,
+    /// Per column: the bits of the previous row's value, its text and the text's length (0: no
+    /// previous value).
+    previous: Vec<(u64, u8, [u8; NUMBER_MAX])>,
 }
+
+/// The longest text zmij writes for an `f64` (`-1.2345678901234567e-308`).
+const NUMBER_MAX: usize = 24;
 
 impl<W: Write> std::fmt::Debug for RowWriter<W> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -204,6 +214,7 @@ impl<W: Write> RowWriter<W> {
             out,
             buffer: Vec::with_capacity(2 * ROW_BUFFER),
             number: zmij::Buffer::new(),
+            previous: Vec::new(),
         }
     }
 
@@ -222,10 +233,19 @@ impl<W: Write> RowWriter<W> {
     pub fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
         self.buffer
             .extend_from_slice(self.number.format(time).as_bytes());
-        for &value in values {
+        if self.previous.len() != values.len() {
+            self.previous.clear();
+            self.previous.resize(values.len(), (0, 0, [0; NUMBER_MAX]));
+        }
+        for (&value, (bits, len, text)) in values.iter().zip(self.previous.iter_mut()) {
             self.buffer.push(b',');
-            self.buffer
-                .extend_from_slice(self.number.format(value).as_bytes());
+            if *len == 0 || *bits != value.to_bits() {
+                let formatted = self.number.format(value).as_bytes();
+                text[..formatted.len()].copy_from_slice(formatted);
+                *len = formatted.len() as u8;
+                *bits = value.to_bits();
+            }
+            self.buffer.extend_from_slice(&text[..*len as usize]);
         }
         self.buffer.push(b'\n');
         self.spill()
@@ -564,6 +584,43 @@ mod tests {
         assert!(
             text.lines().nth(1).unwrap().starts_with("0.0,0.1,"),
             "{text}"
+        );
+    }
+
+    /// The per-column cache of the previous row's text writes the same bytes as formatting every
+    /// value: values that stay, change, flip sign (`0.0` / `-0.0`: equal, different bits), NaN,
+    /// and a change of width.
+    #[test]
+    fn cached_columns_write_the_same_bytes_as_formatting_each_value() {
+        let rows: [&[f64]; 6] = [
+            &[0.0, 1.5, f64::NAN, 3.0, -1.2345678901234567e-308],
+            &[-0.0, 1.5, f64::NAN, 4.0, -1.2345678901234567e-308],
+            &[0.0, 1.5000000000000002, f64::INFINITY, 4.0, 1e300],
+            &[0.0, 1.5000000000000002, f64::NEG_INFINITY, 4.0, 1e300],
+            &[7.0, 2.0],
+            &[7.0, 2.0, 0.1],
+        ];
+        let mut cached = RowWriter::new(Vec::new());
+        let mut expected = Vec::new();
+        let mut number = zmij::Buffer::new();
+        for (k, row) in rows.iter().enumerate() {
+            cached.row(k as f64, row).unwrap();
+            expected.extend_from_slice(number.format(k as f64).as_bytes());
+            for &value in row.iter() {
+                expected.push(b',');
+                expected.extend_from_slice(number.format(value).as_bytes());
+            }
+            expected.push(b'\n');
+        }
+        cached.flush().unwrap();
+        assert_eq!(
+            String::from_utf8(cached.out.clone()).unwrap(),
+            String::from_utf8(expected).unwrap()
+        );
+        assert!(
+            String::from_utf8(cached.out.clone())
+                .unwrap()
+                .contains("\n1.0,-0.0,1.5,NaN,4.0,")
         );
     }
 }
