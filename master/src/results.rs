@@ -192,13 +192,15 @@ pub struct RowWriter<W: Write> {
     out: W,
     buffer: Vec<u8>,
     number: zmij::Buffer,
-    /// Per column: the bits of the previous row's value, its text and the text's length (0: no
-    /// previous value).
-    previous: Vec<(u64, u8, [u8; NUMBER_MAX])>,
+    /// Per column: the bits of the previous row's value, its text after the comma (`,0.25`) and
+    /// the text's length (0: no previous value).
+    previous: Vec<(u64, u8, [u8; FIELD])>,
 }
 
-/// The longest text zmij writes for an `f64` (`-1.2345678901234567e-308`).
-const NUMBER_MAX: usize = 24;
+/// A comma and the longest text zmij writes for an `f64` (`-1.2345678901234567e-308`, 24
+/// bytes), rounded up: every field is copied as these fixed 32 bytes and the tail cut off, which
+/// measured faster than a `memmove` call of the field's own length per column.
+const FIELD: usize = 32;
 
 impl<W: Write> std::fmt::Debug for RowWriter<W> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -235,17 +237,19 @@ impl<W: Write> RowWriter<W> {
             .extend_from_slice(self.number.format(time).as_bytes());
         if self.previous.len() != values.len() {
             self.previous.clear();
-            self.previous.resize(values.len(), (0, 0, [0; NUMBER_MAX]));
+            self.previous.resize(values.len(), (0, 0, [b','; FIELD]));
         }
+        self.buffer.reserve(FIELD * (values.len() + 1));
         for (&value, (bits, len, text)) in values.iter().zip(self.previous.iter_mut()) {
-            self.buffer.push(b',');
             if *len == 0 || *bits != value.to_bits() {
                 let formatted = self.number.format(value).as_bytes();
-                text[..formatted.len()].copy_from_slice(formatted);
-                *len = formatted.len() as u8;
+                text[1..=formatted.len()].copy_from_slice(formatted);
+                *len = (formatted.len() + 1) as u8;
                 *bits = value.to_bits();
             }
-            self.buffer.extend_from_slice(&text[..*len as usize]);
+            let end = self.buffer.len() + *len as usize;
+            self.buffer.extend_from_slice(text);
+            self.buffer.truncate(end);
         }
         self.buffer.push(b'\n');
         self.spill()
@@ -402,7 +406,12 @@ impl CsvRecorder {
     }
 
     fn send_batch(&mut self) -> Result<()> {
-        let fresh = self.recycled.try_recv().unwrap_or_default();
+        // A fresh batch (none recycled yet) starts at the full size, not grown by reallocations.
+        let capacity = self.batch.capacity();
+        let fresh = self
+            .recycled
+            .try_recv()
+            .unwrap_or_else(|_| Vec::with_capacity(capacity));
         let batch = std::mem::replace(&mut self.batch, fresh);
         let rows = std::mem::take(&mut self.batch_rows);
         self.last_send = Instant::now();
