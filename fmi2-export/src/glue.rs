@@ -572,10 +572,7 @@ macro_rules! getter {
                 with_instance::<M>(c, $function, |comp| {
                     let vrs = input_slice(vr, nvr, "vr")?;
                     let out = output_slice(value, nvr, "value")?;
-                    let values = comp.inner.$read(vrs)?;
-                    for (slot, v) in out.iter_mut().zip(values) {
-                        *slot = $convert(v);
-                    }
+                    comp.inner.$read(vrs, |index, v| out[index] = $convert(v))?;
                     Ok(OK)
                 })
             }

@@ -305,34 +305,49 @@ impl<M: CoSimModel> Instance<M> {
         Ok(())
     }
 
-    pub fn get_reals(&mut self, vrs: &[u32]) -> Result<Vec<f64>, Refusal> {
+    /// Hands each value to `write` with its index in `vrs` (no allocation on the stepping path); stops at
+    /// the first unknown value reference.
+    pub fn get_reals(
+        &mut self,
+        vrs: &[u32],
+        mut write: impl FnMut(usize, f64),
+    ) -> Result<(), Refusal> {
         self.prepare_read()?;
-        vrs.iter()
-            .map(|&vr| {
-                self.lookup(BaseType::Real, vr)
-                    .map(|_| self.snapshot.values.reals[vr as usize])
-            })
-            .collect()
+        for (index, &vr) in vrs.iter().enumerate() {
+            self.lookup(BaseType::Real, vr)?;
+            write(index, self.snapshot.values.reals[vr as usize]);
+        }
+        Ok(())
     }
 
-    pub fn get_integers(&mut self, vrs: &[u32]) -> Result<Vec<i32>, Refusal> {
+    /// Hands each value to `write` with its index in `vrs` (no allocation on the stepping path); stops at
+    /// the first unknown value reference.
+    pub fn get_integers(
+        &mut self,
+        vrs: &[u32],
+        mut write: impl FnMut(usize, i32),
+    ) -> Result<(), Refusal> {
         self.prepare_read()?;
-        vrs.iter()
-            .map(|&vr| {
-                self.lookup(BaseType::Integer, vr)
-                    .map(|_| self.snapshot.values.integers[vr as usize])
-            })
-            .collect()
+        for (index, &vr) in vrs.iter().enumerate() {
+            self.lookup(BaseType::Integer, vr)?;
+            write(index, self.snapshot.values.integers[vr as usize]);
+        }
+        Ok(())
     }
 
-    pub fn get_booleans(&mut self, vrs: &[u32]) -> Result<Vec<bool>, Refusal> {
+    /// Hands each value to `write` with its index in `vrs` (no allocation on the stepping path); stops at
+    /// the first unknown value reference.
+    pub fn get_booleans(
+        &mut self,
+        vrs: &[u32],
+        mut write: impl FnMut(usize, bool),
+    ) -> Result<(), Refusal> {
         self.prepare_read()?;
-        vrs.iter()
-            .map(|&vr| {
-                self.lookup(BaseType::Boolean, vr)
-                    .map(|_| self.snapshot.values.booleans[vr as usize])
-            })
-            .collect()
+        for (index, &vr) in vrs.iter().enumerate() {
+            self.lookup(BaseType::Boolean, vr)?;
+            write(index, self.snapshot.values.booleans[vr as usize]);
+        }
+        Ok(())
     }
 
     pub fn get_strings(&mut self, vrs: &[u32]) -> Result<Vec<String>, Refusal> {

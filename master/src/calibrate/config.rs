@@ -194,10 +194,10 @@ pub enum AlgorithmName {
 }
 
 impl AlgorithmName {
-    pub fn algorithm(self) -> crate::algorithms::Algorithm {
+    pub fn algorithm(self) -> crate::algorithms::AlgorithmKind {
         match self {
-            Self::Jacobi => crate::algorithms::Algorithm::Jacobi,
-            Self::GaussSeidel => crate::algorithms::Algorithm::GaussSeidel,
+            Self::Jacobi => crate::algorithms::AlgorithmKind::Jacobi,
+            Self::GaussSeidel => crate::algorithms::AlgorithmKind::GaussSeidel,
         }
     }
 }
@@ -607,7 +607,7 @@ model = "plant.y"
             config.experiments[0]
                 .algorithm
                 .map(AlgorithmName::algorithm),
-            Some(crate::algorithms::Algorithm::GaussSeidel)
+            Some(crate::algorithms::AlgorithmKind::GaussSeidel)
         );
         let error = error_of(&text.replace("gauss-seidel", "newton"));
         assert!(
