@@ -38,6 +38,21 @@ pub(crate) fn register_fonts() {
     });
 }
 
+/// The legend of every chart: upper right, white and framed.
+pub(crate) fn draw_legend<'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, BitMapBackend<'a>, CT>,
+    path: &Path,
+) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FONT, 16))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| plot_error(path, e))
+}
+
 pub(crate) fn plot_error<E: std::error::Error + Send + Sync>(
     path: &Path,
     error: DrawingAreaErrorKind<E>,
@@ -215,15 +230,7 @@ pub(crate) fn draw_series(
                 PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(3))
             });
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, 16))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| plot_error(path, e))?;
-    Ok(())
+    draw_legend(&mut chart, path)
 }
 
 /// RMSE per trial, one line per axis; log scale when every value is positive.
@@ -289,14 +296,7 @@ fn draw_rmse(area: &Area, path: &Path, ilc: &IlcSummary) -> Result<()> {
                     )
                     .map_err(|e| plot_error(path, e))?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .label_font((FONT, 16))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()
-                .map_err(|e| plot_error(path, e))?;
+            draw_legend(&mut chart, path)?;
         }};
     }
     let mut builder = ChartBuilder::on(area);

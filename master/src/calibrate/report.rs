@@ -24,7 +24,7 @@ use plotters::prelude::*;
 use super::config::FitParameter;
 use super::objective::ExperimentOutcome;
 use super::optimizer::{LoggedEvaluation, Search};
-use crate::plot::{COLOURS, FONT, draw_series, plot_error, register_fonts, title_bar};
+use crate::plot::{COLOURS, FONT, draw_legend, draw_series, plot_error, register_fonts, title_bar};
 use crate::system::ssv_xml;
 use crate::system::{Parameter, SspType, System};
 use crate::{Error, Result};
@@ -713,14 +713,7 @@ fn plot_objective(path: &Path, history: &[LoggedEvaluation]) -> Result<()> {
         .map_err(|e| plot_error(path, e))?
         .label("best so far")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], COLOURS[1].stroke_width(3)));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FONT, 16))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| plot_error(path, e))?;
+    draw_legend(&mut chart, path)?;
     root.present().map_err(|e| plot_error(path, e))
 }
 
