@@ -7,7 +7,7 @@
 //!   closed (cyclic) joint path, which ILC needs (plain resolved-rate IK drifts 7° per lap on trajectory 2).
 
 use nalgebra::{Matrix3, Matrix3x4, Matrix4, Matrix4x3, Vector3, Vector4};
-use pam_kinematics::{JOINTS, forward_kinematics, jacobian, joint_limits_rad};
+use pam_kinematics::{JOINTS, forward_kinematics, jacobian, joint_limits_rad, tip_and_jacobian};
 
 /// Damping settings of the damped-least-squares inverse (PHYSICS.md 4).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -42,16 +42,51 @@ pub fn smallest_singular_value(jac: &Matrix3x4<f64>) -> f64 {
 /// Damped least squares J^# = Jᵀ(JJᵀ + λ²I)⁻¹ with the variable damping of PHYSICS.md 4:
 /// λ = 0 (the exact pseudo-inverse of Eq. 14) while σ_min ≥ ε.
 pub fn damped_pseudo_inverse(jac: &Matrix3x4<f64>, damping: &Damping) -> Matrix4x3<f64> {
-    let sigma_min = smallest_singular_value(jac);
-    let lambda_sq = if sigma_min < damping.epsilon {
-        damping.lambda_max.powi(2) * (1.0 - (sigma_min / damping.epsilon).powi(2))
-    } else {
-        0.0
-    };
-    let jjt: Matrix3<f64> = jac * jac.transpose() + Matrix3::identity() * lambda_sq;
+    let jjt: Matrix3<f64> = jac * jac.transpose();
+    let lambda_sq = damping_sq(&jjt, damping);
+    let jjt: Matrix3<f64> = jjt + Matrix3::identity() * lambda_sq;
     // JJᵀ + λ²I is symmetric positive definite whenever λ > 0 or J has full rank.
     let inv = jjt.try_inverse().unwrap_or_else(Matrix3::zeros);
     jac.transpose() * inv
+}
+
+/// λ² of PHYSICS.md 4 from JJᵀ: λ_max²(1 − (σ_min/ε)²) when σ_min < ε, else 0, with σ_min² the
+/// smallest eigenvalue of JJᵀ ([`smallest_singular_value`]).
+///
+/// The eigenvalue is only needed when damping is near: an LDLᵀ factorisation of JJᵀ − cI,
+/// c = ε² + 10⁻⁹ tr(JJᵀ), with three positive pivots proves λ_min(JJᵀ) > c up to its rounding
+/// (a few 10⁻¹⁶ tr), and nalgebra's symmetric eigenvalues are within a few 10⁻¹⁶ ‖JJᵀ‖ of the
+/// exact ones: both errors are 10⁶ times smaller than the margin, so the eigen decomposition
+/// would also give σ_min ≥ ε, λ² = 0, and it is skipped (the same bits; on the paper's
+/// trajectories every IK iteration takes this path, σ_min ≥ 0.12 m/rad, and the planning at
+/// initialization took 3x as long with it). Otherwise, and for a non-finite ε, the eigenvalues
+/// are computed as before.
+pub fn damping_sq(jjt: &Matrix3<f64>, damping: &Damping) -> f64 {
+    let margin = damping.epsilon * damping.epsilon + 1e-9 * jjt.trace();
+    if positive_definite_after_shift(jjt, margin) {
+        return 0.0;
+    }
+    let sigma_min = jjt.symmetric_eigenvalues().min().max(0.0).sqrt();
+    if sigma_min < damping.epsilon {
+        damping.lambda_max.powi(2) * (1.0 - (sigma_min / damping.epsilon).powi(2))
+    } else {
+        0.0
+    }
+}
+
+/// Whether the symmetric `a − shift·I` has three positive LDLᵀ pivots (lower triangle read);
+/// false for a non-finite shift.
+fn positive_definite_after_shift(a: &Matrix3<f64>, shift: f64) -> bool {
+    if !shift.is_finite() {
+        return false;
+    }
+    let d0 = a[(0, 0)] - shift;
+    let (l10, l20) = (a[(1, 0)] / d0, a[(2, 0)] / d0);
+    let d1 = a[(1, 1)] - shift - l10 * a[(1, 0)];
+    let b21 = a[(2, 1)] - l20 * a[(1, 0)];
+    let d2 = a[(2, 2)] - shift - l20 * a[(2, 0)] - b21 * b21 / d1;
+    // A NaN anywhere (a non-finite entry, a zero pivot) fails a comparison.
+    d0 > 0.0 && d1 > 0.0 && d2 > 0.0
 }
 
 /// Secondary objective of the redundant arm, maximised in the null space of J.
@@ -132,8 +167,8 @@ pub fn solve_point(
     while iterations < settings.max_iterations {
         iterations += 1;
         let qa: [f64; JOINTS] = q.into();
-        let error = target - forward_kinematics(&qa);
-        let jac = jacobian(&qa);
+        let (tip, jac) = tip_and_jacobian(&qa);
+        let error = target - tip;
         let jsharp = damped_pseudo_inverse(&jac, &settings.damping);
         let projector = Matrix4::identity() - jsharp * jac;
         let step = jsharp * error + projector * objective.gradient(&qa) * settings.null_space_gain;

@@ -4,7 +4,9 @@
 use nalgebra::{Matrix3, Vector3};
 use pam_kinematics::{JOINTS, deg_to_rad, forward_kinematics, jacobian};
 
-use crate::kinematics::{Damping, damped_pseudo_inverse, pseudo_inverse, smallest_singular_value};
+use crate::kinematics::{
+    Damping, damped_pseudo_inverse, damping_sq, pseudo_inverse, smallest_singular_value,
+};
 use crate::trajectory::*;
 use crate::{ArmController, ConfigError, ControllerConfig, Mode, TrajectoryKind};
 
@@ -67,6 +69,54 @@ fn damped_least_squares_stays_bounded_at_the_straight_elbow() {
         eigen.iter().all(|&l| (-1e-9..=1.0 + 1e-9).contains(&l)),
         "{eigen}"
     );
+}
+
+/// The LDLᵀ shortcut of `damping_sq` gives the bits of the eigenvalue formula it skips: over a
+/// grid of postures (the straight elbow included), and with ε just above, at and just below each
+/// posture's σ_min, where the shortcut must step aside.
+#[test]
+fn damping_shortcut_matches_the_eigenvalue_formula_bit_for_bit() {
+    let exact = |jac: &nalgebra::Matrix3x4<f64>, damping: &Damping| {
+        let sigma_min = smallest_singular_value(jac);
+        if sigma_min < damping.epsilon {
+            damping.lambda_max.powi(2) * (1.0 - (sigma_min / damping.epsilon).powi(2))
+        } else {
+            0.0
+        }
+    };
+    let (mut shortcut, mut damped) = (0, 0);
+    for a in (-20..=40).step_by(15) {
+        for b in (0..=90).step_by(15) {
+            for c in (-10..=40).step_by(10) {
+                for d in (0..=100).step_by(10) {
+                    let jac = jacobian(&deg_to_rad(&[a as f64, b as f64, c as f64, d as f64]));
+                    let sigma = smallest_singular_value(&jac);
+                    for epsilon in [
+                        0.05,
+                        sigma * (1.0 + 1e-12),
+                        sigma,
+                        sigma * (1.0 - 1e-12),
+                        sigma * 0.5,
+                        sigma * 2.0,
+                    ] {
+                        let damping = Damping {
+                            epsilon,
+                            lambda_max: 0.05,
+                        };
+                        let want = exact(&jac, &damping);
+                        let got = damping_sq(&(jac * jac.transpose()), &damping);
+                        assert_eq!(got.to_bits(), want.to_bits(), "{a} {b} {c} {d} ε {epsilon}");
+                        if want > 0.0 {
+                            damped += 1;
+                        } else if sigma > epsilon * 1.01 {
+                            shortcut += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(damped > 1000 && shortcut > 1000, "{damped} {shortcut}");
 }
 
 fn check_path_reproduces(path: &JointPath, point: impl Fn(f64) -> Vector3<f64>) {

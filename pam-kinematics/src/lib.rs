@@ -234,12 +234,18 @@ pub fn forward_kinematics(q: &[f64; JOINTS]) -> Vector3<f64> {
 
 /// Eq. 12: the 3x4 position Jacobian ∂p_world/∂q, from J_v,i = axis_i × (p_tip − origin_i).
 pub fn jacobian(q: &[f64; JOINTS]) -> Matrix3x4<f64> {
+    tip_and_jacobian(q).1
+}
+
+/// [`forward_kinematics`] and [`jacobian`] from one [`joint_frames`] (the same bits as calling
+/// both; the IK iteration needs the two at every step).
+pub fn tip_and_jacobian(q: &[f64; JOINTS]) -> (Vector3<f64>, Matrix3x4<f64>) {
     let (joints, tip) = joint_frames(q);
     let mut jac = Matrix3x4::zeros();
     for (i, joint) in joints.iter().enumerate() {
         jac.set_column(i, &joint.axis.cross(&(tip - joint.origin)));
     }
-    jac
+    (tip, jac)
 }
 
 /// Eq. 7 as printed (closed form in the raw D-H angles θ_i, base frame). Kept to check [`base_frames`].
