@@ -139,6 +139,9 @@ impl<M: CoSimModel> Component<M> {
     /// Sends the queued messages: warnings always (status fmi2Warning), others when their category
     /// is enabled. Returns whether there was a warning.
     fn flush_messages(&mut self) -> bool {
+        if self.inner.context.messages.borrow().is_empty() {
+            return false;
+        }
         let messages: Vec<(&'static str, String)> =
             self.inner.context.messages.borrow_mut().drain(..).collect();
         let mut warned = false;

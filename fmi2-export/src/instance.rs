@@ -370,19 +370,22 @@ impl<M: CoSimModel> Instance<M> {
         check: impl Fn(&ScalarVariable, &T) -> Result<T, String>,
         store: impl Fn(&mut Values, u32, T),
     ) -> Result<(), Refusal> {
+        // Every value is checked before any is stored: a refused call changes nothing.
         let mut tunable = false;
-        let mut accepted = Vec::with_capacity(new.len());
         for (vr, value) in vrs.iter().zip(new) {
             let variable = self.lookup(base, *vr)?;
             self.settable(variable)?;
-            accepted.push(check(variable, value).map_err(Refusal::error)?);
+            check(variable, value).map_err(Refusal::error)?;
             tunable |= variable.causality == Causality::Parameter;
         }
-        let mut values = self.snapshot.values.clone();
-        for (vr, value) in vrs.iter().zip(accepted) {
-            store(&mut values, *vr, value);
-        }
+        let accepted =
+            |variable: &ScalarVariable, value: &T| check(variable, value).map_err(Refusal::error);
         if self.snapshot.state == State::StepComplete && tunable {
+            // The model may refuse the new tunables: change a copy, keep it only if accepted.
+            let mut values = self.snapshot.values.clone();
+            for (vr, value) in vrs.iter().zip(new) {
+                store(&mut values, *vr, accepted(self.lookup(base, *vr)?, value)?);
+            }
             let model = self
                 .snapshot
                 .model
@@ -391,8 +394,14 @@ impl<M: CoSimModel> Instance<M> {
             let mut changed = model.clone();
             changed.tunable_changed(&values)?;
             *model = changed;
+            self.snapshot.values = values;
+        } else {
+            // The stepping path (inputs): stored in place, no copy of every value per call.
+            for (vr, value) in vrs.iter().zip(new) {
+                let value = accepted(self.lookup(base, *vr)?, value)?;
+                store(&mut self.snapshot.values, *vr, value);
+            }
         }
-        self.snapshot.values = values;
         if matches!(
             self.snapshot.state,
             State::Instantiated | State::InitializationMode
