@@ -190,7 +190,10 @@ fn csv_error(path: &Path, error: csv::Error) -> Error {
 /// not formatted again. The output is the same bytes as formatting every value.
 pub struct RowWriter<W: Write> {
     out: W,
+    /// Text not written yet: `buffer[..used]`; the rest is room for the next row (zeros or
+    /// stale text, overwritten before use), so a field is stored as whole fixed-size chunks.
     buffer: Vec<u8>,
+    used: usize,
     number: zmij::Buffer,
     /// Per column: the bits of the previous row's value, its text after the comma (`,0.25`) and
     /// the text's length (0: no previous value).
@@ -198,9 +201,39 @@ pub struct RowWriter<W: Write> {
 }
 
 /// A comma and the longest text zmij writes for an `f64` (`-1.2345678901234567e-308`, 24
-/// bytes), rounded up: every field is copied as these fixed 32 bytes and the tail cut off, which
-/// measured faster than a `memmove` call of the field's own length per column.
+/// bytes), rounded up: a cached field is copied as these fixed 32 bytes and the row goes on
+/// after its own length, which measured faster than a `memmove` call of the field's length.
 const FIELD: usize = 32;
+
+/// `a[..text.len()] = text` and `b[..text.len()] = text` (`text` at most 24 bytes, a formatted
+/// `f64`) as two overlapping fixed-size copies (16, 8 or 4 bytes each; byte by byte below 4),
+/// each chunk loaded once for both stores. A `memmove` call per formatted value was 4 % of the
+/// demo's process samples in `perf`, and copying the cached text right after storing it stalled
+/// on the store.
+#[inline]
+fn copy_field_twice(a: &mut [u8], b: &mut [u8], text: &[u8]) {
+    #[inline(always)]
+    fn chunk<const N: usize>(a: &mut [u8], b: &mut [u8], text: &[u8]) {
+        let n = text.len();
+        let head: [u8; N] = text[..N].try_into().expect("N <= len");
+        let tail: [u8; N] = text[n - N..].try_into().expect("N <= len");
+        a[..N].copy_from_slice(&head);
+        a[n - N..n].copy_from_slice(&tail);
+        b[..N].copy_from_slice(&head);
+        b[n - N..n].copy_from_slice(&tail);
+    }
+    match text.len() {
+        16.. => chunk::<16>(a, b, text),
+        8.. => chunk::<8>(a, b, text),
+        4.. => chunk::<4>(a, b, text),
+        _ => {
+            for ((x, y), t) in a.iter_mut().zip(b.iter_mut()).zip(text) {
+                *x = *t;
+                *y = *t;
+            }
+        }
+    }
+}
 
 impl<W: Write> std::fmt::Debug for RowWriter<W> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -214,60 +247,85 @@ impl<W: Write> RowWriter<W> {
     pub fn new(out: W) -> RowWriter<W> {
         RowWriter {
             out,
-            buffer: Vec::with_capacity(2 * ROW_BUFFER),
+            buffer: vec![0; 2 * ROW_BUFFER],
+            used: 0,
             number: zmij::Buffer::new(),
             previous: Vec::new(),
         }
     }
 
-    pub fn header(&mut self, names: &[String]) -> std::io::Result<()> {
-        self.buffer.extend_from_slice(b"\"time\"");
-        for name in names {
-            self.buffer.extend_from_slice(b",\"");
-            self.buffer
-                .extend_from_slice(name.replace('"', "'").as_bytes());
-            self.buffer.push(b'"');
+    /// Room for `bytes` more after the used part.
+    fn room(&mut self, bytes: usize) {
+        if self.buffer.len() < self.used + bytes {
+            self.buffer.resize(self.used + bytes, 0);
         }
-        self.buffer.push(b'\n');
+    }
+
+    fn append(&mut self, text: &[u8]) {
+        self.room(text.len());
+        self.buffer[self.used..self.used + text.len()].copy_from_slice(text);
+        self.used += text.len();
+    }
+
+    pub fn header(&mut self, names: &[String]) -> std::io::Result<()> {
+        self.append(b"\"time\"");
+        for name in names {
+            self.append(b",\"");
+            self.append(name.replace('"', "'").as_bytes());
+            self.append(b"\"");
+        }
+        self.append(b"\n");
         self.spill()
     }
 
     pub fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
-        self.buffer
-            .extend_from_slice(self.number.format(time).as_bytes());
         if self.previous.len() != values.len() {
             self.previous.clear();
             self.previous.resize(values.len(), (0, 0, [b','; FIELD]));
         }
-        self.buffer.reserve(FIELD * (values.len() + 1));
-        for (&value, (bits, len, text)) in values.iter().zip(self.previous.iter_mut()) {
+        self.room(FIELD * (values.len() + 1) + 1);
+        let RowWriter {
+            buffer,
+            used,
+            number,
+            previous,
+            ..
+        } = self;
+        let mut at = *used;
+        let formatted = number.format(time).as_bytes();
+        buffer[at..at + formatted.len()].copy_from_slice(formatted);
+        at += formatted.len();
+        for (&value, (bits, len, text)) in values.iter().zip(previous.iter_mut()) {
+            let field = &mut buffer[at..at + FIELD];
             if *len == 0 || *bits != value.to_bits() {
-                let formatted = self.number.format(value).as_bytes();
-                text[1..=formatted.len()].copy_from_slice(formatted);
+                let formatted = number.format(value).as_bytes();
+                field[0] = b',';
+                copy_field_twice(&mut field[1..], &mut text[1..], formatted);
                 *len = (formatted.len() + 1) as u8;
                 *bits = value.to_bits();
+            } else {
+                field.copy_from_slice(text);
             }
-            let end = self.buffer.len() + *len as usize;
-            self.buffer.extend_from_slice(text);
-            self.buffer.truncate(end);
+            at += *len as usize;
         }
-        self.buffer.push(b'\n');
+        buffer[at] = b'\n';
+        *used = at + 1;
         self.spill()
     }
 
     /// Writes the buffer out once it holds 64 KiB (whole rows only).
     fn spill(&mut self) -> std::io::Result<()> {
-        if self.buffer.len() >= ROW_BUFFER {
-            self.out.write_all(&self.buffer)?;
-            self.buffer.clear();
+        if self.used >= ROW_BUFFER {
+            self.out.write_all(&self.buffer[..self.used])?;
+            self.used = 0;
         }
         Ok(())
     }
 
     pub fn flush(&mut self) -> std::io::Result<()> {
-        if !self.buffer.is_empty() {
-            self.out.write_all(&self.buffer)?;
-            self.buffer.clear();
+        if self.used > 0 {
+            self.out.write_all(&self.buffer[..self.used])?;
+            self.used = 0;
         }
         self.out.flush()
     }
@@ -594,6 +652,19 @@ mod tests {
             text.lines().nth(1).unwrap().starts_with("0.0,0.1,"),
             "{text}"
         );
+    }
+
+    #[test]
+    fn copy_field_twice_copies_every_length_a_number_can_have() {
+        let source: Vec<u8> = (b'a'..=b'z').collect();
+        for n in 0..=24 {
+            let (mut a, mut b) = ([b'#'; FIELD - 1], [b'%'; FIELD - 1]);
+            copy_field_twice(&mut a, &mut b, &source[..n]);
+            assert_eq!(&a[..n], &source[..n], "length {n}");
+            assert_eq!(&b[..n], &source[..n], "length {n}");
+            assert!(a[n..].iter().all(|&x| x == b'#'), "length {n}");
+            assert!(b[n..].iter().all(|&x| x == b'%'), "length {n}");
+        }
     }
 
     /// The per-column cache of the previous row's text writes the same bytes as formatting every
