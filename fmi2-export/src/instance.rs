@@ -261,18 +261,20 @@ impl<M: CoSimModel> Instance<M> {
 
     /// Checks that `variable` may be set now, by the standard's rules (section 2.2.7).
     fn settable(&self, variable: &ScalarVariable) -> Result<(), Refusal> {
-        let initial = variable.initial.or_else(|| {
-            model_description::default_initial(variable.causality, variable.variability)
-        });
+        let initial = || {
+            variable.initial.or_else(|| {
+                model_description::default_initial(variable.causality, variable.variability)
+            })
+        };
         let allowed = match self.snapshot.state {
             State::Instantiated => {
                 variable.variability != Variability::Constant
-                    && (matches!(initial, Some(Initial::Exact | Initial::Approx))
+                    && (matches!(initial(), Some(Initial::Exact | Initial::Approx))
                         || variable.causality == Causality::Input)
             }
             State::InitializationMode => {
                 variable.variability != Variability::Constant
-                    && (initial == Some(Initial::Exact) || variable.causality == Causality::Input)
+                    && (initial() == Some(Initial::Exact) || variable.causality == Causality::Input)
             }
             State::StepComplete => {
                 variable.causality == Causality::Input
