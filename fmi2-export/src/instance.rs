@@ -296,7 +296,7 @@ impl<M: CoSimModel> Instance<M> {
     fn lookup(&self, base: BaseType, vr: u32) -> Result<&'static ScalarVariable, Refusal> {
         M::interface()
             .variable(base, vr)
-            .ok_or_else(|| Refusal::error(format!("unknown {base:?} value reference {vr}")))
+            .ok_or_else(|| unknown(base, vr))
     }
 
     /// Reading in initialization mode computes what is calculated from the current parameters.
@@ -315,9 +315,14 @@ impl<M: CoSimModel> Instance<M> {
         mut write: impl FnMut(usize, f64),
     ) -> Result<(), Refusal> {
         self.prepare_read()?;
+        // Value references of a base type are dense (0..count): a bound check is the lookup.
+        let count = M::interface().count(BaseType::Real);
+        let values = &self.snapshot.values.reals;
         for (index, &vr) in vrs.iter().enumerate() {
-            self.lookup(BaseType::Real, vr)?;
-            write(index, self.snapshot.values.reals[vr as usize]);
+            if vr as usize >= count {
+                return Err(unknown(BaseType::Real, vr));
+            }
+            write(index, values[vr as usize]);
         }
         Ok(())
     }
@@ -330,9 +335,14 @@ impl<M: CoSimModel> Instance<M> {
         mut write: impl FnMut(usize, i32),
     ) -> Result<(), Refusal> {
         self.prepare_read()?;
+        // Value references of a base type are dense (0..count): a bound check is the lookup.
+        let count = M::interface().count(BaseType::Integer);
+        let values = &self.snapshot.values.integers;
         for (index, &vr) in vrs.iter().enumerate() {
-            self.lookup(BaseType::Integer, vr)?;
-            write(index, self.snapshot.values.integers[vr as usize]);
+            if vr as usize >= count {
+                return Err(unknown(BaseType::Integer, vr));
+            }
+            write(index, values[vr as usize]);
         }
         Ok(())
     }
@@ -345,9 +355,14 @@ impl<M: CoSimModel> Instance<M> {
         mut write: impl FnMut(usize, bool),
     ) -> Result<(), Refusal> {
         self.prepare_read()?;
+        // Value references of a base type are dense (0..count): a bound check is the lookup.
+        let count = M::interface().count(BaseType::Boolean);
+        let values = &self.snapshot.values.booleans;
         for (index, &vr) in vrs.iter().enumerate() {
-            self.lookup(BaseType::Boolean, vr)?;
-            write(index, self.snapshot.values.booleans[vr as usize]);
+            if vr as usize >= count {
+                return Err(unknown(BaseType::Boolean, vr));
+            }
+            write(index, values[vr as usize]);
         }
         Ok(())
     }
@@ -412,6 +427,10 @@ impl<M: CoSimModel> Instance<M> {
         }
         Ok(())
     }
+}
+
+fn unknown(base: BaseType, vr: u32) -> Refusal {
+    Refusal::error(format!("unknown {base:?} value reference {vr}"))
 }
 
 /// How far outside [min, max] a Real may be and still count as the bound: round-off of the importer's

@@ -321,6 +321,10 @@ impl Interface {
     pub fn start_values(&self) -> &Values {
         &self.start
     }
+    /// How many variables of a base type there are: their value references are 0..count.
+    pub fn count(&self, base: BaseType) -> usize {
+        self.index[base_slot(base)].len()
+    }
     /// The variable of a base type and value reference.
     pub fn variable(&self, base: BaseType, value_reference: u32) -> Option<&ScalarVariable> {
         let i = *self.index[base_slot(base)].get(value_reference as usize)?;

@@ -378,6 +378,30 @@ fn nan_out_of_range_unknown_and_fixed_after_init_are_refused_and_change_nothing(
         unsafe { glue::get_real::<M>(h.c, &one, 1, std::ptr::null_mut()) },
         fmi2Status_fmi2Error
     );
+    // fmi2Get* of a value reference past the variables of its type is refused by name.
+    let past = 999u32;
+    let (mut real, mut integer, mut boolean) = (0.0, 0, 0);
+    let g = Fixture::initialized();
+    assert_eq!(
+        unsafe { glue::get_real::<M>(g.c, &past, 1, &mut real) },
+        fmi2Status_fmi2Error
+    );
+    assert_eq!(
+        unsafe { glue::get_integer::<M>(g.c, &past, 1, &mut integer) },
+        fmi2Status_fmi2Error
+    );
+    assert_eq!(
+        unsafe { glue::get_boolean::<M>(g.c, &past, 1, &mut boolean) },
+        fmi2Status_fmi2Error
+    );
+    for base in ["Real", "Integer", "Boolean"] {
+        let expected = format!("unknown {base} value reference 999");
+        assert!(
+            g.recorder.text().contains(&expected),
+            "{expected}: {}",
+            g.recorder.text()
+        );
+    }
 }
 
 /// Regression: FMPy's linear input interpolation hands 10.000000000000002 for an input held at its max
