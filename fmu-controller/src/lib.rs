@@ -227,19 +227,19 @@ impl ControllerModel {
         let vars = &interface().1;
         let feedforward = self.controller.ilc_feedforward_v();
         let k = self.controller.sample_in_trial();
+        // Once per step, not once per axis.
+        let rmse_deg = self.controller.last_trial_rmse_deg();
+        let weights = self.controller.lms_weights();
         for i in 0..JOINTS {
             values.set_real(vars.valve_u[i], out.valve_u[i]);
             values.set_real(vars.reference[i], out.reference_rad[i]);
             values.set_real(vars.error[i], out.error_rad[i]);
-            values.set_real(
-                vars.rmse[i],
-                self.controller.last_trial_rmse_deg()[i].to_radians(),
-            );
+            values.set_real(vars.rmse[i], rmse_deg[i].to_radians());
             values.set_real(
                 vars.feedforward[i],
                 feedforward.map_or(0.0, |f| f[k % f.len()][i]),
             );
-            for (w, handle) in self.controller.lms_weights()[i].iter().zip(vars.weights[i]) {
+            for (w, handle) in weights[i].iter().zip(vars.weights[i]) {
                 values.set_real(handle, *w);
             }
         }
