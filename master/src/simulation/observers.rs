@@ -58,18 +58,27 @@ impl Row<'_> {
 
     /// The value of column `index` (an index into [`Observer::start`]'s columns).
     pub fn get(&self, index: usize) -> f64 {
-        match self.sources[index] {
+        self.value(self.sources[index])
+    }
+
+    #[inline]
+    fn value(&self, source: Source) -> f64 {
+        match source {
             Source::Slot(slot) => self.outputs[slot],
-            Source::Table(column) => self
-                .table
-                .map(|t| t.value(column, self.time, true))
-                .unwrap_or(0.0),
+            Source::Table(column) => self.table_value(column),
         }
+    }
+
+    #[cold]
+    fn table_value(&self, column: usize) -> f64 {
+        self.table
+            .map(|t| t.value(column, self.time, true))
+            .unwrap_or(0.0)
     }
 
     /// Every column's value, appended to `into`.
     pub fn extend_into(&self, into: &mut Vec<f64>) {
-        into.extend((0..self.len()).map(|k| self.get(k)));
+        into.extend(self.sources.iter().map(|&source| self.value(source)));
     }
 }
 
