@@ -340,7 +340,8 @@ impl<W: Write> Drop for RowWriter<W> {
 /// Streams the recorded rows of a run to a CSV file as they are produced: the file is created
 /// (and so checked) before the run; rows are handed in batches to a writer thread, which formats
 /// them ([`RowWriter`]) while the simulation goes on, so on two cores the CSV costs the run little
-/// wall time. A batch leaves after 256 rows or [`CsvRecorder::FLUSH_EVERY`] of wall time, and the
+/// wall time. A batch leaves after 256 rows, or with the next row once the writer thread has
+/// waited [`CsvRecorder::FLUSH_EVERY`] for one (it raises a flag: no clock read per row), and the
 /// thread flushes the file at least that often and at the end: an interrupted run leaves a
 /// complete, readable file with every row up to the stop. Memory is bounded (at most four batches
 /// in flight) and does not grow with the run.
@@ -351,7 +352,9 @@ pub struct CsvRecorder {
     writer: Option<std::thread::JoinHandle<std::io::Result<()>>>,
     batch: Vec<f64>,
     batch_rows: usize,
-    last_send: Instant,
+    /// Raised by the writer thread after [`CsvRecorder::FLUSH_EVERY`] without a message: the
+    /// next row sends the batch.
+    due: std::sync::Arc<std::sync::atomic::AtomicBool>,
     rows: u64,
 }
 
@@ -376,10 +379,19 @@ fn write_messages(
     file: std::fs::File,
     messages: std::sync::mpsc::Receiver<Message>,
     recycle: std::sync::mpsc::Sender<Vec<f64>>,
+    due: std::sync::Arc<std::sync::atomic::AtomicBool>,
 ) -> std::io::Result<()> {
     let mut writer = RowWriter::new(file);
     let mut last_flush = Instant::now();
-    for message in messages {
+    loop {
+        let message = match messages.recv_timeout(CsvRecorder::FLUSH_EVERY) {
+            Ok(message) => message,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                due.store(true, std::sync::atomic::Ordering::Relaxed);
+                continue;
+            }
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => break,
+        };
         match message {
             Message::Header(names) => {
                 writer.header(&names)?;
@@ -415,9 +427,11 @@ impl CsvRecorder {
         let file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
         let (sender, messages) = std::sync::mpsc::sync_channel(4);
         let (recycle, recycled) = std::sync::mpsc::channel();
+        let due = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let flag = std::sync::Arc::clone(&due);
         let writer = std::thread::Builder::new()
             .name("pamsim-csv".into())
-            .spawn(move || write_messages(file, messages, recycle))
+            .spawn(move || write_messages(file, messages, recycle, flag))
             .map_err(|e| Error::io(path, e))?;
         Ok(CsvRecorder {
             path: path.to_path_buf(),
@@ -426,7 +440,7 @@ impl CsvRecorder {
             writer: Some(writer),
             batch: Vec::new(),
             batch_rows: 0,
-            last_send: Instant::now(),
+            due,
             rows: 0,
         })
     }
@@ -472,7 +486,7 @@ impl CsvRecorder {
             .unwrap_or_else(|_| Vec::with_capacity(capacity));
         let batch = std::mem::replace(&mut self.batch, fresh);
         let rows = std::mem::take(&mut self.batch_rows);
-        self.last_send = Instant::now();
+        self.due.store(false, std::sync::atomic::Ordering::Relaxed);
         if rows == 0 {
             return Ok(());
         }
@@ -491,7 +505,7 @@ impl CsvRecorder {
         self.batch.extend_from_slice(values);
         self.batch_rows += 1;
         self.rows += 1;
-        if self.batch_rows >= BATCH_ROWS || self.last_send.elapsed() >= Self::FLUSH_EVERY {
+        if self.batch_rows >= BATCH_ROWS || self.due.load(std::sync::atomic::Ordering::Relaxed) {
             self.send_batch()?;
         }
         Ok(())
@@ -652,6 +666,29 @@ mod tests {
             text.lines().nth(1).unwrap().starts_with("0.0,0.1,"),
             "{text}"
         );
+    }
+
+    /// A slow run's rows reach the file while it runs: once the writer thread has waited
+    /// `FLUSH_EVERY` for a batch, the next row sends the rows held so far and the file is flushed.
+    #[test]
+    fn a_slow_run_streams_its_rows_before_the_end() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("slow.csv");
+        let mut recorder = CsvRecorder::create(&path).unwrap();
+        recorder.write_header(&["c.x".to_string()]).unwrap();
+        recorder.write_row(0.0, &[1.0]).unwrap();
+        std::thread::sleep(CsvRecorder::FLUSH_EVERY + Duration::from_millis(150));
+        recorder.write_row(1.0, &[2.0]).unwrap();
+        let mut text = String::new();
+        for _ in 0..50 {
+            std::thread::sleep(Duration::from_millis(20));
+            text = std::fs::read_to_string(&path).unwrap();
+            if text.lines().count() == 3 {
+                break;
+            }
+        }
+        assert_eq!(text, "\"time\",\"c.x\"\n0.0,1.0\n1.0,2.0\n");
+        recorder.close().unwrap();
     }
 
     #[test]
