@@ -379,7 +379,7 @@ impl<M: CoSimModel> Instance<M> {
 
     /// Sets values atomically: every value is checked first; on any refusal nothing changes. `check`
     /// returns the value to store (a Real within round-off of a bound is stored as the bound).
-    pub fn set_values<T: Clone>(
+    pub fn set_values<T: Clone + Default>(
         &mut self,
         base: BaseType,
         vrs: &[u32],
@@ -387,21 +387,31 @@ impl<M: CoSimModel> Instance<M> {
         check: impl Fn(&ScalarVariable, &T) -> Result<T, String>,
         store: impl Fn(&mut Values, u32, T),
     ) -> Result<(), Refusal> {
-        // Every value is checked before any is stored: a refused call changes nothing.
+        // Every value is checked before any is stored: a refused call changes nothing. The
+        // accepted values of a short call (the stepping path: a component's inputs) stay on the
+        // stack.
+        const INLINE: usize = 16;
+        let mut inline: [T; INLINE] = std::array::from_fn(|_| T::default());
+        let mut spilled = Vec::new();
         let mut tunable = false;
-        for (vr, value) in vrs.iter().zip(new) {
+        let count = vrs.len().min(new.len());
+        for (k, (vr, value)) in vrs.iter().zip(new).enumerate() {
             let variable = self.lookup(base, *vr)?;
             self.settable(variable)?;
-            check(variable, value).map_err(Refusal::error)?;
+            let value = check(variable, value).map_err(Refusal::error)?;
+            if k < INLINE {
+                inline[k] = value;
+            } else {
+                spilled.push(value);
+            }
             tunable |= variable.causality == Causality::Parameter;
         }
-        let accepted =
-            |variable: &ScalarVariable, value: &T| check(variable, value).map_err(Refusal::error);
+        let accepted = vrs[..count].iter().zip(inline.into_iter().chain(spilled));
         if self.snapshot.state == State::StepComplete && tunable {
             // The model may refuse the new tunables: change a copy, keep it only if accepted.
             let mut values = self.snapshot.values.clone();
-            for (vr, value) in vrs.iter().zip(new) {
-                store(&mut values, *vr, accepted(self.lookup(base, *vr)?, value)?);
+            for (vr, value) in accepted {
+                store(&mut values, *vr, value);
             }
             let model = self
                 .snapshot
@@ -414,8 +424,7 @@ impl<M: CoSimModel> Instance<M> {
             self.snapshot.values = values;
         } else {
             // The stepping path (inputs): stored in place, no copy of every value per call.
-            for (vr, value) in vrs.iter().zip(new) {
-                let value = accepted(self.lookup(base, *vr)?, value)?;
+            for (vr, value) in accepted {
                 store(&mut self.snapshot.values, *vr, value);
             }
         }

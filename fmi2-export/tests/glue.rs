@@ -378,6 +378,24 @@ fn nan_out_of_range_unknown_and_fixed_after_init_are_refused_and_change_nothing(
         unsafe { glue::get_real::<M>(h.c, &one, 1, std::ptr::null_mut()) },
         fmi2Status_fmi2Error
     );
+    // A call longer than the importer's usual (past the 16 values checked on the stack): stored
+    // in order, and one bad value among them still changes nothing.
+    let g = Fixture::initialized();
+    let vrs = [v.u.0; 20];
+    let mut values = [2.0; 20];
+    values[19] = 4.0;
+    assert_eq!(
+        unsafe { glue::set_real::<M>(g.c, vrs.as_ptr(), 20, values.as_ptr()) },
+        fmi2Status_fmi2OK
+    );
+    assert_eq!(g.get_real(v.u.0), 4.0);
+    values[17] = 5.0;
+    values[18] = f64::NAN;
+    assert_eq!(
+        unsafe { glue::set_real::<M>(g.c, vrs.as_ptr(), 20, values.as_ptr()) },
+        fmi2Status_fmi2Error
+    );
+    assert_eq!(g.get_real(v.u.0), 4.0);
     // fmi2Get* of a value reference past the variables of its type is refused by name.
     let past = 999u32;
     let (mut real, mut integer, mut boolean) = (0.0, 0, 0);
