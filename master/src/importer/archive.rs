@@ -256,9 +256,11 @@ fn extract_file_into(
             )));
         }
         written_total += copied;
+        // Written and closed before anyone reads or maps it: the ELF check and dlopen's mmap
+        // see these bytes through the page cache. (No fsync: a private temporary folder needs
+        // no durability across a crash, and the 11 fsyncs of the demo's extraction were its
+        // biggest system-call cost, writeback submitted on pamsim's thread.)
         output.flush().map_err(entry_error)?;
-        // Fully on disk before anyone maps it (a shared library is mmapped by dlopen).
-        output.sync_all().map_err(entry_error)?;
     }
     Ok(())
 }
