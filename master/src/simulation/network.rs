@@ -61,6 +61,10 @@ pub(crate) struct Node {
     real_buffer: Vec<f64>,
     integer_buffer: Vec<i32>,
     boolean_buffer: Vec<bool>,
+    /// The outputs' get buffers, sized once (the set buffers above are refilled every step).
+    output_reals: Vec<f64>,
+    output_integers: Vec<i32>,
+    output_booleans: Vec<bool>,
 }
 
 impl Node {
@@ -73,6 +77,11 @@ impl Node {
         parameters: Vec<(u32, Value)>,
     ) -> Node {
         let count = input_sources.len();
+        let (output_reals, output_integers, output_booleans) = (
+            vec![0.0; outputs.real.len()],
+            vec![0; outputs.integer.len()],
+            vec![false; outputs.boolean.len()],
+        );
         Node {
             name,
             instance,
@@ -84,26 +93,27 @@ impl Node {
             real_buffer: Vec::new(),
             integer_buffer: Vec::new(),
             boolean_buffer: Vec::new(),
+            output_reals,
+            output_integers,
+            output_booleans,
         }
     }
 
     fn read_outputs(&mut self, slots: &mut [f64]) -> Result<()> {
         let ports = &self.outputs;
-        self.real_buffer.resize(ports.real.len(), 0.0);
-        self.instance.get_real(&ports.real, &mut self.real_buffer)?;
-        for (value, &slot) in self.real_buffer.iter().zip(&ports.real_at) {
+        self.instance
+            .get_real(&ports.real, &mut self.output_reals)?;
+        for (value, &slot) in self.output_reals.iter().zip(&ports.real_at) {
             slots[slot] = *value;
         }
-        self.integer_buffer.resize(ports.integer.len(), 0);
         self.instance
-            .get_integer(&ports.integer, &mut self.integer_buffer)?;
-        for (value, &slot) in self.integer_buffer.iter().zip(&ports.integer_at) {
+            .get_integer(&ports.integer, &mut self.output_integers)?;
+        for (value, &slot) in self.output_integers.iter().zip(&ports.integer_at) {
             slots[slot] = f64::from(*value);
         }
-        self.boolean_buffer.resize(ports.boolean.len(), false);
         self.instance
-            .get_boolean(&ports.boolean, &mut self.boolean_buffer)?;
-        for (value, &slot) in self.boolean_buffer.iter().zip(&ports.boolean_at) {
+            .get_boolean(&ports.boolean, &mut self.output_booleans)?;
+        for (value, &slot) in self.output_booleans.iter().zip(&ports.boolean_at) {
             slots[slot] = f64::from(u8::from(*value));
         }
         Ok(())
