@@ -57,10 +57,10 @@ pub fn damped_pseudo_inverse(jac: &Matrix3x4<f64>, damping: &Damping) -> Matrix4
 /// c = ε² + 10⁻⁹ tr(JJᵀ), with three positive pivots proves λ_min(JJᵀ) > c up to its rounding
 /// (a few 10⁻¹⁶ tr), and nalgebra's symmetric eigenvalues are within a few 10⁻¹⁶ ‖JJᵀ‖ of the
 /// exact ones: both errors are 10⁶ times smaller than the margin, so the eigen decomposition
-/// would also give σ_min ≥ ε, λ² = 0, and it is skipped (the same bits; on the paper's
-/// trajectories every IK iteration takes this path, σ_min ≥ 0.12 m/rad, and the planning at
-/// initialization took 3x as long with it). Otherwise, and for a non-finite ε, the eigenvalues
-/// are computed as before.
+/// would also give σ_min ≥ ε, λ² = 0, and it is skipped (the same bits; every planned sample of
+/// the paper's two trajectories has σ_min ≥ 0.12 m/rad, and planning trajectory 1 took 48 ms with
+/// the decomposition at every iteration, 14 ms now). Otherwise, and for a non-finite ε, the
+/// eigenvalues are computed as before.
 pub fn damping_sq(jjt: &Matrix3<f64>, damping: &Damping) -> f64 {
     let margin = damping.epsilon * damping.epsilon + 1e-9 * jjt.trace();
     if positive_definite_after_shift(jjt, margin) {
