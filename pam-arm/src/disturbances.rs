@@ -5,11 +5,12 @@
 //!
 //! | disturbance | equation | parameters | source |
 //! |---|---|---|---|
-//! | valve spool dead band | d = clamp(u, 0, 10) − u_w; D(d) = sign(d)·max(\|d\| − b, 0) | `valve.dead_band` b, V | \[E]: the MPYE's spool overlap; no spool motion for \|u − u_w\| < b |
+//! | valve spool dead band | d = clamp(u, 0, 10) − u_w; D(d) = sign(d)·max(\|d\| − b_i, 0), b_i = s_b,i b | `valve.dead_band` b, V; `axis[i].valve_dead_band_scale` s_b,i (1) | \[E]: the MPYE's spool overlap, different from valve to valve; no spool motion for \|u − u_w\| < b_i |
 //! | valve hysteresis (play) | y_k = clamp(y_{k−1}, D − w/2, D + w/2); u_eff = u_w + y_k | `valve.hysteresis` w, V (loop width) | \[E]: the MPYE datasheet's hysteresis (≤ 0.4 % FS) and a worn spool |
 //! | supply ripple and droop | P_s,k = P_s + A sin(2π f t_k + φ) − R ṁ_{k−1}, clamped to [P_atm, P_s + A] | `supply.ripple_amplitude` A, `supply.ripple_frequency` f, `supply.droop_resistance` R; φ seeded | \[E]: compressor and regulator ripple, line resistance; ṁ_{k−1} is the supply mass flow at the end of the previous `advance` |
 //! | drift of the muscles | x_{k+1} = x_k e^{−Δt/τ} + σ √(1 − e^{−2Δt/τ}) ξ_k (Ornstein-Uhlenbeck, exact), started from its stationary law | `drift.temperature_std` σ_T (K), `drift.contraction_std` σ_κ, `drift.time_constant` τ | \[E]: warm-up of the air and muscles (the gas temperature T + x_T) and creep of the rest contraction (κ_mid,i + x_κ,i, per axis) between trials |
-//! | the wearer's arm | τ_k+1 = τ_k e^{−2π f_c Δt} + σ_τ √(1 − e^{−4π f_c Δt}) ξ_k per axis, held over each `advance` | `wearer.torque_std` σ_τ (N·m), `wearer.bandwidth` f_c (Hz) | \[E]: a relaxed human arm resists and helps at 0.1-1 Hz, a few N·m |
+//! | the wearer's arm | τ_i,k+1 = τ_i,k e^{−2π f_c Δt} + s_τ,i σ_τ √(1 − e^{−4π f_c Δt}) ξ_k per axis i, held over each `advance` | `wearer.torque_std` σ_τ (N·m), `wearer.bandwidth` f_c (Hz), `axis[i].wearer_torque_scale` s_τ,i (1) | \[E]: a relaxed human arm resists and helps at 0.1-1 Hz, a few N·m, more at some joints than at others |
+//! | valve-to-valve spread (repeatable, per axis) | C_max,i = s_v,i C_max, C_leak,i = s_v,i C_leak in every path of valve i (ISO 6358, Eq. 34-35 as replaced in `pneumatics`) | `axis[i].valve_flow_scale` s_v,i (1) | \[E]: valves of one type differ by ±10-20 % in flow, tubing length and fittings by more |
 //! | start-of-trial reset error | q₀,i + σ_q ξ_i at instantiate/reset, clamped inside the joint limits | `reset.angle_error_std` σ_q (rad) | \[E]: the arm is never put back exactly where it was |
 //!
 //! Everything is applied once per [`Plant::advance`](crate::Plant::advance) call (piecewise constant over
@@ -138,8 +139,8 @@ pub fn supply_mass_flow(
         .map(|i| {
             let (fill_a, fill_b) = valve_path_conductances(
                 spool[i],
-                p.valve_sonic_conductance,
-                p.valve_leakage_conductance,
+                p.valve_sonic_conductance * p.valve_flow_scale[i],
+                p.valve_leakage_conductance * p.valve_flow_scale[i],
             );
             let into_a = valve_mass_flow(fill_a, supply_pa, pressure_a_pa[i], gas).max(0.0);
             let into_b = if i == 0 {
@@ -209,7 +210,7 @@ impl Disturbances {
             if y == 0.0 {
                 centre
             } else {
-                centre + y.signum() * (y.abs() + p.valve_dead_band_v)
+                centre + y.signum() * (y.abs() + p.valve_dead_band_v * p.valve_dead_band_scale[i])
             }
         })
     }
@@ -232,7 +233,8 @@ impl Disturbances {
         if levels.valve() {
             let centre = p.valve_centre_voltage;
             for (i, u) in held.valve_u.iter_mut().enumerate() {
-                let input = dead_zone(u.clamp(0.0, 10.0) - centre, p.valve_dead_band_v);
+                let band = p.valve_dead_band_v * p.valve_dead_band_scale[i];
+                let input = dead_zone(u.clamp(0.0, 10.0) - centre, band);
                 self.play_v[i] = play(self.play_v[i], input, p.valve_hysteresis_v);
                 *u = centre + self.play_v[i];
             }
@@ -262,8 +264,9 @@ impl Disturbances {
         }
         if levels.wearer_std_n_m > 0.0 {
             let tau = 1.0 / (std::f64::consts::TAU * p.wearer_bandwidth_hz);
-            for t in &mut self.wearer_torque_n_m {
-                *t = ornstein_uhlenbeck(*t, p.wearer_torque_std_n_m, tau, dt, &mut self.wearer_rng);
+            for (t, scale) in self.wearer_torque_n_m.iter_mut().zip(p.wearer_torque_scale) {
+                let std = p.wearer_torque_std_n_m * scale;
+                *t = ornstein_uhlenbeck(*t, std, tau, dt, &mut self.wearer_rng);
             }
             held.interaction_torque_n_m = self.wearer_torque_n_m;
         }
@@ -342,6 +345,45 @@ mod tests {
         let held = d.step(&p, [5.9, 3.0, 5.9, 3.0], 0.0, 0.01);
         for (got, want) in held.valve_u.iter().zip([5.5, 3.4, 5.5, 3.4]) {
             assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn dead_band_scale_sets_each_valve_its_own_band() {
+        let p = with(|p| {
+            p.valve_dead_band_v = 0.4;
+            p.valve_dead_band_scale = [0.0, 1.0, 2.0, 0.5];
+        });
+        let mut d = Disturbances::new(&p);
+        // 5.6 V: 0.6 V off centre; bands 0, 0.4, 0.8, 0.2 V leave 0.6, 0.2, 0, 0.4 V.
+        let held = d.step(&p, [5.6; AXES], 0.0, 0.01);
+        for (got, want) in held.valve_u.iter().zip([5.6, 5.2, 5.0, 5.4]) {
+            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn wearer_torque_scale_scales_each_joint_of_the_same_draws() {
+        let one = with(|p| p.wearer_torque_std_n_m = 0.5);
+        let scaled = PlantParameters {
+            wearer_torque_scale: [0.0, 1.0, 2.0, 0.25],
+            ..one.clone()
+        };
+        let (mut a, mut b) = (Disturbances::new(&one), Disturbances::new(&scaled));
+        for k in 0..500 {
+            let t = k as f64 * 0.01;
+            let ta = a.step(&one, [5.0; AXES], t, 0.01).interaction_torque_n_m;
+            let tb = b.step(&scaled, [5.0; AXES], t, 0.01).interaction_torque_n_m;
+            for i in 0..AXES {
+                let want = ta[i] * scaled.wearer_torque_scale[i];
+                assert!(
+                    (tb[i] - want).abs() <= 1e-12 * ta[i].abs().max(1e-3),
+                    "step {k} axis {}: {} vs {want}",
+                    i + 1,
+                    tb[i]
+                );
+            }
+            assert_ne!(ta[0], 0.0);
         }
     }
 
@@ -550,6 +592,46 @@ mod tests {
             run(&p, step_input(hold), 30),
             run(&moved, step_input(hold), 30)
         );
+    }
+
+    #[test]
+    fn valve_flow_scale_fills_its_muscle_faster_and_keeps_the_arm_at_rest() {
+        let p = PlantParameters::default();
+        let scaled = with(|q| q.valve_flow_scale = [1.0, 0.2, 3.0, 1.0]);
+        // At the holding command the arm rests with any scale: the static chamber pressure of a path
+        // pair depends only on the ratio of its conductances.
+        let mut plant = Plant::new(scaled.clone()).unwrap();
+        let hold = plant.holding_valve_inputs();
+        let start = plant.outputs().joint_angle_rad;
+        for _ in 0..50 {
+            plant.advance(hold, 0.01).unwrap();
+        }
+        for (i, (q, q0)) in plant
+            .outputs()
+            .joint_angle_rad
+            .iter()
+            .zip(start)
+            .enumerate()
+        {
+            assert!((q - q0).abs() < 1e-4, "axis {}: {q0} -> {q}", i + 1);
+        }
+        // One valve opened for 2 ms: the pressure rise of its muscle follows its scale.
+        let rise = |params: &PlantParameters, axis: usize| {
+            let mut plant = Plant::new(params.clone()).unwrap();
+            let mut u = plant.holding_valve_inputs();
+            let before = plant.outputs().pressure_a_pa[axis];
+            u[axis] = 8.0;
+            plant.advance(u, 0.002).unwrap();
+            plant.outputs().pressure_a_pa[axis] - before
+        };
+        for (axis, scale) in [(1, 0.2), (2, 3.0)] {
+            let ratio = rise(&scaled, axis) / rise(&p, axis);
+            assert!(
+                (ratio / scale - 1.0).abs() < 0.15,
+                "axis {}: pressure rise ratio {ratio}, scale {scale}",
+                axis + 1
+            );
+        }
     }
 
     #[test]

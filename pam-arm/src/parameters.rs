@@ -147,6 +147,24 @@ pub struct PlantParameters {
     pub reset_angle_error_std_rad: f64,
     /// Seed of the disturbance generators (independent of `noise_seed`).
     pub disturbance_seed: u64,
+    /// Flow scale s_v,i of axis i's valve and tubing: both conductances of its paths are
+    /// s_v,i·C_max and s_v,i·C_leak (the spread between valves of one type, their tubing and fittings).
+    /// 1 (every valve the datasheet's) \[E].
+    #[serde(default = "unit_scales")]
+    pub valve_flow_scale: [f64; AXES],
+    /// Scale s_τ,i of the wearer's interaction torque on joint i: its stationary standard deviation is
+    /// s_τ,i·σ_τ (how strongly the wearer's shoulder, upper arm and elbow interact). 1 \[E].
+    #[serde(default = "unit_scales")]
+    pub wearer_torque_scale: [f64; AXES],
+    /// Scale s_b,i of axis i's valve dead band: its half-width is s_b,i·b (spool overlap differs from valve
+    /// to valve and with wear). 1 \[E].
+    #[serde(default = "unit_scales")]
+    pub valve_dead_band_scale: [f64; AXES],
+}
+
+/// 1 on every axis (the neutral per-axis scales; the serde default of files written before them).
+fn unit_scales() -> [f64; AXES] {
+    [1.0; AXES]
 }
 
 impl Default for PlantParameters {
@@ -211,6 +229,9 @@ impl Default for PlantParameters {
             wearer_bandwidth_hz: 0.5,
             reset_angle_error_std_rad: 0.0,
             disturbance_seed: 2022,
+            valve_flow_scale: unit_scales(),
+            wearer_torque_scale: unit_scales(),
+            valve_dead_band_scale: unit_scales(),
         }
     }
 }
@@ -655,7 +676,7 @@ fn build_table() -> ParameterTable<PlantParameters> {
     );
     b.scalar(
         "wearer.bandwidth",
-        Columns::real("Hz", 0.01, 10.0).tunable(),
+        Columns::real("Hz", 0.01, 10.0).tunable().fittable(),
         "bandwidth of the wearer's interaction torque (first-order filtered noise)",
         |p| p.wearer_bandwidth_hz,
         |p, v| p.wearer_bandwidth_hz = v,
@@ -673,6 +694,37 @@ fn build_table() -> ParameterTable<PlantParameters> {
         "seed of the disturbance generators (independent of noise_seed)",
         |p| p.disturbance_seed as f64,
         |p, v| p.disturbance_seed = v as u64,
+    );
+    // Per-axis spread of the real arm (neutral 1 in the datasheet set; appended so the value references
+    // above stay as they were).
+    b.per_axis(
+        "axis[{axis}].valve_flow_scale",
+        Columns::real("1", 0.01, 10.0)
+            .source(Source::Estimate)
+            .fittable(),
+        "flow scale of axis {axis}'s valve and tubing: its path conductances are this times valve.sonic_conductance and valve.leakage_conductance",
+        |p, i| p.valve_flow_scale[i],
+        |p, i, v| p.valve_flow_scale[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].wearer_torque_scale",
+        Columns::real("1", 0.0, 10.0)
+            .tunable()
+            .source(Source::Estimate)
+            .fittable(),
+        "scale of the wearer's interaction torque on joint {axis}: its standard deviation is this times wearer.torque_std",
+        |p, i| p.wearer_torque_scale[i],
+        |p, i, v| p.wearer_torque_scale[i] = v,
+    );
+    b.per_axis(
+        "axis[{axis}].valve_dead_band_scale",
+        Columns::real("1", 0.0, 10.0)
+            .tunable()
+            .source(Source::Estimate)
+            .fittable(),
+        "scale of axis {axis}'s valve dead band: its half-width is this times valve.dead_band",
+        |p, i| p.valve_dead_band_scale[i],
+        |p, i, v| p.valve_dead_band_scale[i] = v,
     );
     b.build()
 }

@@ -198,7 +198,10 @@ impl StiffnessBound {
             };
             stiffness = stiffness.max(muscles * per_muscle + spring);
         }
-        let conductance = 2.0 * (p.valve_sonic_conductance + p.valve_leakage_conductance);
+        // The largest valve (its `valve_flow_scale`; all 1 in the datasheet set) bounds the step.
+        let largest_valve = p.valve_flow_scale.iter().copied().fold(0.0, f64::max);
+        let conductance =
+            2.0 * (p.valve_sonic_conductance + p.valve_leakage_conductance) * largest_valve;
         let pressure =
             p.gas_constant_j_kg_k * p.gas_temperature_k * p.polytropic_in.max(p.polytropic_out)
                 / min_volume

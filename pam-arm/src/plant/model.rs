@@ -81,8 +81,9 @@ pub(super) struct Model {
     psi_laminar: f64,
     pub supply_pa: f64,
     pub atmosphere_pa: f64,
-    sonic_conductance: f64,
-    leakage_conductance: f64,
+    /// C_max and C_leak of each axis's valve: the valve's times its `valve_flow_scale`.
+    sonic_conductance: [f64; AXES],
+    leakage_conductance: [f64; AXES],
     pub valve_time_constant_s: f64,
     friction_smoothing_inverse: f64,
     /// R T.
@@ -140,8 +141,12 @@ impl Model {
             gas,
             supply_pa: p.supply_pressure_absolute_pa(),
             atmosphere_pa: p.atmospheric_pressure_pa,
-            sonic_conductance: p.valve_sonic_conductance,
-            leakage_conductance: p.valve_leakage_conductance,
+            sonic_conductance: std::array::from_fn(|i| {
+                p.valve_sonic_conductance * p.valve_flow_scale[i]
+            }),
+            leakage_conductance: std::array::from_fn(|i| {
+                p.valve_leakage_conductance * p.valve_flow_scale[i]
+            }),
             valve_time_constant_s: p.valve_time_constant_s,
             friction_smoothing_inverse: 1.0 / p.friction_smoothing_rad_s,
             gas_rt: p.gas_constant_j_kg_k * p.gas_temperature_k,
@@ -326,8 +331,11 @@ impl Model {
                 )
                 + external_n_m[i];
             rate[ANGLE + i] = v;
-            let (fill_a, fill_b) =
-                valve_path_conductances(spool[i], self.sonic_conductance, self.leakage_conductance);
+            let (fill_a, fill_b) = valve_path_conductances(
+                spool[i],
+                self.sonic_conductance[i],
+                self.leakage_conductance[i],
+            );
             // Muscle a: κ̇_a = r q̇ / Lₙ; fed through fill_a, vented through fill_b. Muscle b the mirror.
             let contraction_rate = axis.contraction_per_rad * v;
             rate[PRESSURE_A + i] =
