@@ -11,50 +11,50 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-fn usage() -> &'static str {
-    "usage: fmu-pack --model-description MD.xml --binary LIB.so --out OUT.fmu [--readme README.md]... [--resources DIR]"
+use clap::Parser;
+
+/// Packs a built FMU shared library and its modelDescription.xml into an FMI 2.0 .fmu archive:
+/// modelDescription.xml at the root, binaries/linux64/<modelIdentifier>.so, documentation/index.html
+/// and resources/. The description is validated before anything is written.
+#[derive(Debug, Parser)]
+#[command(name = "fmu-pack", version)]
+struct Args {
+    /// The FMU's modelDescription.xml
+    #[arg(long, value_name = "MD.xml")]
+    model_description: PathBuf,
+    /// The built shared library (stored as binaries/linux64/<modelIdentifier>.so)
+    #[arg(long, value_name = "LIB.so")]
+    binary: PathBuf,
+    /// The archive to write
+    #[arg(long, value_name = "OUT.fmu")]
+    out: PathBuf,
+    /// A Markdown file for documentation/index.html (repeatable)
+    #[arg(long, value_name = "README.md")]
+    readme: Vec<PathBuf>,
+    /// A folder copied to resources/
+    #[arg(long, value_name = "DIR")]
+    resources: Option<PathBuf>,
 }
 
-fn parse(args: &[String]) -> Result<fmu_pack::Package, String> {
-    let mut md = None;
-    let mut binary = None;
-    let mut out = None;
-    let mut readme = Vec::new();
-    let mut resources = None;
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        let mut value = || {
-            it.next()
-                .cloned()
-                .ok_or_else(|| format!("{flag} needs a value\n{}", usage()))
-        };
-        match flag.as_str() {
-            "--model-description" => md = Some(PathBuf::from(value()?)),
-            "--binary" => binary = Some(PathBuf::from(value()?)),
-            "--out" => out = Some(PathBuf::from(value()?)),
-            "--readme" => readme.push(PathBuf::from(value()?)),
-            "--resources" => resources = Some(PathBuf::from(value()?)),
-            "-h" | "--help" => return Err(usage().into()),
-            other => return Err(format!("unknown argument {other}\n{}", usage())),
+impl From<Args> for fmu_pack::Package {
+    fn from(a: Args) -> Self {
+        fmu_pack::Package {
+            model_description: a.model_description,
+            binary: a.binary,
+            out: a.out,
+            readme: a.readme,
+            resources: a.resources,
         }
     }
-    Ok(fmu_pack::Package {
-        model_description: md
-            .ok_or_else(|| format!("--model-description is missing\n{}", usage()))?,
-        binary: binary.ok_or_else(|| format!("--binary is missing\n{}", usage()))?,
-        out: out.ok_or_else(|| format!("--out is missing\n{}", usage()))?,
-        readme,
-        resources,
-    })
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let package = match parse(&args) {
-        Ok(p) => p,
+    let package: fmu_pack::Package = match Args::try_parse() {
+        Ok(args) => args.into(),
         Err(e) => {
-            eprintln!("fmu-pack: {e}");
-            return ExitCode::from(2);
+            // Help and version go to stdout with exit 0; usage errors to stderr with exit 2.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
     match fmu_pack::pack(&package) {
@@ -66,5 +66,52 @@ fn main() -> ExitCode {
             eprintln!("fmu-pack: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_flag_reaches_the_package() {
+        let a = Args::try_parse_from([
+            "fmu-pack",
+            "--model-description",
+            "md.xml",
+            "--binary",
+            "lib.so",
+            "--out",
+            "x.fmu",
+            "--readme",
+            "a.md",
+            "--readme",
+            "b.md",
+            "--resources",
+            "res",
+        ])
+        .unwrap();
+        let p: fmu_pack::Package = a.into();
+        assert_eq!(p.model_description, PathBuf::from("md.xml"));
+        assert_eq!(p.binary, PathBuf::from("lib.so"));
+        assert_eq!(p.out, PathBuf::from("x.fmu"));
+        assert_eq!(p.readme, [PathBuf::from("a.md"), PathBuf::from("b.md")]);
+        assert_eq!(p.resources, Some(PathBuf::from("res")));
+    }
+
+    #[test]
+    fn a_missing_or_unknown_flag_is_named() {
+        let e = Args::try_parse_from(["fmu-pack", "--binary", "lib.so", "--out", "x.fmu"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--model-description"), "{e}");
+        let e = Args::try_parse_from(["fmu-pack", "--frobnicate"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--frobnicate"), "{e}");
+        let e = Args::try_parse_from(["fmu-pack", "--out"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--out"), "{e}");
     }
 }

@@ -18,7 +18,6 @@
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
-use std::process::ExitCode;
 use std::sync::{Arc, Mutex, MutexGuard, OnceLock};
 use std::time::Duration;
 
@@ -29,6 +28,9 @@ use dcp::{
 use fmi2_export::Values;
 use pam_arm::{AXES, Plant, PlantParameters};
 use pam_arm_fmi::write_outputs;
+
+mod cli;
+pub use cli::{CliOptions, parse_args, run_cli};
 
 /// The rig contract (identity, port, valve range), written once in `pam_arm_fmi::rig`.
 pub use pam_arm_fmi::rig::{DEFAULT_PORT, DEFAULT_UUID, SLAVE_NAME, VALVE_CENTRE_V, VALVE_RANGE_V};
@@ -405,55 +407,6 @@ impl EmulatorHandle {
     }
 }
 
-const USAGE: &str = "\
-usage: pamsim rig [--bind ADDR:PORT] [--mode nrt|srt|both] [--drop P] [--delay-ms MAX --delay P]
-                  [--duplicate P] [--seed N] [--dcpx OUT.dcpx] [--watchdog-ms N] [--uuid UUID]
-                  [--transition-ms N] [--allow ADDR]
-                  [--load-upper-arm KG] [--load-forearm KG] [--parameter-set FILE.ssv] [--duration S]
-
-A DCP 1.0 slave over UDP with the pam-arm plant physics behind it: the emulated rig that
-pam_arm_rig.fmu talks to. Prints `listening on ADDR` when ready, runs until killed (or --duration).
-  --bind ADDR:PORT     control address (default 127.0.0.1:28950; port 0 = any free port)
-  --mode M             nrt = lock-step, srt = soft real time on its own clock, both (default)
-  --drop P             drop each sent datagram with probability P (tests)
-  --delay-ms MAX       with --delay P: delay a datagram by up to MAX ms (reordering)
-  --duplicate P        send a datagram twice with probability P
-  --seed N             seed of the fault injection (default 1)
-  --dcpx FILE          write the slave description (.dcpx) there
-  --watchdog-ms N      master silence that centres the valves and errors the slave (default 2000; 0 = off);
-                       after twice as long the rig forgets that master, in any state
-  --transition-ms N    how long each intermediate DCP state lasts (PREPARING, COMPUTING, ...; default 2)
-  --allow ADDR         talk only to the master at ADDR (IP or IP:PORT); DCP has no authentication
-  --load-upper-arm KG  load on the upper arm; --load-forearm KG on the forearm
-  --parameter-set F    plant parameters from an SSP parameter set (.ssv): the hidden arm; names as
-                       in the plant FMU, optionally prefixed by a component (`plant.valve.time_constant`)
-";
-
-/// Parsed command line of `pamsim rig`.
-#[derive(Debug, Clone)]
-pub struct CliOptions {
-    /// The emulator.
-    pub emulator: EmulatorOptions,
-    /// Stop after this long (None: run until killed).
-    pub duration: Option<Duration>,
-}
-
-fn number<T: std::str::FromStr>(flag: &str, value: Option<&String>) -> Result<T, String> {
-    let value = value.ok_or_else(|| format!("{flag} needs a value"))?;
-    value
-        .parse()
-        .map_err(|_| format!("{flag}: `{value}` is not a valid number"))
-}
-
-fn probability(flag: &str, value: Option<&String>) -> Result<f64, String> {
-    let p: f64 = number(flag, value)?;
-    if (0.0..=1.0).contains(&p) {
-        Ok(p)
-    } else {
-        Err(format!("{flag}: {p} is not a probability in 0..1"))
-    }
-}
-
 /// Applies an SSP parameter set (`.ssv`) to the plant parameters. A name is looked up as it is,
 /// then without its first dotted part (the component name of an SSP, e.g. `plant.`).
 pub fn apply_parameter_set(
@@ -510,127 +463,6 @@ pub fn apply_parameter_set(
         }
     }
     Ok(())
-}
-
-/// Parses the arguments of `pamsim rig` (without the `rig`).
-pub fn parse_args(args: &[String]) -> Result<CliOptions, String> {
-    let mut o = EmulatorOptions {
-        bind: SocketAddr::from(([127, 0, 0, 1], DEFAULT_PORT)),
-        ..Default::default()
-    };
-    o.faults.seed = 1;
-    let mut duration = None;
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        match flag.as_str() {
-            "--bind" => {
-                let v = it.next().ok_or("--bind needs ADDR:PORT")?;
-                o.bind = v
-                    .parse()
-                    .map_err(|_| format!("--bind: `{v}` is not ADDR:PORT"))?;
-            }
-            "--mode" => {
-                o.op_modes = match it.next().map(String::as_str) {
-                    Some("nrt") => vec![OpMode::NRT],
-                    Some("srt") => vec![OpMode::SRT],
-                    Some("both") => vec![OpMode::NRT, OpMode::SRT],
-                    other => return Err(format!("--mode: {other:?} is not nrt, srt or both")),
-                }
-            }
-            "--drop" => o.faults.drop = probability(flag, it.next())?,
-            "--delay" => o.faults.delay = probability(flag, it.next())?,
-            "--delay-ms" => {
-                o.faults.max_delay = Duration::from_millis(number(flag, it.next())?);
-            }
-            "--duplicate" => o.faults.duplicate = probability(flag, it.next())?,
-            "--seed" => o.faults.seed = number(flag, it.next())?,
-            "--dcpx" => o.dcpx = Some(it.next().ok_or("--dcpx needs a file")?.into()),
-            "--watchdog-ms" => {
-                let ms: u64 = number(flag, it.next())?;
-                o.watchdog = (ms > 0).then(|| Duration::from_millis(ms));
-            }
-            "--transition-ms" => {
-                let ms: f64 = number(flag, it.next())?;
-                if !(ms.is_finite() && (0.0..=10_000.0).contains(&ms)) {
-                    return Err(format!(
-                        "--transition-ms: {ms} is not a time in 0..=10000 ms"
-                    ));
-                }
-                o.transition = Duration::from_secs_f64(ms / 1000.0);
-            }
-            "--allow" => {
-                let v = it.next().ok_or("--allow needs IP or IP:PORT")?;
-                o.allow = Some(
-                    AllowedMaster::parse(v)
-                        .ok_or_else(|| format!("--allow: `{v}` is not IP or IP:PORT"))?,
-                );
-            }
-            "--uuid" => {
-                let v = it.next().ok_or("--uuid needs a UUID")?;
-                o.uuid = Uuid::parse(v).ok_or_else(|| format!("--uuid: `{v}` is not a UUID"))?;
-            }
-            "--load-upper-arm" => o.plant.load_upper_arm_kg = number(flag, it.next())?,
-            "--load-forearm" => o.plant.load_forearm_kg = number(flag, it.next())?,
-            "--parameter-set" => {
-                let path = it.next().ok_or("--parameter-set needs an .ssv file")?;
-                apply_parameter_set(&mut o.plant, std::path::Path::new(path))?;
-            }
-            "--duration" => {
-                let s: f64 = number(flag, it.next())?;
-                if !(s.is_finite() && s >= 0.0) {
-                    return Err(format!("--duration: {s} is not a time in s"));
-                }
-                duration = Some(Duration::from_secs_f64(s));
-            }
-            other => return Err(format!("unknown argument `{other}`")),
-        }
-    }
-    if o.faults.delay > 0.0 && o.faults.max_delay.is_zero() {
-        return Err("--delay P needs --delay-ms MAX".into());
-    }
-    o.plant.validate().map_err(|e| format!("plant: {e}"))?;
-    Ok(CliOptions {
-        emulator: o,
-        duration,
-    })
-}
-
-/// `pamsim rig ARGS...`: exit 0 after --duration, 2 on a usage error, 1 when the slave cannot start.
-pub fn run_cli(args: &[String]) -> ExitCode {
-    if args.iter().any(|a| a == "--help" || a == "-h") {
-        print!("{USAGE}");
-        return ExitCode::SUCCESS;
-    }
-    let options = match parse_args(args) {
-        Ok(o) => o,
-        Err(message) => {
-            eprintln!("pamsim rig: {message}\n\n{USAGE}");
-            return ExitCode::from(2);
-        }
-    };
-    let dcpx = options.emulator.dcpx.clone();
-    let handle = match Emulator::start(options.emulator) {
-        Ok(h) => h,
-        Err(e) => {
-            eprintln!("pamsim rig: {e}");
-            return ExitCode::from(1);
-        }
-    };
-    println!("listening on {}", handle.local_addr());
-    if let Some(path) = dcpx {
-        println!("wrote {}", path.display());
-    }
-    // Line-buffered stdout may sit in a pipe: flush so that a parent sees the address now.
-    use std::io::Write;
-    let _ = std::io::stdout().flush();
-    match options.duration {
-        Some(d) => std::thread::sleep(d),
-        None => loop {
-            std::thread::sleep(Duration::from_secs(3600));
-        },
-    }
-    drop(handle);
-    ExitCode::SUCCESS
 }
 
 #[cfg(test)]
@@ -718,43 +550,5 @@ mod tests {
         arm.set_input(0, 6.0).unwrap();
         arm.do_step(10, 0.001).unwrap();
         assert_eq!(arm.status().lock().unwrap().valve_u[0], 6.0);
-    }
-
-    #[test]
-    fn cli_arguments() {
-        let args: Vec<String> = "--bind 127.0.0.1:0 --mode nrt --drop 0.05 --delay-ms 5 --delay 0.05 --duplicate 0.02 --seed 7 --watchdog-ms 300 --load-forearm 1.5"
-            .split(' ')
-            .map(String::from)
-            .collect();
-        let o = parse_args(&args).unwrap();
-        assert_eq!(o.emulator.op_modes, vec![OpMode::NRT]);
-        assert_eq!(o.emulator.faults.seed, 7);
-        assert_eq!(o.emulator.watchdog, Some(Duration::from_millis(300)));
-        assert_eq!(o.emulator.plant.load_forearm_kg, 1.5);
-        assert_eq!(o.emulator.transition, dcp::DEFAULT_TRANSITION);
-        assert_eq!(o.emulator.allow, None);
-        let args: Vec<String> = "--transition-ms 7.5 --allow 10.0.0.2"
-            .split(' ')
-            .map(String::from)
-            .collect();
-        let o = parse_args(&args).unwrap();
-        assert_eq!(o.emulator.transition, Duration::from_micros(7500));
-        assert_eq!(
-            o.emulator.allow,
-            Some(AllowedMaster::Ip("10.0.0.2".parse().unwrap()))
-        );
-        let o = parse_args(&["--allow".into(), "10.0.0.2:4000".into()]).unwrap();
-        assert_eq!(
-            o.emulator.allow,
-            Some(AllowedMaster::Socket("10.0.0.2:4000".parse().unwrap()))
-        );
-        for bad in [["--allow", "rig.local"], ["--transition-ms", "-1"]] {
-            let args: Vec<String> = bad.iter().map(|s| s.to_string()).collect();
-            let e = parse_args(&args).unwrap_err();
-            assert!(e.contains(bad[1]), "{e}");
-        }
-        assert!(parse_args(&["--drop".into(), "2".into()]).is_err());
-        assert!(parse_args(&["--delay".into(), "0.1".into()]).is_err());
-        assert!(parse_args(&["--what".into()]).is_err());
     }
 }
