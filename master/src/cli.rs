@@ -16,7 +16,7 @@ use crate::simulation::{
 };
 use crate::sweep::{
     Shard, SweepOptions, SweepParameter, merge_summaries, run_csv_name, run_sweep_with, shard_line,
-    summary_header, summary_line,
+    summary_header, summary_line, sweep_fingerprint,
 };
 use crate::system::{SspWriter, SystemFile};
 use crate::{Error, Result};
@@ -699,7 +699,11 @@ fn sweep_command(args: SweepArgs) -> Result<i32> {
     )?;
     let mut summary = String::new();
     if let Some(shard) = args.shard {
-        summary.push_str(&shard_line(shard, total));
+        let read = |path: &Path| std::fs::read(path).map_err(|e| Error::io(path, e));
+        let input = args.run.input.as_deref().map(read).transpose()?;
+        let fingerprint =
+            sweep_fingerprint(&read(&system)?, input.as_deref(), &options, &args.sweep);
+        summary.push_str(&shard_line(shard, total, &fingerprint));
     }
     summary.push_str(&summary_header(&args.sweep));
     let mut failed = 0;

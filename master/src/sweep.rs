@@ -347,19 +347,71 @@ pub fn summary_line(run: &SweepRun) -> String {
     }
 }
 
-/// The first line of a shard's summary: which shard and how many runs the whole sweep has.
-pub fn shard_line(shard: Shard, total_runs: usize) -> String {
+/// What makes two shards parts of one sweep: a SHA-256 (first 16 hex digits) of the system file's
+/// bytes, the input CSV's bytes, every run option that changes a result (algorithm, start, stop and
+/// step time, decimation, the `--set` and parameter-set values in order) and the swept parameters.
+/// Paths, jobs, progress and the shard itself are left out, so every shard of one command computes
+/// the same fingerprint on any machine.
+pub fn sweep_fingerprint(
+    system: &[u8],
+    input: Option<&[u8]>,
+    options: &RunOptions,
+    parameters: &[SweepParameter],
+) -> String {
+    use sha2::{Digest, Sha256};
+    let mut hash = Sha256::new();
+    let mut field = |name: &str, bytes: &[u8]| {
+        hash.update(name.as_bytes());
+        hash.update((bytes.len() as u64).to_le_bytes());
+        hash.update(bytes);
+    };
+    field("system", system);
+    field("input", input.unwrap_or(b"-"));
+    field("algorithm", format!("{:?}", options.algorithm).as_bytes());
+    for (name, time) in [
+        ("start", options.start_time),
+        ("stop", options.stop_time),
+        ("step", options.step_size),
+    ] {
+        field(name, &time.map_or(u64::MAX, f64::to_bits).to_le_bytes());
+    }
+    field("decimation", &(options.decimation as u64).to_le_bytes());
+    for (name, value) in &options.parameters {
+        field("set", name.as_bytes());
+        field("=", value.as_bytes());
+    }
+    for parameter in parameters {
+        field("sweep", parameter.name.as_bytes());
+        for value in &parameter.values {
+            field("value", value.as_bytes());
+        }
+    }
+    let digest = hash.finalize();
+    digest[..8].iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// The first line of a shard's summary: which shard, how many runs the whole sweep has and the
+/// sweep's [`sweep_fingerprint`].
+pub fn shard_line(shard: Shard, total_runs: usize, fingerprint: &str) -> String {
     format!(
-        "# pamsim sweep shard {}/{} of {total_runs} runs\n",
+        "# pamsim sweep shard {}/{} of {total_runs} runs, sweep {fingerprint}\n",
         shard.index, shard.count
     )
 }
 
-fn parse_shard_line(line: &str) -> Option<(Shard, usize)> {
+fn parse_shard_line(line: &str) -> Option<(Shard, usize, String)> {
     let rest = line.strip_prefix("# pamsim sweep shard ")?;
     let (shard, rest) = rest.split_once(" of ")?;
-    let total = rest.strip_suffix(" runs")?.trim().parse().ok()?;
-    Some((shard.parse().ok()?, total))
+    let (runs, fingerprint) = rest.split_once(" runs, sweep ")?;
+    let fingerprint = fingerprint.trim();
+    if fingerprint.is_empty() || !fingerprint.bytes().all(|b| b.is_ascii_hexdigit()) {
+        return None;
+    }
+    Some((
+        shard.parse().ok()?,
+        runs.trim().parse().ok()?,
+        fingerprint.to_string(),
+    ))
 }
 
 /// Joins shard summaries (any order) into the summary of the unsharded sweep: checks that they
@@ -371,6 +423,7 @@ pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
     }
     let mut header: Option<(String, PathBuf)> = None;
     let mut plan: Option<(usize, usize)> = None;
+    let mut sweep: Option<(String, PathBuf)> = None;
     let mut seen_shards = Vec::new();
     let mut lines: Vec<(usize, String, PathBuf)> = Vec::new();
     for path in summaries {
@@ -378,12 +431,25 @@ pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
         let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
         let mut rows = text.split_inclusive('\n');
         let first = rows.next().unwrap_or("");
-        let (shard, total) = parse_shard_line(first.trim_end()).ok_or_else(|| {
+        let (shard, total, fingerprint) = parse_shard_line(first.trim_end()).ok_or_else(|| {
             bad(
-                "not a shard summary (its first line is not `# pamsim sweep shard I/N of R runs`)"
+                "not a shard summary (its first line is not `# pamsim sweep shard I/N of R runs, sweep F`)"
                     .into(),
             )
         })?;
+        match &sweep {
+            None => sweep = Some((fingerprint, path.clone())),
+            Some((expected, from)) if *expected != fingerprint => {
+                return Err(bad(format!(
+                    "shard {}/{} is of another sweep than {} (sweep {fingerprint}, not {expected}): \
+                     the system file, the input CSV, a run option or a --set differs",
+                    shard.index,
+                    shard.count,
+                    from.display()
+                )));
+            }
+            Some(_) => {}
+        }
         match plan {
             None => plan = Some((shard.count, total)),
             Some((count, runs)) if count != shard.count || runs != total => {
@@ -477,4 +543,63 @@ pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
         merged.push_str(&line);
     }
     Ok(merged)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fingerprint_sees_what_changes_a_result_and_nothing_else() {
+        let sweep = vec![SweepParameter::parse("gain.k=1,2").unwrap()];
+        let options = RunOptions {
+            stop_time: Some(1.0),
+            parameters: vec![("integrator.x0".into(), "1".into())],
+            ..RunOptions::default()
+        };
+        let base = sweep_fingerprint(b"ssp", None, &options, &sweep);
+        assert_eq!(base.len(), 16);
+        let quiet = RunOptions {
+            progress: !options.progress,
+            logging_on: !options.logging_on,
+            ..options.clone()
+        };
+        assert_eq!(sweep_fingerprint(b"ssp", None, &quiet, &sweep), base);
+        let changed = [
+            sweep_fingerprint(b"ssq", None, &options, &sweep),
+            sweep_fingerprint(b"ssp", Some(b""), &options, &sweep),
+            sweep_fingerprint(
+                b"ssp",
+                None,
+                &RunOptions {
+                    stop_time: Some(2.0),
+                    ..options.clone()
+                },
+                &sweep,
+            ),
+            sweep_fingerprint(
+                b"ssp",
+                None,
+                &RunOptions {
+                    parameters: vec![("integrator.x0".into(), "2".into())],
+                    ..options.clone()
+                },
+                &sweep,
+            ),
+            sweep_fingerprint(
+                b"ssp",
+                None,
+                &options,
+                &[SweepParameter::parse("gain.k=1,3").unwrap()],
+            ),
+        ];
+        for (k, fingerprint) in changed.iter().enumerate() {
+            assert_ne!(*fingerprint, base, "change {k}");
+        }
+        let line = shard_line("2/3".parse().unwrap(), 8, &base);
+        let (shard, runs, fingerprint) = parse_shard_line(line.trim_end()).unwrap();
+        assert_eq!((shard.index, shard.count, runs), (2, 3, 8));
+        assert_eq!(fingerprint, base);
+        assert!(parse_shard_line("# pamsim sweep shard 2/3 of 8 runs").is_none());
+    }
 }

@@ -360,7 +360,7 @@ fn three_shards_merged_equal_the_unsharded_sweep_byte_for_byte() {
     for dir in [&whole, &sharded] {
         let _ = std::fs::remove_dir_all(dir);
     }
-    let sweep = |dir: &std::path::Path, shard: Option<&str>| {
+    let sweep_with = |dir: &std::path::Path, shard: Option<&str>, extra: &[&str]| {
         let mut args = vec![
             "sweep".to_string(),
             ssp.display().to_string(),
@@ -376,10 +376,12 @@ fn three_shards_merged_equal_the_unsharded_sweep_byte_for_byte() {
         if let Some(shard) = shard {
             args.extend(["--shard".to_string(), shard.to_string()]);
         }
+        args.extend(extra.iter().map(|a| a.to_string()));
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let (code, out, err) = pamsim(&args);
         assert_eq!(code, 0, "{shard:?}: {out}{err}");
     };
+    let sweep = |dir: &std::path::Path, shard: Option<&str>| sweep_with(dir, shard, &[]);
     sweep(&whole, None);
     for shard in ["2/3", "3/3", "1/3"] {
         sweep(&sharded, Some(shard));
@@ -428,6 +430,28 @@ fn three_shards_merged_equal_the_unsharded_sweep_byte_for_byte() {
     ]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("shard(s) 3/3 missing"), "{err}");
+    // A shard of the same plan but with another --set is of another sweep: refused, by name.
+    let other = out_dir().join("cli-shards-other");
+    let _ = std::fs::remove_dir_all(&other);
+    sweep_with(&other, Some("3/3"), &["--set", "integrator.x0=3"]);
+    let foreign = other.join("summary-3-of-3.csv");
+    let (code, _, err) = pamsim(&[
+        "sweep",
+        "merge",
+        &shards[0],
+        &shards[1],
+        foreign.to_str().unwrap(),
+        "--out",
+        sharded.join("mixed.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("summary-3-of-3.csv")
+            && err.contains("another sweep")
+            && err.contains("--set"),
+        "{err}"
+    );
+    assert!(!sharded.join("mixed.csv").exists());
     let (code, _, err) = pamsim(&[
         "sweep",
         ssp.to_str().unwrap(),
