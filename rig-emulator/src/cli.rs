@@ -76,37 +76,29 @@ enum Mode {
     Both,
 }
 
-fn probability(text: &str) -> Result<f64, String> {
-    let p: f64 = text
+/// A number in `range`; a refusal names the value and says what the range means (`limit`).
+fn number_in(text: &str, range: std::ops::RangeInclusive<f64>, limit: &str) -> Result<f64, String> {
+    let value: f64 = text
         .parse()
         .map_err(|_| format!("`{text}` is not a number"))?;
-    if (0.0..=1.0).contains(&p) {
-        Ok(p)
+    if range.contains(&value) {
+        Ok(value)
     } else {
-        Err(format!("{p} is not a probability in 0..=1"))
+        Err(format!("{value} is not {limit}"))
     }
+}
+
+fn probability(text: &str) -> Result<f64, String> {
+    number_in(text, 0.0..=1.0, "a probability in 0..=1")
 }
 
 fn transition_ms(text: &str) -> Result<f64, String> {
-    let ms: f64 = text
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number"))?;
-    if ms.is_finite() && (0.0..=10_000.0).contains(&ms) {
-        Ok(ms)
-    } else {
-        Err(format!("{ms} is not a time in 0..=10000 ms"))
-    }
+    number_in(text, 0.0..=10_000.0, "a time in 0..=10000 ms")
 }
 
 fn duration_s(text: &str) -> Result<f64, String> {
-    let s: f64 = text
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number"))?;
-    if s.is_finite() && s >= 0.0 {
-        Ok(s)
-    } else {
-        Err(format!("{s} is not a time >= 0 s"))
-    }
+    // Finite: Duration::from_secs_f64 refuses more than about 5.8e11 years.
+    number_in(text, 0.0..=1e15, "a time >= 0 s (at most 1e15 s)")
 }
 
 fn allowed_master(text: &str) -> Result<AllowedMaster, String> {
