@@ -2,6 +2,7 @@
 
 mod integrator;
 mod model;
+mod rosenbrock;
 
 use crate::disturbances::{Disturbances, supply_mass_flow};
 use crate::dynamics::{kinetic_energy, potential_energy};
@@ -13,8 +14,8 @@ use crate::pneumatics::{
 };
 use crate::sensors::{SplitMix64, encoder_reading};
 use crate::{AXES, ParameterError, PlantError, PlantParameters};
-use integrator::{HeldInputs, SpoolLag, advance_adaptive, advance_fixed_rk4};
-pub use integrator::{Integrator, IntegratorStats, SolverSettings, StepControl};
+use integrator::{HeldInputs, SpoolLag, advance_adaptive, advance_fixed_rk4, advance_stiff};
+pub use integrator::{Integrator, IntegratorStats, SolverSettings, StepControl, StiffMemory};
 use model::{
     ANGLE, AxisForces, HYSTERESIS_A, HYSTERESIS_B, Model, PRESSURE_A, PRESSURE_B, VELOCITY, Vector,
 };
@@ -274,6 +275,9 @@ pub struct Plant {
     substep_limit_s: f64,
     solver: SolverSettings,
     step_control: StepControl,
+    /// The Jacobian of the Rosenbrock-W steps taken while a joint rests in an end stop (README
+    /// "Integrator"); None outside contact. Saved: it shapes the steps.
+    stiff: Option<StiffMemory>,
     /// External joint torque added to the right-hand side (disturbances), N·m; held until changed.
     external_torque_n_m: [f64; AXES],
     /// The non-repeatable disturbances (`crate::disturbances`), saved with the state.
@@ -325,6 +329,7 @@ impl Plant {
             ..SolverSettings::default()
         };
         plant.step_control = StepControl::default();
+        plant.stiff = None;
         plant.end_rate = None;
         Ok(plant)
     }
@@ -379,6 +384,7 @@ impl Plant {
             substep_limit_s,
             solver: SolverSettings::default(),
             step_control: StepControl::default(),
+            stiff: None,
             external_torque_n_m: [0.0; AXES],
             disturbances,
             model: Some(m),
@@ -426,6 +432,7 @@ impl Plant {
     /// moves the supply pressure once per `advance`).
     fn parameters_changed(&mut self) {
         self.model = Some(model_with_drift(&self.params, &self.disturbances));
+        self.stiff = None;
         self.end_rate = None;
     }
 
@@ -440,6 +447,7 @@ impl Plant {
         settings.validate()?;
         self.solver = settings;
         self.step_control = StepControl::default();
+        self.stiff = None;
         self.end_rate = None;
         Ok(())
     }
@@ -547,7 +555,38 @@ impl Plant {
             .as_ref()
             .filter(|(_, k)| reusable && *k == key)
             .map(|(rate, _)| rate);
+        let mut stiff = None;
         let (y, spool_end, control, end_rate) = match self.solver.integrator {
+            Integrator::Adaptive if m.in_contact(&y) => {
+                // A joint rests in (or strikes) an end stop at the start of the call: linearly implicit
+                // steps with the kept Jacobian (README "Integrator").
+                let mut control = self.step_control;
+                // Taken, not cloned (a Jacobian and its LU, 9 kB); put back as it was on an error.
+                stiff = self.stiff.take();
+                let result = advance_stiff(
+                    &m,
+                    &self.solver,
+                    (&mut control, &mut self.stats, &mut stiff),
+                    &y,
+                    start_rate,
+                    &HeldInputs {
+                        spool,
+                        external_n_m: external,
+                    },
+                    dt,
+                );
+                let y = match result {
+                    Ok(y) => y,
+                    Err(step_s) => {
+                        self.stiff = stiff;
+                        return Err(PlantError::StepSizeUnderflow {
+                            time: self.time,
+                            step_s,
+                        });
+                    }
+                };
+                (y, spool.at(dt), control, None)
+            }
             Integrator::Adaptive => {
                 let mut control = self.step_control;
                 let (y, rate) = advance_adaptive(
@@ -582,6 +621,9 @@ impl Plant {
         };
         let s = State::from_vector(&y, spool_end);
         if !s.is_finite() {
+            // (Unreachable for the error-controlled integrators: a step with a non-finite value is
+            // rejected. Their memory is kept as it is.)
+            self.stiff = stiff;
             return Err(PlantError::Diverged { time: self.time });
         }
         if Disturbances::needs_supply_flow(&self.params) {
@@ -598,6 +640,7 @@ impl Plant {
         self.model = Some(model);
         self.state = s;
         self.step_control = control;
+        self.stiff = stiff;
         self.end_rate = end_rate;
         self.time += dt;
         self.sample_sensors();

@@ -245,6 +245,13 @@ impl Model {
         })
     }
 
+    /// Whether state component `k` is constant and enters no rate (axis 1's muscle-b pressure and
+    /// Bouc-Wen state: it has no muscle b; every Bouc-Wen state with the hysteresis off): the Jacobian's
+    /// column and row k are zero.
+    pub fn is_constant_component(&self, k: usize) -> bool {
+        k == PRESSURE_B || k == HYSTERESIS_B || (!self.hysteresis && k >= HYSTERESIS_A)
+    }
+
     /// Signed ISO 6358 mass flow from `p_from` to `p_to` through `conductance`, kg/s
     /// (`pneumatics::valve_mass_flow` with ρ₀√(T₀/T) cached; Eqs. 34-35 replaced).
     fn mass_flow(&self, conductance: f64, p_from: f64, p_to: f64) -> f64 {
