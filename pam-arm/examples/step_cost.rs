@@ -1,7 +1,8 @@
 //! CPU time per 10 ms communication step of the plant (issue 12, item 1), measured as this thread's time
 //! on the CPU (`CLOCK_THREAD_CPUTIME_ID`, so a loaded machine does not inflate it as it does a wall clock),
 //! at rest and over the demo's first closed-loop trial; `--accuracy` adds the angle error against the
-//! reference RK4 at h/100 on the valve step, the end-stop contact and the trial (~1 min).
+//! reference RK4 at h/100 on the valve step, the end-stop contact, resting in an end stop and the trial
+//! (~1 min).
 //!
 //! `cargo run --release -p pam-arm --example step_cost [-- --accuracy]`
 use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
@@ -85,7 +86,9 @@ fn main() {
         ("valves centred (5 V), 600 s", &centred, 1),
     ] {
         let (us, evaluations) = cost(&start, inputs, repeats);
-        println!("| {case} | adaptive DP5(4) | {us:.2} | {evaluations:.2} |");
+        println!(
+            "| {case} | adaptive (DP5, ROS34PW2 resting in a stop) | {us:.2} | {evaluations:.2} |"
+        );
         let rk4_inputs = &inputs[..inputs.len().min(3000)];
         let (us, _) = cost(&rk4, rk4_inputs, 1);
         println!("| {case} | reference RK4 (h = 0.49 ms) | {us:.1} | 84 |");
@@ -109,6 +112,15 @@ fn main() {
         u[3] = 10.0;
         let error = max_error(&stop, &stop_params, &vec![u; 100]);
         println!("| end-stop contact (axes 3-4 driven into the upper stops), 1 s | {error:.2e} |");
+        let resting_params = PlantParameters {
+            initial_angles_rad: [43.0_f64, 33.0, 17.5, 79.0].map(f64::to_radians),
+            ..PlantParameters::default()
+        };
+        let resting = Plant::new(resting_params.clone()).unwrap();
+        let error = max_error(&resting, &resting_params, &vec![[5.0; AXES]; 300]);
+        println!(
+            "| resting in an end stop (valves at 5 V, axis 1 into its upper stop), 3 s | {error:.2e} |"
+        );
         let error = max_error(&start, &demo, &trial);
         println!("| demo's first trial, 30 s closed loop (inputs replayed) | {error:.2e} |");
     }

@@ -14,7 +14,9 @@ use crate::pneumatics::{
 };
 use crate::sensors::{SplitMix64, encoder_reading};
 use crate::{AXES, ParameterError, PlantError, PlantParameters};
-use integrator::{HeldInputs, SpoolLag, advance_adaptive, advance_fixed_rk4, advance_stiff};
+use integrator::{
+    HeldInputs, STIFF_MIN_STEP_S, SpoolLag, advance_adaptive, advance_fixed_rk4, advance_stiff,
+};
 pub use integrator::{Integrator, IntegratorStats, SolverSettings, StepControl, StiffMemory};
 use model::{
     ANGLE, AxisForces, HYSTERESIS_A, HYSTERESIS_B, Model, PRESSURE_A, PRESSURE_B, VELOCITY, Vector,
@@ -557,9 +559,11 @@ impl Plant {
             .map(|(rate, _)| rate);
         let mut stiff = None;
         let (y, spool_end, control, end_rate) = match self.solver.integrator {
-            Integrator::Adaptive if m.in_contact(&y) => {
-                // A joint rests in (or strikes) an end stop at the start of the call: linearly implicit
-                // steps with the kept Jacobian (README "Integrator").
+            Integrator::Adaptive
+                if m.in_contact(&y) && self.step_control.next_step_s >= STIFF_MIN_STEP_S =>
+            {
+                // A joint rests in an end stop at the start of the call and the steps are long (not a
+                // strike): linearly implicit steps with the kept Jacobian (README "Integrator").
                 let mut control = self.step_control;
                 // Taken, not cloned (a Jacobian and its LU, 9 kB); put back as it was on an error.
                 stiff = self.stiff.take();

@@ -379,6 +379,12 @@ pub(super) fn advance_adaptive(
     Ok((y, k1))
 }
 
+/// The Rosenbrock-W steps take over a call that starts in an end stop only when the step the controller
+/// proposes is at least this long, s. While a joint strikes a stop and bounces, the steps are short for
+/// accuracy (0.2-0.5 ms) and DP5's order 5 needs fewer evaluations than ROS34PW2's order 3; once it rests
+/// there, DP5 is held near its stability bound by the stop's mode (≈ 3 ms on the forearm axes, 5 ms on
+/// axis 1) and the implicit steps grow to the whole communication step.
+pub(super) const STIFF_MIN_STEP_S: f64 = 2e-3;
 /// Accepted Rosenbrock steps after which the Jacobian is taken again (1 s of resting in a stop at 10 ms).
 const JACOBIAN_REFRESH_STEPS: u32 = 100;
 /// A proposed step up to this factor longer than the current one keeps the current one (and its LU).

@@ -333,6 +333,73 @@ fn integrator_matches_a_tight_reference_on_end_stop_contact() {
     );
 }
 
+/// `pamsim run` of the plant FMU, shortened: the valves centred at 5 V, axis 1 (started 2° below its
+/// upper stop) rises into the stop within 1 s and rests there.
+fn resting_in_an_end_stop() -> (PlantParameters, [f64; AXES]) {
+    let params = PlantParameters {
+        initial_angles_rad: [43.0_f64, 33.0, 17.5, 79.0].map(f64::to_radians),
+        ..PlantParameters::default()
+    };
+    (params, [5.0; AXES])
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "100× finer reference: run with --release")]
+fn integrator_matches_a_tight_reference_resting_in_an_end_stop() {
+    let (params, u) = resting_in_an_end_stop();
+    let error = error_against_reference(&params, u, 3.0, 100.0);
+    assert!(
+        error < ANGLE_ERROR_LIMIT_RAD,
+        "max angle difference {error} rad"
+    );
+}
+
+#[test]
+fn resting_in_an_end_stop_takes_linearly_implicit_steps() {
+    let (params, u) = resting_in_an_end_stop();
+    let mut plant = Plant::new(params.clone()).unwrap();
+    run(&mut plant, u, 1.5, |_| {});
+    assert!(plant.outputs().joint_angle_rad[0] > params.angle_max_rad[0]);
+    assert!(plant.stiff.is_some(), "a Jacobian is kept in contact");
+    let before = plant.integrator_stats();
+    run(&mut plant, u, 2.0, |_| {});
+    let after = plant.integrator_stats();
+    // DP5 needed 12 evaluations per 10 ms here (two 5 ms steps, stability-bound); ROS34PW2 takes one
+    // 10 ms step of 4, plus a Jacobian of 15 evaluations every 100 steps.
+    let per_step = (after.evaluations - before.evaluations) as f64 / 200.0;
+    assert!(per_step < 4.5, "{per_step} evaluations per 10 ms");
+    assert_eq!(after.rejected, before.rejected, "no rejected step at rest");
+    // Leaving contact drops the Jacobian: the next call in free motion is DP5 again.
+    plant.advance([0.0; AXES], 0.5).unwrap();
+    assert!(plant.outputs().joint_angle_rad[0] < params.angle_max_rad[0]);
+    plant.advance([0.0; AXES], 0.01).unwrap();
+    assert!(plant.stiff.is_none());
+}
+
+#[test]
+fn jacobian_in_contact_is_saved_and_restored() {
+    // The kept Jacobian shapes the steps: a plant restored in contact (its LU cache not saved, rebuilt
+    // from the Jacobian) takes the same steps bit for bit, across a refresh of the Jacobian (every 100
+    // accepted steps).
+    let (params, u) = resting_in_an_end_stop();
+    let mut plant = Plant::new(params).unwrap();
+    run(&mut plant, u, 1.2, |_| {});
+    assert!(plant.stiff.is_some());
+    let json = serde_json::to_string(&plant).unwrap();
+    let mut copy: Plant = serde_json::from_str(&json).unwrap();
+    assert_eq!(copy.stiff, plant.stiff);
+    let mut clone = plant.clone();
+    for _ in 0..150 {
+        for p in [&mut plant, &mut copy, &mut clone] {
+            p.advance(u, HOLD_STEP_S).unwrap();
+        }
+        let bits = plant.state.vector().map(f64::to_bits);
+        assert_eq!(bits, copy.state.vector().map(f64::to_bits));
+        assert_eq!(bits, clone.state.vector().map(f64::to_bits));
+    }
+    assert_eq!(copy.stiff, plant.stiff);
+}
+
 /// Regression (merge of the adaptive integrator with the disturbances): the rate saved at the end of one
 /// `advance` (first-same-as-last) must not be reused when the wearer's torque, the supply ripple or the
 /// drift change the right-hand side for the next call.
