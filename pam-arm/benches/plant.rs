@@ -5,6 +5,9 @@
 //! * `closed loop`: the valve inputs of the demo's first trial (default robust ILC on rehabilitation
 //!   trajectory 1, 3000 samples of 10 ms, recorded once in closed loop), replayed one step per iteration
 //!   (the plant restarts from rest after the 3000th), `outputs()` read after each step as a master does.
+//! * `resting in an end stop`: the valves centred at 5 V (as `pamsim run dist/pam_arm_plant.fmu`), axis 1
+//!   started 2° below its upper stop and advanced 1.5 s until it rests in it, then one step per iteration
+//!   (the Rosenbrock-W path of the integrator, README "Integrator").
 //! * `reference`: the same closed-loop replay with the fixed-step RK4 at its stability bound (the former
 //!   integrator; the accuracy reference at h/100 is the same code with 100× more substeps).
 //!
@@ -125,6 +128,25 @@ fn one_step(c: &mut Criterion<ThreadCpuTime>) {
             })
         });
     }
+    let mut resting = Plant::new(PlantParameters {
+        initial_angles_rad: [43.0_f64, 33.0, 17.5, 79.0].map(f64::to_radians),
+        ..PlantParameters::default()
+    })
+    .expect("valid parameters");
+    let centred = [5.0; AXES];
+    for _ in 0..150 {
+        resting.advance(centred, STEP_S).expect("finite");
+    }
+    assert!(resting.outputs().joint_angle_rad[0] > resting.parameters().angle_max_rad[0]);
+    c.bench_function(
+        "plant: one 10 ms step resting in an end stop (adaptive)",
+        |b| {
+            b.iter(|| {
+                resting.advance(black_box(centred), STEP_S).expect("finite");
+                black_box(resting.outputs())
+            })
+        },
+    );
     let (start, inputs) = recorded_first_trial();
     replay_steps(
         c,
