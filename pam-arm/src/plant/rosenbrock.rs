@@ -103,23 +103,25 @@ impl Transformed {
     }
 }
 
-/// LU factors (partial pivoting) of W = I/(hγ) − T restricted to its *active* components: those whose
-/// row or column of T is not all zero. An inactive component k has W's row and column eₖ/(hγ) (e.g. the
-/// Bouc-Wen states with the hysteresis off), so its stage value is hγ times its right-hand side.
+/// W⁻¹ for W = I/(hγ) − T, restricted to its *active* components: those whose row or column of T is
+/// not all zero. An inactive component k has W's row and column eₖ/(hγ) (e.g. the Bouc-Wen states with
+/// the hysteresis off), so its stage value is hγ times its right-hand side. The inverse comes from an LU
+/// factorization with partial pivoting, once per Jacobian and step size; each of the four solves of a
+/// step is then one matrix-vector product, column by column (independent lanes, no reduction: the
+/// compiler vectorizes it, and the order of the additions is fixed).
 #[derive(Clone, Debug)]
 pub(super) struct Factors<const D: usize> {
     /// The step h the factors are for.
     pub step_s: f64,
     active: [usize; D],
     n: usize,
-    /// L (unit, below the diagonal) and U of the permuted active block, n × n in the top-left corner.
-    lu: [[f64; D]; D],
-    pivot: [usize; D],
+    /// Column s of W⁻¹ (active block, n × n in the top-left corner) is `inverse_columns[s]`.
+    inverse_columns: [[f64; D]; D],
     h_gamma: f64,
 }
 
 impl<const D: usize> Factors<D> {
-    /// Factors of I/(hγ) − T for step `h`, or None if a pivot is zero or not finite.
+    /// W⁻¹ for step `h`, or None if a pivot is zero or not finite.
     #[allow(clippy::needless_range_loop)]
     pub fn new(jacobian: &[[f64; D]; D], h: f64) -> Option<Self> {
         let h_gamma = h * GAMMA;
@@ -167,44 +169,55 @@ impl<const D: usize> Factors<D> {
                 }
             }
         }
+        // W⁻¹ column by column: solve L U x = P e_s.
+        let mut inverse_columns = [[0.0; D]; D];
+        for (s, column) in inverse_columns.iter_mut().enumerate().take(n) {
+            let mut z = [0.0; D];
+            z[s] = 1.0;
+            for col in 0..n {
+                z.swap(col, pivot[col]);
+            }
+            for r in 0..n {
+                let mut sum = z[r];
+                for q in 0..r {
+                    sum -= lu[r][q] * z[q];
+                }
+                z[r] = sum;
+            }
+            for r in (0..n).rev() {
+                let mut sum = z[r];
+                for q in r + 1..n {
+                    sum -= lu[r][q] * z[q];
+                }
+                z[r] = sum / lu[r][r];
+            }
+            *column = z;
+        }
+        if inverse_columns.iter().flatten().any(|v| !v.is_finite()) {
+            return None;
+        }
         Some(Self {
             step_s: h,
             active,
             n,
-            lu,
-            pivot,
+            inverse_columns,
             h_gamma,
         })
     }
 
     /// x with W x = b.
-    #[allow(clippy::needless_range_loop)]
     pub fn solve(&self, b: &[f64; D]) -> [f64; D] {
         let mut x: [f64; D] = std::array::from_fn(|k| self.h_gamma * b[k]);
         let n = self.n;
         let mut z = [0.0; D];
-        for r in 0..n {
-            z[r] = b[self.active[r]];
-        }
-        for col in 0..n {
-            z.swap(col, self.pivot[col]);
-        }
-        for r in 0..n {
-            let mut sum = z[r];
-            for s in 0..r {
-                sum -= self.lu[r][s] * z[s];
+        for (column, &k) in self.inverse_columns[..n].iter().zip(&self.active[..n]) {
+            let weight = b[k];
+            for (zr, wr) in z[..n].iter_mut().zip(&column[..n]) {
+                *zr += wr * weight;
             }
-            z[r] = sum;
         }
-        for r in (0..n).rev() {
-            let mut sum = z[r];
-            for s in r + 1..n {
-                sum -= self.lu[r][s] * z[s];
-            }
-            z[r] = sum / self.lu[r][r];
-        }
-        for r in 0..n {
-            x[self.active[r]] = z[r];
+        for (&k, &value) in self.active[..n].iter().zip(&z[..n]) {
+            x[k] = value;
         }
         x
     }
