@@ -29,7 +29,7 @@ fn cost(start: &Plant, inputs: &[[f64; AXES]], repeats: usize) -> (f64, f64) {
     )
 }
 
-fn angles(mut plant: Plant, inputs: &[[f64; AXES]]) -> Vec<[f64; AXES]> {
+fn angles(plant: &mut Plant, inputs: &[[f64; AXES]]) -> Vec<[f64; AXES]> {
     inputs
         .iter()
         .map(|u| {
@@ -39,13 +39,18 @@ fn angles(mut plant: Plant, inputs: &[[f64; AXES]]) -> Vec<[f64; AXES]> {
         .collect()
 }
 
-fn max_error(start: &Plant, params: &PlantParameters, inputs: &[[f64; AXES]]) -> f64 {
-    let fast = angles(start.clone(), inputs);
-    let slow = angles(Plant::reference(params, 100.0).unwrap(), inputs);
-    fast.iter()
+/// The largest angle difference against RK4 at h/100, and the evaluations per step it took.
+fn max_error(start: &Plant, params: &PlantParameters, inputs: &[[f64; AXES]]) -> (f64, f64) {
+    let mut plant = start.clone();
+    let fast = angles(&mut plant, inputs);
+    let slow = angles(&mut Plant::reference(params, 100.0).unwrap(), inputs);
+    let error = fast
+        .iter()
         .zip(&slow)
         .flat_map(|(a, b)| (0..AXES).map(move |i| (a[i] - b[i]).abs()))
-        .fold(0.0, f64::max)
+        .fold(0.0, f64::max);
+    let evaluations = plant.integrator_stats().evaluations - start.integrator_stats().evaluations;
+    (error, evaluations as f64 / inputs.len() as f64)
 }
 
 fn main() {
@@ -94,14 +99,18 @@ fn main() {
         println!("| {case} | reference RK4 (h = 0.49 ms) | {us:.1} | 84 |");
     }
     if accuracy {
-        println!("\n| test | max angle error vs RK4 h/100, rad |\n|---|---|");
+        println!(
+            "\n| test | max angle error vs RK4 h/100, rad | RHS evaluations per step |\n|---|---|---|"
+        );
         let default = PlantParameters::default();
         let valve = Plant::new(default.clone()).unwrap();
         let mut step = valve.holding_valve_inputs();
         step[3] = 7.0;
         step[1] = 4.0;
-        let error = max_error(&valve, &default, &vec![step; 200]);
-        println!("| valve step (axis 4 to 7 V, axis 2 to 4 V), 2 s | {error:.2e} |");
+        let (error, evaluations) = max_error(&valve, &default, &vec![step; 200]);
+        println!(
+            "| valve step (axis 4 to 7 V, axis 2 to 4 V), 2 s | {error:.2e} | {evaluations:.1} |"
+        );
         let stop_params = PlantParameters {
             initial_angles_rad: [11.0_f64, 33.0, 18.0, 95.0].map(f64::to_radians),
             ..default
@@ -110,18 +119,22 @@ fn main() {
         let mut u = stop.holding_valve_inputs();
         u[2] = 10.0;
         u[3] = 10.0;
-        let error = max_error(&stop, &stop_params, &vec![u; 100]);
-        println!("| end-stop contact (axes 3-4 driven into the upper stops), 1 s | {error:.2e} |");
+        let (error, evaluations) = max_error(&stop, &stop_params, &vec![u; 100]);
+        println!(
+            "| end-stop contact (axes 3-4 driven into the upper stops), 1 s | {error:.2e} | {evaluations:.1} |"
+        );
         let resting_params = PlantParameters {
             initial_angles_rad: [43.0_f64, 33.0, 17.5, 79.0].map(f64::to_radians),
             ..PlantParameters::default()
         };
         let resting = Plant::new(resting_params.clone()).unwrap();
-        let error = max_error(&resting, &resting_params, &vec![[5.0; AXES]; 300]);
+        let (error, evaluations) = max_error(&resting, &resting_params, &vec![[5.0; AXES]; 300]);
         println!(
-            "| resting in an end stop (valves at 5 V, axis 1 into its upper stop), 3 s | {error:.2e} |"
+            "| resting in an end stop (valves at 5 V, axis 1 into its upper stop), 3 s | {error:.2e} | {evaluations:.1} |"
         );
-        let error = max_error(&start, &demo, &trial);
-        println!("| demo's first trial, 30 s closed loop (inputs replayed) | {error:.2e} |");
+        let (error, evaluations) = max_error(&start, &demo, &trial);
+        println!(
+            "| demo's first trial, 30 s closed loop (inputs replayed) | {error:.2e} | {evaluations:.1} |"
+        );
     }
 }

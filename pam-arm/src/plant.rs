@@ -514,7 +514,8 @@ impl Plant {
     ///
     /// Voltages are clamped to 0..10 V by the valve (its input stage saturates); a non-finite voltage or a
     /// `dt` that is not finite and positive is refused with nothing changed. The spool lag is solved exactly
-    /// and the rest of the state by the error-controlled Dormand-Prince 5(4) pair (README "Integrator"), or
+    /// and the rest of the state by the error-controlled Dormand-Prince 5(4) pair, or by the Rosenbrock-W
+    /// method ROS34PW2 while a joint rests in an end stop (README "Integrator"), or
     /// by the reference RK4 in substeps of [`substep_limit_s`](Self::substep_limit_s) when
     /// [`Integrator::FixedRk4`] is chosen. The external torque of
     /// [`set_external_torque`](Self::set_external_torque) acts throughout. Deterministic: the same state

@@ -6,6 +6,10 @@
 //!   ratio in [0.2, 10]) in a mixed absolute/relative max-norm. The proposed next step is carried from
 //!   one `advance` to the next (and saved with the plant), so the step stays as long as free motion
 //!   allows instead of being set by the stiffest mode the arm could meet.
+//!   A call that starts with a joint resting in an end stop (in contact, and the proposed step at least
+//!   [`STIFF_MIN_STEP_S`]) is integrated instead by the Rosenbrock-W method ROS34PW2 (`rosenbrock`) with
+//!   a finite-difference Jacobian kept across calls ([`StiffMemory`], saved with the plant): the stop's
+//!   stiff mode bounds an explicit step to ~5 ms there, the L-stable linearly implicit one takes 10 ms.
 //! * [`Integrator::FixedRk4`]: the former integrator, classical RK4 on the whole state (spool included)
 //!   in equal substeps inside the stability bound; kept as the reference for the accuracy tests.
 //!
@@ -19,7 +23,8 @@ use serde::{Deserialize, Serialize};
 /// Which integrator `Plant::advance` uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Integrator {
-    /// Error-controlled Dormand-Prince 5(4) with the exact spool lag (the default).
+    /// Error-controlled Dormand-Prince 5(4) with the exact spool lag, ROS34PW2 while a joint rests in an
+    /// end stop (the default).
     Adaptive,
     /// Fixed-substep classical RK4 with substeps ≤ min(`solver.max_substep`, stability bound): the reference.
     FixedRk4,
