@@ -187,6 +187,65 @@ fn fmu_state_restores_the_trajectory_bit_for_bit_and_serializes() {
     }
 }
 
+/// Issue 12: resting in an end stop the plant keeps a Jacobian for its Rosenbrock-W steps; it is part of
+/// the FMU state, so a restored (and a deserialized) instance takes the same steps bit for bit. Valves
+/// at their 5 V start values: axis 1 rises into its upper stop at t ≈ 9.5 s.
+#[test]
+fn fmu_state_in_an_end_stop_restores_the_trajectory_bit_for_bit() {
+    let inst = Instance::new("plant", &guid(), None).unwrap();
+    assert_eq!(inst.initialize(&[], 100.0), fmi2Status_fmi2OK);
+    let axis_1 = vr("joint[1].angle");
+    for k in 0..1100 {
+        assert_eq!(inst.step(k as f64 * 0.01, 0.01), fmi2Status_fmi2OK);
+    }
+    assert!(
+        inst.get_reals(&[axis_1])[0] > 45.0_f64.to_radians(),
+        "in the stop"
+    );
+    let steps = |inst: &Instance| {
+        (1100..1250)
+            .flat_map(|k| {
+                assert_eq!(inst.step(k as f64 * 0.01, 0.01), fmi2Status_fmi2OK);
+                inst.get_reals(&[axis_1, vr("joint[4].angle")])
+            })
+            .map(f64::to_bits)
+            .collect::<Vec<_>>()
+    };
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(inst.c, &mut state), fmi2Status_fmi2OK) };
+    let first = steps(&inst);
+    unsafe { assert_eq!(fmi2SetFMUstate(inst.c, state), fmi2Status_fmi2OK) };
+    assert_eq!(first, steps(&inst));
+    let mut size = 0;
+    unsafe {
+        assert_eq!(
+            fmi2SerializedFMUstateSize(inst.c, state, &mut size),
+            fmi2Status_fmi2OK
+        )
+    };
+    let mut bytes = vec![0 as fmi2Byte; size];
+    unsafe {
+        assert_eq!(
+            fmi2SerializeFMUstate(inst.c, state, bytes.as_mut_ptr(), size),
+            fmi2Status_fmi2OK
+        )
+    };
+    let fresh = Instance::new("fresh", &guid(), None).unwrap();
+    let mut restored: fmi2FMUstate = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(
+            fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut restored),
+            fmi2Status_fmi2OK
+        );
+        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2Status_fmi2OK);
+    }
+    assert_eq!(first, steps(&fresh));
+    unsafe {
+        fmi2FreeFMUstate(inst.c, &mut state);
+        fmi2FreeFMUstate(fresh.c, &mut restored);
+    }
+}
+
 #[test]
 fn instances_side_by_side_and_in_threads_are_independent() {
     let a = Instance::new("a", &guid(), None).unwrap();
