@@ -49,7 +49,8 @@ pub struct SolverSettings {
     pub max_step_s: f64,
     /// Factor on every tolerance for a step that starts or ends with a joint beyond its end stop: the
     /// stop's stiffness kink (10⁴ N·m/rad at contact, Table 1 limits) is where the error estimate of a
-    /// smooth-solution method is least reliable, so contact is integrated more tightly (in (0, 1]).
+    /// smooth-solution method is least reliable, so contact is integrated more tightly (in (0, 1]). Acts on
+    /// the DP5 steps only: the ROS34PW2 steps of a joint resting in a stop use the plain tolerances.
     pub contact_tolerance_factor: f64,
 }
 
