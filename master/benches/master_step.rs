@@ -1,4 +1,5 @@
-//! The master's own cost per FMU per step, on a trivial C FMU (y = k u): a ring of 10 gain FMUs,
+//! The master's own cost per FMU per step, on trivial C FMUs: a ring of 10 (one integrator, y = x,
+//! ẋ = u, which has no direct feedthrough and so breaks the loop, and 9 gains, y = k u),
 //! 1000 Jacobi steps per iteration (and the same with Gauss-Seidel). Setup (extracting, loading,
 //! instantiating) and tear-down (dlclose, removing the extracted folders) are outside the
 //! measurement: each iteration is the run's own `wall_time`: initialisation, the steps, recording
@@ -20,11 +21,24 @@ const FMUS: usize = 10;
 const STEPS: u64 = 1000;
 
 fn ring() -> std::path::PathBuf {
+    // A ring of gains alone is an algebraic loop, which the master refuses (issue 10): the
+    // integrator in it is what a real loop has, a state between output and input.
     let gain = support::test_fmu("gain");
+    let integrator = support::test_fmu("integrator");
     let mut writer = SspWriter::new("ring");
-    let names: Vec<String> = (0..FMUS).map(|i| format!("gain{i}")).collect();
+    let names: Vec<String> = (0..FMUS)
+        .map(|i| match i {
+            0 => "integrator".to_string(),
+            _ => format!("gain{i}"),
+        })
+        .collect();
     for name in &names {
-        writer.add_fmu(name, &gain).unwrap();
+        let fmu = if name == "integrator" {
+            &integrator
+        } else {
+            &gain
+        };
+        writer.add_fmu(name, fmu).unwrap();
     }
     for i in 0..FMUS {
         writer
@@ -50,23 +64,20 @@ fn master_step(c: &mut Criterion) {
             step_size: Some(1e-3),
             ..RunOptions::default()
         };
-        group.bench_function(
-            format!("{algorithm:?}/{FMUS}_gain_fmus_x_{STEPS}_steps"),
-            |b| {
-                // The time the run itself reports (initialisation, steps, recording, fmi2Terminate):
-                // creating the Simulation (extraction, dlopen, instantiation) and dropping its FMUs
-                // (dlclose, removing the extracted folders) stay outside the measurement.
-                b.iter_custom(|iterations| {
-                    let mut total = std::time::Duration::ZERO;
-                    for _ in 0..iterations {
-                        let simulation = Simulation::new(&file, options.clone()).unwrap();
-                        let outcome = std::hint::black_box(simulation.run());
-                        total += outcome.wall_time;
-                    }
-                    total
-                })
-            },
-        );
+        group.bench_function(format!("{algorithm:?}/{FMUS}_fmus_x_{STEPS}_steps"), |b| {
+            // The time the run itself reports (initialisation, steps, recording, fmi2Terminate):
+            // creating the Simulation (extraction, dlopen, instantiation) and dropping its FMUs
+            // (dlclose, removing the extracted folders) stay outside the measurement.
+            b.iter_custom(|iterations| {
+                let mut total = std::time::Duration::ZERO;
+                for _ in 0..iterations {
+                    let simulation = Simulation::new(&file, options.clone()).unwrap();
+                    let outcome = std::hint::black_box(simulation.run());
+                    total += outcome.wall_time;
+                }
+                total
+            })
+        });
     }
     group.finish();
 }
