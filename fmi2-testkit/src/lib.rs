@@ -201,6 +201,17 @@ pub mod exports {
     }
 }
 
+/// An FMU state handed out by an [`Instance`] (`fmi2FMUstate`), to give back to the same instance.
+#[derive(Debug)]
+pub struct FmuState(fmi2FMUstate);
+
+impl FmuState {
+    /// Whether the FMU handed out no state (a refused fmi2DeSerializeFMUstate).
+    pub fn is_null(&self) -> bool {
+        self.0.is_null()
+    }
+}
+
 /// One instance of the FMU linked into the test binary, called through its `fmi2*` exports.
 pub struct Instance {
     /// The recorder of its log messages.
@@ -283,6 +294,53 @@ impl Instance {
     pub fn step(&self, t: f64, h: f64) -> fmi2Status {
         // SAFETY: live instance.
         unsafe { exports::fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    /// fmi2GetFMUstate into a new state; panics unless fmi2OK.
+    pub fn get_state(&self) -> FmuState {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: live instance, a pointer to write the state to.
+        let status = unsafe { exports::fmi2GetFMUstate(self.c, &mut state) };
+        assert_eq!(status, fmi2Status_fmi2OK, "{}", self.recorder.text());
+        FmuState(state)
+    }
+
+    /// fmi2SetFMUstate; panics unless fmi2OK.
+    pub fn set_state(&self, state: &FmuState) {
+        // SAFETY: live instance; the FMU checks the state it is given.
+        let status = unsafe { exports::fmi2SetFMUstate(self.c, state.0) };
+        assert_eq!(status, fmi2Status_fmi2OK, "{}", self.recorder.text());
+    }
+
+    /// fmi2SerializedFMUstateSize then fmi2SerializeFMUstate; panics unless both are fmi2OK.
+    pub fn serialize_state(&self, state: &FmuState) -> Vec<fmi2Byte> {
+        let state = state.0;
+        let mut size = 0;
+        // SAFETY: live instance, a state of this instance, a buffer of `size` bytes.
+        unsafe {
+            let status = exports::fmi2SerializedFMUstateSize(self.c, state, &mut size);
+            assert_eq!(status, fmi2Status_fmi2OK, "{}", self.recorder.text());
+            let mut bytes = vec![0 as fmi2Byte; size];
+            let status = exports::fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr(), size);
+            assert_eq!(status, fmi2Status_fmi2OK, "{}", self.recorder.text());
+            bytes
+        }
+    }
+
+    /// fmi2DeSerializeFMUstate: the status and the new state (null unless fmi2OK).
+    pub fn deserialize_state(&self, bytes: &[fmi2Byte]) -> (fmi2Status, FmuState) {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: live instance, `bytes.len()` bytes to read.
+        let status = unsafe {
+            exports::fmi2DeSerializeFMUstate(self.c, bytes.as_ptr(), bytes.len(), &mut state)
+        };
+        (status, FmuState(state))
+    }
+
+    /// fmi2FreeFMUstate of a state of this instance.
+    pub fn free_state(&self, mut state: FmuState) {
+        // SAFETY: live instance, a state it handed out.
+        unsafe { exports::fmi2FreeFMUstate(self.c, &mut state.0) };
     }
 }
 

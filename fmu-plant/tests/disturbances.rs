@@ -4,7 +4,7 @@
 
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::*;
-use fmi2_testkit::{Instance, exports::*};
+use fmi2_testkit::Instance;
 use fmu_plant as _;
 
 fn guid() -> String {
@@ -67,38 +67,17 @@ fn disturbances_act_and_their_state_is_in_the_fmu_state() {
     );
     assert_ne!(run(&quiet, 0, 30), run(&inst, 0, 30));
 
-    let mut state: fmi2FMUstate = std::ptr::null_mut();
-    unsafe { assert_eq!(fmi2GetFMUstate(inst.c, &mut state), fmi2Status_fmi2OK) };
+    let state = inst.get_state();
     let first = run(&inst, 30, 60);
-    unsafe { assert_eq!(fmi2SetFMUstate(inst.c, state), fmi2Status_fmi2OK) };
+    inst.set_state(&state);
     assert_eq!(first, run(&inst, 30, 60));
 
-    let mut size = 0;
-    unsafe {
-        assert_eq!(
-            fmi2SerializedFMUstateSize(inst.c, state, &mut size),
-            fmi2Status_fmi2OK
-        )
-    };
-    let mut bytes = vec![0 as fmi2Byte; size];
-    unsafe {
-        assert_eq!(
-            fmi2SerializeFMUstate(inst.c, state, bytes.as_mut_ptr(), size),
-            fmi2Status_fmi2OK
-        )
-    };
+    let bytes = inst.serialize_state(&state);
     let fresh = Instance::new("fresh", &guid(), None).unwrap();
-    let mut restored: fmi2FMUstate = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(
-            fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut restored),
-            fmi2Status_fmi2OK
-        );
-        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2Status_fmi2OK);
-    }
+    let (status, restored) = fresh.deserialize_state(&bytes);
+    assert_eq!(status, fmi2Status_fmi2OK, "{}", fresh.recorder.text());
+    fresh.set_state(&restored);
     assert_eq!(first, run(&fresh, 30, 60));
-    unsafe {
-        fmi2FreeFMUstate(inst.c, &mut state);
-        fmi2FreeFMUstate(fresh.c, &mut restored);
-    }
+    inst.free_state(state);
+    fresh.free_state(restored);
 }

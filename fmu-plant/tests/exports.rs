@@ -135,56 +135,30 @@ fn fmu_state_restores_the_trajectory_bit_for_bit_and_serializes() {
     let inst = Instance::new("plant", &guid(), None).unwrap();
     assert_eq!(inst.initialize(&[], 100.0), fmi2Status_fmi2OK);
     run(&inst, 0, 50, 0.01);
-    let mut state: fmi2FMUstate = std::ptr::null_mut();
-    unsafe { assert_eq!(fmi2GetFMUstate(inst.c, &mut state), fmi2Status_fmi2OK) };
+    let state = inst.get_state();
     let first = run(&inst, 50, 100, 0.01);
-    unsafe { assert_eq!(fmi2SetFMUstate(inst.c, state), fmi2Status_fmi2OK) };
+    inst.set_state(&state);
     assert_eq!(first, run(&inst, 50, 100, 0.01));
 
-    let mut size = 0;
-    unsafe {
-        assert_eq!(
-            fmi2SerializedFMUstateSize(inst.c, state, &mut size),
-            fmi2Status_fmi2OK
-        )
-    };
-    let mut bytes = vec![0 as fmi2Byte; size];
-    unsafe {
-        assert_eq!(
-            fmi2SerializeFMUstate(inst.c, state, bytes.as_mut_ptr(), size),
-            fmi2Status_fmi2OK
-        )
-    };
+    let bytes = inst.serialize_state(&state);
     let fresh = Instance::new("fresh", &guid(), None).unwrap();
-    let mut restored: fmi2FMUstate = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(
-            fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut restored),
-            fmi2Status_fmi2OK
-        );
-        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2Status_fmi2OK);
-    }
+    let (status, restored) = fresh.deserialize_state(&bytes);
+    assert_eq!(status, fmi2Status_fmi2OK, "{}", fresh.recorder.text());
+    fresh.set_state(&restored);
     assert_eq!(first, run(&fresh, 50, 100, 0.01));
 
     let mut corrupt = bytes.clone();
-    corrupt[size / 2] ^= 0x40;
-    let mut none: fmi2FMUstate = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(
-            fmi2DeSerializeFMUstate(fresh.c, corrupt.as_ptr(), size, &mut none),
-            fmi2Status_fmi2Error
-        )
-    };
+    corrupt[bytes.len() / 2] ^= 0x40;
+    let (status, none) = fresh.deserialize_state(&corrupt);
+    assert_eq!(status, fmi2Status_fmi2Error);
     assert!(none.is_null());
     assert!(
         fresh.recorder.text().contains("checksum does not match"),
         "{}",
         fresh.recorder.text()
     );
-    unsafe {
-        fmi2FreeFMUstate(inst.c, &mut state);
-        fmi2FreeFMUstate(fresh.c, &mut restored);
-    }
+    inst.free_state(state);
+    fresh.free_state(restored);
 }
 
 /// Issue 12: resting in an end stop the plant keeps a Jacobian for its Rosenbrock-W steps; it is part of
@@ -211,39 +185,18 @@ fn fmu_state_in_an_end_stop_restores_the_trajectory_bit_for_bit() {
             .map(f64::to_bits)
             .collect::<Vec<_>>()
     };
-    let mut state: fmi2FMUstate = std::ptr::null_mut();
-    unsafe { assert_eq!(fmi2GetFMUstate(inst.c, &mut state), fmi2Status_fmi2OK) };
+    let state = inst.get_state();
     let first = steps(&inst);
-    unsafe { assert_eq!(fmi2SetFMUstate(inst.c, state), fmi2Status_fmi2OK) };
+    inst.set_state(&state);
     assert_eq!(first, steps(&inst));
-    let mut size = 0;
-    unsafe {
-        assert_eq!(
-            fmi2SerializedFMUstateSize(inst.c, state, &mut size),
-            fmi2Status_fmi2OK
-        )
-    };
-    let mut bytes = vec![0 as fmi2Byte; size];
-    unsafe {
-        assert_eq!(
-            fmi2SerializeFMUstate(inst.c, state, bytes.as_mut_ptr(), size),
-            fmi2Status_fmi2OK
-        )
-    };
+    let bytes = inst.serialize_state(&state);
     let fresh = Instance::new("fresh", &guid(), None).unwrap();
-    let mut restored: fmi2FMUstate = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(
-            fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr(), size, &mut restored),
-            fmi2Status_fmi2OK
-        );
-        assert_eq!(fmi2SetFMUstate(fresh.c, restored), fmi2Status_fmi2OK);
-    }
+    let (status, restored) = fresh.deserialize_state(&bytes);
+    assert_eq!(status, fmi2Status_fmi2OK, "{}", fresh.recorder.text());
+    fresh.set_state(&restored);
     assert_eq!(first, steps(&fresh));
-    unsafe {
-        fmi2FreeFMUstate(inst.c, &mut state);
-        fmi2FreeFMUstate(fresh.c, &mut restored);
-    }
+    inst.free_state(state);
+    fresh.free_state(restored);
 }
 
 #[test]
