@@ -614,7 +614,8 @@ fn run_and_report(
             println!("wrote {}", written.display());
         }
     }
-    if let Some(summary) = ilc.summary() {
+    // A run that failed before its first trial ended has no table to show (not an empty header).
+    if let Some(summary) = ilc.summary().filter(|s| !s.trials.is_empty()) {
         print!("{}", summary.table());
     }
     report_outcome(&outcome, run.accept_discard)

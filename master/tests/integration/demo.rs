@@ -210,3 +210,23 @@ fn cli_run_of_the_demo_prints_the_rmse_table_and_writes_csv_and_plots() {
         );
     }
 }
+
+#[test]
+fn a_run_shorter_than_one_trial_prints_no_empty_rmse_table() {
+    let Some(path) = demo_system("cli_short") else {
+        return;
+    };
+    let output = Command::new(env!("CARGO_BIN_EXE_pamsim"))
+        .arg("run")
+        .arg(&path)
+        .args(["--stop-time", "2", "--no-progress", "--out", "/dev/null"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert_eq!(output.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("200 steps"), "{stdout}");
+    assert!(
+        !stdout.contains("RMSE per axis"),
+        "no trial ended in 2 s:\n{stdout}"
+    );
+}
