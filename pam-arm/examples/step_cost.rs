@@ -98,6 +98,7 @@ fn main() {
         let (us, _) = cost(&rk4, rk4_inputs, 1);
         println!("| {case} | reference RK4 (h = 0.49 ms) | {us:.1} | 84 |");
     }
+    paper_arm_cost();
     if accuracy {
         println!(
             "\n| test | max angle error vs RK4 h/100, rad | RHS evaluations per step |\n|---|---|---|"
@@ -135,6 +136,93 @@ fn main() {
         let (error, evaluations) = max_error(&start, &demo, &trial);
         println!(
             "| demo's first trial, 30 s closed loop (inputs replayed) | {error:.2e} | {evaluations:.1} |"
+        );
+    }
+}
+
+/// The `component.name` = value pairs of an SSP parameter set, read as plain text (enough for the
+/// files `pamsim calibrate` writes: one `<ssv:Parameter name=...>` then its `value=...`).
+fn ssv_values(path: &str) -> Vec<(String, f64)> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let quoted = |from: &str, key: &str| -> Option<String> {
+        let start = from.find(key)? + key.len();
+        Some(from[start..].split('"').next()?.to_string())
+    };
+    text.split("<ssv:Parameter ")
+        .skip(1)
+        .filter_map(|chunk| {
+            let value = match quoted(chunk, "value=\"")?.as_str() {
+                "true" => 1.0,
+                "false" => 0.0,
+                v => v.parse().ok()?,
+            };
+            Some((quoted(chunk, "name=\"")?, value))
+        })
+        .collect()
+}
+
+/// The paper-calibrated arm (`examples/calibrate/paper-arm.ssv`, its disturbances on) in closed loop
+/// with the controller as `dist/rehab-ilc-paper.ssp` sets it (Table 9 gains as printed on axis 1):
+/// what a calibration's runs cost per step, one disturbance group at a time.
+fn paper_arm_cost() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/calibrate/paper-arm.ssv"
+    );
+    let values = ssv_values(path);
+    println!(
+        "\n| paper-calibrated arm, trial 1 in closed loop, with | CPU µs per 10 ms step | RHS evaluations per step | rejected steps per 10 ms |"
+    );
+    println!("|---|---|---|---|");
+    for group in [
+        "nothing (datasheet plant)",
+        "valve.",
+        "axis[",
+        "spring.",
+        "supply.",
+        "drift.",
+        "wearer.",
+        "reset.",
+        "everything",
+    ] {
+        let mut config = ControllerConfig::default();
+        config.set("axis[1].kp", 0.055).unwrap();
+        config.set("axis[1].ki", 0.003).unwrap();
+        let mut controller = ArmController::new(config).unwrap();
+        let mut params = PlantParameters {
+            initial_angles_rad: controller.initial_angles_rad(),
+            ..PlantParameters::default()
+        };
+        for (name, value) in &values {
+            let Some(name) = name.strip_prefix("plant.") else {
+                continue;
+            };
+            let wearer_scale = name.starts_with("axis[") && name.ends_with("wearer_torque_scale");
+            let take = match group {
+                "everything" => true,
+                "wearer." => name.starts_with("wearer.") || wearer_scale,
+                "axis[" => name.starts_with("axis[") && !wearer_scale,
+                g => name.starts_with(g),
+            };
+            if take {
+                params.set(name, *value).unwrap();
+            }
+        }
+        let mut plant = Plant::new(params).unwrap();
+        let steps = controller.path().len();
+        let clock = cpu_time::ThreadTime::now();
+        for _ in 0..steps {
+            let u = controller
+                .step(plant.outputs().joint_angle_rad, [0.0; AXES])
+                .valve_u;
+            plant.advance(u, STEP_S).unwrap();
+        }
+        let us = clock.elapsed().as_secs_f64() / steps as f64 * 1e6;
+        let stats = plant.integrator_stats();
+        println!(
+            "| {group} | {us:.1} | {:.1} | {:.2} |",
+            stats.evaluations as f64 / steps as f64,
+            stats.rejected as f64 / steps as f64
         );
     }
 }
