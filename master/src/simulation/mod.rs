@@ -259,8 +259,12 @@ impl Simulation {
                 Error::Usage(format!("parameter `{name}` must be component.variable"))
             })?;
             if system.component(target).is_none() {
+                // Name the components: a bare FMU's is its model identifier (`pam_arm_plant`), not the
+                // `plant` of the systems' parameter sets.
+                let names: Vec<&str> = system.components.iter().map(|c| c.name.as_str()).collect();
                 return Err(Error::Usage(format!(
-                    "parameter `{name}`: no component `{target}`"
+                    "parameter `{name}`: no component `{target}` (components: {})",
+                    names.join(", ")
                 )));
             }
         }

@@ -475,3 +475,23 @@ fn rig_forwards_to_the_rig_emulator() {
     assert_eq!(code, 0);
     assert!(stdout.contains("rig"), "{stdout}");
 }
+
+#[test]
+fn a_parameter_of_an_unknown_component_names_the_components_there_are() {
+    let fmu = test_fmu("gain");
+    let (code, _, err) = pamsim(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--stop-time",
+        "0.1",
+        "--param",
+        "plant.k=2",
+        "--out",
+        "/dev/null",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("parameter `plant.k`: no component `plant` (components: gain)"),
+        "{err}"
+    );
+}
