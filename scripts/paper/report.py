@@ -204,12 +204,12 @@ def main():
     md.append(
         f"Why they differ: the paper's own two columns are a factor {rm_sim / rm_real:.1f} (RMSE) and "
         f"{mx_sim / mx_real:.1f} (max error) apart, so no single model can match both. With K_d per sample "
-        "our datasheet plant tracks better than the real arm (no valve dead band is modelled, the muscle "
+        "our datasheet plant tracks better than the real arm (the valve dead band is off in the datasheet set, the muscle "
         "hysteresis is off by default and the spool lag is an estimated 2 ms); with K_d read per second (V·s/deg) K_d = 0.6164 is 100 times "
         "larger, the loop has a limit cycle (PHYSICS.md §3) and the error is of the order of the paper's "
         "simulated column.\n")
     why.append(("Table 4", "RMSE and max error",
-                "per-sample convention: our plant is smoother than the real arm (no valve dead band); "
+                "per-sample convention: our datasheet plant is smoother than the real arm (valve dead band off); "
                 "per-second convention: a limit cycle, same order as the paper's simulated column; the paper's "
                 "real and simulated columns are themselves 7.7× apart"))
 
@@ -546,7 +546,7 @@ def main():
         "Why they differ: (i) initial RMSE — with the LMS gains ours is "
         f"{span('traj1 P-type', 'rmse_initial', 'traj1_noload')} the paper's, i.e. within a factor of two on "
         "every axis; with the stiffer Table 9 gains it is "
-        f"{span('traj1 Table 9, robust', 'rmse_initial', 'traj1_noload')} (our plant has no valve dead band and "
+        f"{span('traj1 Table 9, robust', 'rmse_initial', 'traj1_noload')} (the datasheet plant has its valve dead band off and "
         "an estimated, possibly too small, friction); (ii) optimal RMSE — ours is "
         f"{span('traj1 P-type', 'rmse_optimal', 'traj1_noload')} (P-type) and "
         f"{span('traj1 robust', 'rmse_optimal', 'traj1_noload')} (robust) of the paper's: in simulation nothing "
@@ -560,7 +560,7 @@ def main():
                 "disturbance in the simulation (noise, drift, reset error), so ILC converges much further than "
                 "on the real arm"))
     why.append(("Table 10", "initial RMSE, Table 9 gains run (axes 2-4)", "our plant is easier to track than "
-                "the real arm (no valve dead band, estimated friction); with the LMS gains ours is within 2×"))
+                "the real arm (valve dead band off in the datasheet set, estimated friction; section 9's paper-calibrated arm has them); with the LMS gains ours is within 2×"))
 
     t2 = {k: v for k, v in runs6.items() if k.startswith("traj2")}
     rows = []
