@@ -219,6 +219,26 @@ pub(super) struct HeldInputs {
     pub external_n_m: [f64; AXES],
 }
 
+impl HeldInputs {
+    /// ẏ at time t of the call (the spool where its lag has brought it by then).
+    fn rate(&self, model: &Model, t: f64, y: &Vector) -> Vector {
+        model.derivative(y, &self.spool.at(t), &self.external_n_m)
+    }
+}
+
+impl StepControl {
+    /// The step to start a call with: the one proposed at the end of the last call, or the first
+    /// step of a run, at most `max_step`.
+    fn first_step(&self, max_step: f64) -> f64 {
+        if self.next_step_s > 0.0 {
+            self.next_step_s
+        } else {
+            FIRST_STEP_S
+        }
+        .min(max_step)
+    }
+}
+
 impl SpoolLag {
     /// x(t), written x₀ + (x_cmd − x₀)(1 − e^(−t/τ_v)) so that x(0) is x₀ bit for bit (the right-hand side
     /// at the start of a step is then the one at the end of the previous step, see `advance_adaptive`).
@@ -267,21 +287,15 @@ pub(super) fn advance_adaptive(
     inputs: &HeldInputs,
     dt: f64,
 ) -> Result<(Vector, Vector), f64> {
-    let (spool, external) = (&inputs.spool, &inputs.external_n_m);
     let evaluations = std::cell::Cell::new(0_u64);
     let f = |t: f64, y: &Vector| {
         evaluations.set(evaluations.get() + 1);
-        model.derivative(y, &spool.at(t), external)
+        inputs.rate(model, t, y)
     };
     let atol = settings.absolute_tolerances();
     let rtol = settings.relative_tolerance;
     let max_step = settings.max_step_s;
-    let mut h = if control.next_step_s > 0.0 {
-        control.next_step_s
-    } else {
-        FIRST_STEP_S
-    }
-    .min(max_step);
+    let mut h = control.first_step(max_step);
     let mut t = 0.0;
     let mut y = *y0;
     let mut k1 = match start_rate {
@@ -289,7 +303,7 @@ pub(super) fn advance_adaptive(
         None => f(0.0, &y),
     };
     let mut rejected = false;
-    let (crossings, count) = spool.centre_crossings(dt);
+    let (crossings, count) = inputs.spool.centre_crossings(dt);
     let mut steps = 0_u32;
     for end in crossings[..count].iter().copied().chain([dt]) {
         loop {
@@ -451,23 +465,17 @@ pub(super) fn advance_stiff(
     inputs: &HeldInputs,
     dt: f64,
 ) -> Result<Vector, f64> {
-    let (spool, external) = (&inputs.spool, &inputs.external_n_m);
     let evaluations = std::cell::Cell::new(0_u64);
     let f = |t: f64, y: &Vector| {
         evaluations.set(evaluations.get() + 1);
-        model.derivative(y, &spool.at(t), external)
+        inputs.rate(model, t, y)
     };
     let floor: Vector = std::array::from_fn(|k| DIFFERENCE_FLOOR[k / AXES]);
     let coefficients = Transformed::new();
     let atol = settings.absolute_tolerances();
     let rtol = settings.relative_tolerance;
     let max_step = settings.max_step_s;
-    let mut h = if control.next_step_s > 0.0 {
-        control.next_step_s
-    } else {
-        FIRST_STEP_S
-    }
-    .min(max_step);
+    let mut h = control.first_step(max_step);
     // What to put back on an error: the caller's memory if it was replaced, and its age.
     let original_age = memory.as_ref().map(|m| m.age);
     let mut replaced: Option<Option<StiffMemory>> = None;
@@ -480,7 +488,7 @@ pub(super) fn advance_stiff(
     // Whether the Jacobian was taken at the current (t, y).
     let mut fresh = false;
     let mut rejected = false;
-    let (crossings, count) = spool.centre_crossings(dt);
+    let (crossings, count) = inputs.spool.centre_crossings(dt);
     let mut steps = 0_u32;
     let fail = |memory: &mut Option<StiffMemory>, replaced: Option<Option<StiffMemory>>, h| {
         if let Some(original) = replaced {
