@@ -172,32 +172,25 @@ fn run_one(
     let file = SystemFile::open_any(path)?;
     let mut simulation = Simulation::new(&file, options)?;
     let mut ilc = IlcObserver::new();
-    match csv {
-        Some(csv) => {
-            let mut recorder = CsvRecorder::create(csv)?;
-            let outcome = simulation.run_with(&mut [&mut recorder as &mut dyn Observer, &mut ilc]);
-            Ok(SweepOutcome {
-                stop: outcome.stop,
-                steps: outcome.steps,
-                end_time: outcome.end_time,
-                wall_time: outcome.wall_time,
-                ilc: ilc.into_summary(),
-                results: None,
-            })
-        }
-        None => {
-            let mut recorder = MemoryRecorder::all();
-            let outcome = simulation.run_with(&mut [&mut recorder as &mut dyn Observer, &mut ilc]);
-            Ok(SweepOutcome {
-                stop: outcome.stop,
-                steps: outcome.steps,
-                end_time: outcome.end_time,
-                wall_time: outcome.wall_time,
-                ilc: ilc.into_summary(),
-                results: Some(recorder.into_results()),
-            })
-        }
-    }
+    // The rows go to the run's CSV, or stay in memory when the sweep has no folder.
+    let (mut streamed, mut kept) = match csv {
+        Some(csv) => (Some(CsvRecorder::create(csv)?), None),
+        None => (None, Some(MemoryRecorder::all())),
+    };
+    let recorder: &mut dyn Observer = match (&mut streamed, &mut kept) {
+        (Some(csv), _) => csv,
+        (None, Some(memory)) => memory,
+        (None, None) => unreachable!("one recorder is always made"),
+    };
+    let outcome = simulation.run_with(&mut [recorder, &mut ilc]);
+    Ok(SweepOutcome {
+        stop: outcome.stop,
+        steps: outcome.steps,
+        end_time: outcome.end_time,
+        wall_time: outcome.wall_time,
+        ilc: ilc.into_summary(),
+        results: kept.map(MemoryRecorder::into_results),
+    })
 }
 
 fn pool(jobs: usize, runs: usize) -> Result<rayon::ThreadPool> {

@@ -581,23 +581,28 @@ impl Simulation {
     }
 
     fn observe(&mut self, observers: &mut [&mut dyn Observer], record: bool) -> Result<()> {
-        let row = Row {
-            sources: &self.sources,
-            outputs: &self.network.outputs,
-            table: self.network.table.as_ref(),
-            time: self.time,
-        };
+        let row = self.row();
         for observer in observers.iter_mut() {
             observer.step(&row)?;
         }
         if record {
-            self.row.clear();
-            row.extend_into(&mut self.row);
-            for observer in observers.iter_mut() {
-                observer.record(self.time, &self.row)?;
-            }
-            self.last_recorded = Some(self.steps);
+            self.record_row(observers)?;
         }
+        Ok(())
+    }
+
+    /// Gathers the current row and gives it to every observer's `record`.
+    fn record_row(&mut self, observers: &mut [&mut dyn Observer]) -> Result<()> {
+        // The buffer is taken out while the row borrows the rest (no allocation: the Vec moves).
+        let mut buffer = std::mem::take(&mut self.row);
+        buffer.clear();
+        self.row().extend_into(&mut buffer);
+        let recorded = observers
+            .iter_mut()
+            .try_for_each(|observer| observer.record(self.time, &buffer));
+        self.row = buffer;
+        recorded?;
+        self.last_recorded = Some(self.steps);
         Ok(())
     }
 
@@ -627,19 +632,7 @@ impl Simulation {
         if self.last_recorded == Some(self.steps) {
             return Ok(());
         }
-        let row = Row {
-            sources: &self.sources,
-            outputs: &self.network.outputs,
-            table: self.network.table.as_ref(),
-            time: self.time,
-        };
-        self.row.clear();
-        row.extend_into(&mut self.row);
-        for observer in observers.iter_mut() {
-            observer.record(self.time, &self.row)?;
-        }
-        self.last_recorded = Some(self.steps);
-        Ok(())
+        self.record_row(observers)
     }
 
     /// fmi2Reset on every instance: back to before [`initialize`](Self::initialize), same
