@@ -85,3 +85,24 @@ def last_row(path):
         for last in reader:
             pass
     return dict(zip(names, [float(v) for v in last]))
+
+
+def trial_stats(res, trials=None):
+    """Per axis 1-4: (initial RMSE, smallest RMSE, its trial from 1, every trial's RMSE) in degrees,
+    over the first `trials` ILC trials (all when None)."""
+    out = {}
+    for axis in range(1, 5):
+        rm = np.asarray(res.trial_rmse_deg(axis))[:trials]
+        i = int(np.argmin(rm))
+        out[axis] = (rm[0], rm[i], i + 1, rm)
+    return out
+
+
+def tip_rmse_m(res):
+    """Cartesian end-point RMSE (m) per finished trial: plant.tip against FK(controller.reference)."""
+    q_ref = np.stack([res[f"controller.reference[{i}].angle"] for i in range(1, 5)], axis=1)
+    p_ref = forward_kinematics(q_ref)
+    p = np.stack([res[f"plant.tip.{c}"] for c in "xyz"], axis=1)
+    d2 = np.sum((p - p_ref) ** 2, axis=1)
+    return np.array([math.sqrt(np.mean(d2[res.trial_rows(k)]))
+                     for k in range(1, int(res["controller.trial"].max()))])

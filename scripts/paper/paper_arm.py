@@ -42,24 +42,6 @@ def run(args, pamsim, system, out, params, stop, decimate=2):
     return pamcsv.Results(out)
 
 
-def rehab_stats(res, trials):
-    """Per axis: (initial RMSE, min RMSE, trial of the min, all) over the ILC trials (deg)."""
-    out = {}
-    for a in AXES:
-        rm = np.asarray(res.trial_rmse_deg(a))[:trials]
-        i = int(np.argmin(rm))
-        out[a] = (rm[0], rm[i], i + 1, rm)
-    return out
-
-
-def tip_rmse_mm(res):
-    q_ref = np.stack([res[f"controller.reference[{i}].angle"] for i in AXES], axis=1)
-    p_ref = pamcsv.forward_kinematics(q_ref)
-    p = np.stack([res[f"plant.tip.{c}"] for c in "xyz"], axis=1)
-    d2 = np.sum((p - p_ref) ** 2, axis=1)
-    return [1000 * math.sqrt(np.mean(d2[res.trial_rows(k)])) for k in range(1, int(res["controller.trial"].max()))]
-
-
 def window_err_deg(res, axis, t0, t1):
     t = res.time
     sel = (t >= t0) & (t <= t1)
@@ -80,15 +62,15 @@ def experiments(args, name, ssv):
     # Fitted: Table 10, trajectory 1, no load (the calibration's experiment), and a repeat with another
     # disturbance seed (the run-to-run spread of the learning floor).
     res = run(args, pamsim, rehab, f("traj1-noload"), base + TABLE9_AXIS1 + SEEDS + dist_seed + ilc, stop)
-    r["noload"] = rehab_stats(res, n)
-    r["tip"] = tip_rmse_mm(res)
+    r["noload"] = pamcsv.trial_stats(res, n)
+    r["tip"] = [1000 * e for e in pamcsv.tip_rmse_m(res)]
     res = run(args, pamsim, rehab, f("traj1-noload-seed12"), base + TABLE9_AXIS1 + SEEDS + ilc
               + ["--param", "plant.disturbance.seed=12"], stop)
-    r["noload12"] = rehab_stats(res, n)
+    r["noload12"] = pamcsv.trial_stats(res, n)
     # Held out: Table 10 with load.
     load = ["--param", "plant.load.upper_arm=0.6", "--param", "plant.load.forearm=0.9"]
     res = run(args, pamsim, rehab, f("traj1-load"), base + TABLE9_AXIS1 + SEEDS + dist_seed + ilc + load, stop)
-    r["load"] = rehab_stats(res, n)
+    r["load"] = pamcsv.trial_stats(res, n)
     # Held out: trajectory 2 (Table 8 posture 0/39/0/57 deg held, plant from rest at the path's start).
     t2 = ["--param", "controller.trajectory=4", "--param", "controller.axis[1].hold_angle=0",
           "--param", f"controller.axis[2].hold_angle={math.radians(39)!r}",
@@ -99,7 +81,7 @@ def experiments(args, name, ssv):
         init += ["--param", f"plant.axis[{i}].initial_angle={float(probe[f'controller.reference[{i}].angle'][0])!r}"]
     os.remove(f("traj2-probe"))
     res = run(args, pamsim, rehab, f("traj2-noload"), base + TABLE9_AXIS1 + SEEDS + dist_seed + ilc + t2 + init, stop)
-    r["traj2"] = rehab_stats(res, n)
+    r["traj2"] = pamcsv.trial_stats(res, n)
     # Fitted: Table 4 real arm (PID on axis 4, sine from rest at 20 deg, period 2 scored).
     sine = ["--param", "controller.trajectory=2", "--param", "controller.sine.axis=4",
             "--param", f"plant.axis[4].initial_angle={math.radians(20)!r}"]

@@ -432,26 +432,6 @@ def main():
     md.append(fig_link(f16, "Rise and fall of the four axes"))
 
     # ------------------------------------------------------------------ 6./7. Table 10
-    def rehab_table(res, exp, label):
-        rows, vals = [], {}
-        for axis in AXES:
-            rm = res.trial_rmse_deg(axis)
-            i = int(np.argmin(rm))
-            vals[axis] = (rm[0], rm[i], i + 1, rm)
-        return vals
-
-    def tip_rmse(res):
-        """Cartesian end-point RMSE (m) per trial: plant.tip vs FK(controller.reference)."""
-        q_ref = np.stack([res[f"controller.reference[{i}].angle"] for i in AXES], axis=1)
-        p_ref = pamcsv.forward_kinematics(q_ref)
-        p = np.stack([res[f"plant.tip.{c}"] for c in "xyz"], axis=1)
-        d2 = np.sum((p - p_ref) ** 2, axis=1)
-        out = []
-        for k in range(1, int(res["controller.trial"].max())):
-            rows = res.trial_rows(k)
-            out.append(math.sqrt(np.mean(d2[rows])))
-        return np.array(out)
-
     def fk_check(res):
         q = np.stack([res[f"plant.joint[{i}].angle"] for i in AXES], axis=1)
         p = np.stack([res[f"plant.tip.{c}"] for c in "xyz"], axis=1)
@@ -517,7 +497,7 @@ def main():
     }
 
     def table10(exp, runs, title):
-        vals = {name: rehab_table(res, exp, name) for name, res in runs.items()}
+        vals = {name: pamcsv.trial_stats(res) for name, res in runs.items()}
         rows = []
         for q, label in (("optimal_trial", "Optimal learning period"), ("rmse_initial", "Initial RMSE (°)"),
                          ("rmse_optimal", "Optimal RMSE (°)")):
@@ -596,7 +576,7 @@ def main():
     p_before, p_after = paper.get("traj1_endpoint", "cartesian_rmse_before"), paper.get("traj1_endpoint", "cartesian_rmse_after_15")
     tips = {}
     for name, res in list(runs6.items()) + list(runs7.items()):
-        tr = tip_rmse(res)
+        tr = pamcsv.tip_rmse_m(res)
         tips[name] = tr
         k = min(16, len(tr))
         t1 = not name.startswith("traj2")
