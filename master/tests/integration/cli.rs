@@ -16,6 +16,24 @@ fn pamsim(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// `pamsim ssp create SSP --fmu NAME=<test FMU MODEL>... REST...`, for `(NAME, MODEL)` pairs.
+fn ssp_create(
+    ssp: &std::path::Path,
+    fmus: &[(&str, &str)],
+    rest: &[&str],
+) -> (i32, String, String) {
+    let fmus: Vec<String> = fmus
+        .iter()
+        .map(|(name, model)| format!("{name}={}", test_fmu(model).display()))
+        .collect();
+    let mut args = vec!["ssp", "create", ssp.to_str().unwrap()];
+    for fmu in &fmus {
+        args.extend(["--fmu", fmu.as_str()]);
+    }
+    args.extend(rest);
+    pamsim(&args)
+}
+
 #[test]
 fn info_lists_the_variables() {
     let fmu = test_fmu("feedthrough");
@@ -47,27 +65,22 @@ fn validate_passes_a_good_fmu_and_fails_a_bad_archive() {
 fn ssp_create_then_run_writes_a_csv() {
     let ssp = out_dir().join("cli-loop.ssp");
     let csv = out_dir().join("cli-loop.csv");
-    let integrator = format!("integrator={}", test_fmu("integrator").display());
-    let gain = format!("gain={}", test_fmu("gain").display());
-    let (code, _, err) = pamsim(&[
-        "ssp",
-        "create",
-        ssp.to_str().unwrap(),
-        "--fmu",
-        &integrator,
-        "--fmu",
-        &gain,
-        "--connect",
-        "integrator.y:gain.u",
-        "--connect",
-        "gain.y:integrator.u",
-        "--param",
-        "gain.k=-1",
-        "--stop-time",
-        "1",
-        "--step",
-        "0.1",
-    ]);
+    let (code, _, err) = ssp_create(
+        &ssp,
+        &[("integrator", "integrator"), ("gain", "gain")],
+        &[
+            "--connect",
+            "integrator.y:gain.u",
+            "--connect",
+            "gain.y:integrator.u",
+            "--param",
+            "gain.k=-1",
+            "--stop-time",
+            "1",
+            "--step",
+            "0.1",
+        ],
+    );
     assert_eq!(code, 0, "{err}");
     let (code, out, err) = pamsim(&[
         "run",
@@ -98,19 +111,11 @@ fn ssp_create_then_run_writes_a_csv() {
 #[test]
 fn connect_by_name_needs_matching_names() {
     let ssp = out_dir().join("cli-by-name.ssp");
-    let a = format!("a={}", test_fmu("gain").display());
-    let b = format!("b={}", test_fmu("nostate").display());
-    let (code, _, err) = pamsim(&[
-        "ssp",
-        "create",
-        ssp.to_str().unwrap(),
-        "--fmu",
-        &a,
-        "--fmu",
-        &b,
-        "--connect-by-name",
-        "a:b",
-    ]);
+    let (code, _, err) = ssp_create(
+        &ssp,
+        &[("a", "gain"), ("b", "nostate")],
+        &["--connect-by-name", "a:b"],
+    );
     assert_eq!(code, 2, "{err}");
 }
 
@@ -229,19 +234,11 @@ fn outputs_that_are_inputs_or_unwritable_are_refused_before_the_run() {
 #[test]
 fn cleanup_does_not_terminate_instances_in_initialization_mode() {
     let ssp = out_dir().join("cli-init-failure.ssp");
-    let error = format!("error={}", test_fmu("error").display());
-    let gain = format!("gain={}", test_fmu("gain").display());
-    let (code, _, err) = pamsim(&[
-        "ssp",
-        "create",
-        ssp.to_str().unwrap(),
-        "--fmu",
-        &error,
-        "--fmu",
-        &gain,
-        "--param",
-        "error.at=-1",
-    ]);
+    let (code, _, err) = ssp_create(
+        &ssp,
+        &[("error", "error"), ("gain", "gain")],
+        &["--param", "error.at=-1"],
+    );
     assert_eq!(code, 0, "{err}");
     // Gauss-Seidel enters initialisation mode on both, then `error` fails to exit it first.
     let csv = out_dir().join("cli-init-failure.csv");
