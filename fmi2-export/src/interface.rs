@@ -404,6 +404,7 @@ impl InterfaceBuilder {
                 generation_tool: Some(concat!("fmi2-export ", env!("CARGO_PKG_VERSION")).into()),
                 variable_naming_convention: Some("structured".into()),
                 number_of_event_indicators: Some(0),
+                model_exchange: None,
                 co_simulation: Some(CoSimulation {
                     model_identifier: model_identifier.into(),
                     can_handle_variable_communication_step_size: true,

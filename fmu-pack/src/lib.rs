@@ -183,11 +183,21 @@ pub fn pack(package: &Package) -> Result<String, PackError> {
             problems: problems.join("\n  "),
         });
     }
-    let identifier = md
+    // The binary is named by the model identifier of either interface (the validation above
+    // refuses a description with neither).
+    let identifier = (md
         .co_simulation
         .as_ref()
-        .map(|c| c.model_identifier.clone())
-        .expect("validated");
+        .map(|c| c.model_identifier.clone()))
+    .or_else(|| {
+        md.model_exchange
+            .as_ref()
+            .map(|m| m.model_identifier.clone())
+    })
+    .ok_or_else(|| PackError::Invalid {
+        path: package.model_description.clone(),
+        problems: "neither ModelExchange nor CoSimulation".into(),
+    })?;
     let binary = read(&package.binary)?;
     let mut texts = Vec::new();
     for path in &package.readme {

@@ -2,6 +2,7 @@
 
 use crate::{
     Causality, Initial, ModelDescription, ModelStructure, ScalarVariable, Unknown, Variability,
+    VariableType,
 };
 
 /// The default of `initial` for a causality/variability pair (FMI 2.0, table in section 2.2.7).
@@ -110,46 +111,92 @@ impl ModelStructure {
         structure
     }
 
-    /// Computes Outputs and InitialUnknowns from the variables.
+    /// Computes Outputs, Derivatives and InitialUnknowns from the variables.
     ///
     /// Outputs: every variable with causality "output", in the order of ModelVariables.
-    /// InitialUnknowns (Co-Simulation without derivatives): the outputs with initial "approx" or
-    /// "calculated", and every calculated parameter, sorted by index. Dependencies are left absent,
-    /// which the standard reads as "may depend on all knowns" (inputs included); a model that
-    /// knows better declares it with [`ModelStructure::from_variables_with`].
+    /// Derivatives: every Real variable with a `derivative` attribute (a state derivative), in
+    /// the order of ModelVariables; empty for a Co-Simulation model that declares none.
+    /// InitialUnknowns: by the rule of FMI 2.0 section 2.2.8 (see [`initial_unknown_indices`]).
+    /// Dependencies are left absent, which the standard reads as "may depend on all knowns"
+    /// (inputs included); a model that knows better declares it with
+    /// [`ModelStructure::from_variables_with`].
     pub fn from_variables(variables: &[ScalarVariable]) -> ModelStructure {
-        let index = |i: usize| u32::try_from(i + 1).expect("fewer than 2^32 variables");
-        let outputs = variables
-            .iter()
-            .enumerate()
+        let unknown = |index: u32| Unknown {
+            index,
+            dependencies: None,
+        };
+        let outputs = (variables.iter().enumerate())
             .filter(|(_, v)| v.causality == Causality::Output)
-            .map(|(i, _)| Unknown {
-                index: index(i),
-                dependencies: None,
-            })
+            .map(|(i, _)| unknown(one_based(i)))
             .collect();
-        let initial_unknowns = variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                (v.causality == Causality::Output
-                    && matches!(
-                        effective_initial(v),
-                        Some(Initial::Approx | Initial::Calculated)
-                    ))
-                    || v.causality == Causality::CalculatedParameter
-            })
-            .map(|(i, _)| Unknown {
-                index: index(i),
-                dependencies: None,
-            })
+        let derivatives: Vec<Unknown> = (variables.iter().enumerate())
+            .filter(|(_, v)| matches!(&v.value, VariableType::Real(r) if r.derivative.is_some()))
+            .map(|(i, _)| unknown(one_based(i)))
+            .collect();
+        let initial_unknowns = initial_unknown_indices(variables, &derivatives)
+            .into_iter()
+            .map(unknown)
             .collect();
         ModelStructure {
             outputs,
-            derivatives: Vec::new(),
+            derivatives,
             initial_unknowns,
         }
     }
+}
+
+fn one_based(i: usize) -> u32 {
+    u32::try_from(i + 1).expect("fewer than 2^32 variables")
+}
+
+/// The indices (1-based, ascending, no duplicates) that InitialUnknowns must list, by the rule of
+/// FMI 2.0 section 2.2.8, given the `<Derivatives>` the description declares:
+///
+/// 1. the variables with causality "output" and initial "approx" or "calculated",
+/// 2. the variables with causality "calculatedParameter",
+/// 3. the continuous-time states and the state derivatives (those of `<Derivatives>` and the
+///    variables their `derivative` attribute names) with initial "approx" or "calculated".
+///
+/// (3) applies whenever `<Derivatives>` is present: always for a Model Exchange FMU, which must
+/// list every state derivative there; a Co-Simulation FMU without `<Derivatives>` has none.
+/// Indices of `derivatives` outside the variables, and `derivative` attributes out of range, are
+/// skipped here (the validator reports them).
+pub fn initial_unknown_indices(variables: &[ScalarVariable], derivatives: &[Unknown]) -> Vec<u32> {
+    let calculated = |v: &ScalarVariable| {
+        matches!(
+            effective_initial(v),
+            Some(Initial::Approx | Initial::Calculated)
+        )
+    };
+    let variable = |index: u32| {
+        (index as usize)
+            .checked_sub(1)
+            .and_then(|i| variables.get(i))
+    };
+    let mut indices: Vec<u32> = (variables.iter().enumerate())
+        .filter(|(_, v)| {
+            (v.causality == Causality::Output && calculated(v))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|(i, _)| one_based(i))
+        .collect();
+    for d in derivatives {
+        let Some(derivative) = variable(d.index) else {
+            continue;
+        };
+        if calculated(derivative) {
+            indices.push(d.index);
+        }
+        if let VariableType::Real(r) = &derivative.value
+            && let Some(state) = r.derivative
+            && variable(state).is_some_and(calculated)
+        {
+            indices.push(state);
+        }
+    }
+    indices.sort_unstable();
+    indices.dedup();
+    indices
 }
 
 impl ModelDescription {

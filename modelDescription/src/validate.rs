@@ -3,10 +3,9 @@
 
 use std::collections::{HashMap, HashSet};
 
-use crate::structure::effective_initial;
+use crate::structure::{effective_initial, initial_unknown_indices};
 use crate::{
-    BaseType, Causality, Initial, ModelDescription, ModelStructure, SimpleTypeKind, Variability,
-    VariableType,
+    BaseType, Causality, Initial, ModelDescription, SimpleTypeKind, Variability, VariableType,
 };
 
 /// One violation of the standard, with the variable or element it concerns.
@@ -44,19 +43,31 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
     if md.guid.is_empty() {
         problem("fmiModelDescription".into(), "guid is empty".into());
     }
-    match &md.co_simulation {
-        None => problem(
-            "CoSimulation".into(),
-            "missing: this is not a Co-Simulation FMU".into(),
+    if md.model_exchange.is_none() && md.co_simulation.is_none() {
+        problem(
+            "fmiModelDescription".into(),
+            "neither ModelExchange nor CoSimulation: the FMU implements no interface".into(),
+        );
+    }
+    let identifiers = [
+        (
+            "ModelExchange",
+            md.model_exchange.as_ref().map(|m| &m.model_identifier),
         ),
-        Some(cs) if !is_c_identifier(&cs.model_identifier) => problem(
-            "CoSimulation".into(),
-            format!(
-                "modelIdentifier \"{}\" is not a valid C identifier",
-                cs.model_identifier
-            ),
+        (
+            "CoSimulation",
+            md.co_simulation.as_ref().map(|c| &c.model_identifier),
         ),
-        Some(_) => {}
+    ];
+    for (element, identifier) in identifiers {
+        if let Some(identifier) = identifier
+            && !is_c_identifier(identifier)
+        {
+            problem(
+                element.into(),
+                format!("modelIdentifier \"{identifier}\" is not a valid C identifier"),
+            );
+        }
     }
 
     let units: HashSet<&str> = md
@@ -217,67 +228,7 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
         }
     }
 
-    let expected = ModelStructure::from_variables(&md.model_variables);
-    let listed = |u: &[crate::Unknown]| u.iter().map(|x| x.index).collect::<Vec<_>>();
-    if listed(&md.model_structure.outputs) != listed(&expected.outputs) {
-        problem(
-            "ModelStructure/Outputs".into(),
-            format!(
-                "lists {:?}, but the variables with causality output are {:?}",
-                listed(&md.model_structure.outputs),
-                listed(&expected.outputs)
-            ),
-        );
-    }
-    if listed(&md.model_structure.initial_unknowns) != listed(&expected.initial_unknowns) {
-        problem(
-            "ModelStructure/InitialUnknowns".into(),
-            format!(
-                "lists {:?}, the standard's rules give {:?}",
-                listed(&md.model_structure.initial_unknowns),
-                listed(&expected.initial_unknowns)
-            ),
-        );
-    }
-    let count = md.model_variables.len() as u32;
-    // Dependencies name knowns (FMI 2.0, section 2.2.8): of an output at a communication
-    // point, the inputs; of an initial unknown, the inputs, the parameters and the variables
-    // with initial "exact" or "approx".
-    let outputs = md.model_structure.outputs.iter().map(|u| (u, "Outputs"));
-    let initial = (md.model_structure.initial_unknowns.iter()).map(|u| (u, "InitialUnknowns"));
-    for (unknown, list) in outputs.chain(initial) {
-        for d in unknown.dependencies.iter().flatten() {
-            if *d == 0 || *d > count {
-                problem(
-                    "ModelStructure".into(),
-                    format!("dependency index {d} is outside 1..={count}"),
-                );
-                continue;
-            }
-            let known = &md.model_variables[*d as usize - 1];
-            let allowed = match list {
-                "Outputs" => known.causality == Causality::Input,
-                _ => {
-                    matches!(
-                        known.causality,
-                        Causality::Input | Causality::Parameter | Causality::Independent
-                    ) || matches!(
-                        effective_initial(known),
-                        Some(Initial::Exact | Initial::Approx)
-                    )
-                }
-            };
-            if !allowed || *d == unknown.index {
-                problem(
-                    format!("ModelStructure/{list}"),
-                    format!(
-                        "unknown {} depends on {d} (\"{}\"), which is not a known it may depend on",
-                        unknown.index, known.name
-                    ),
-                );
-            }
-        }
-    }
+    check_model_structure(md, &mut problem);
     problems
 }
 
@@ -334,5 +285,157 @@ fn check_range(
             at.to_string(),
             format!("start {s} is outside [{min:?}, {max:?}]"),
         );
+    }
+}
+
+/// ModelStructure by FMI 2.0 section 2.2.8: the lists, their indices and their dependencies.
+fn check_model_structure(md: &ModelDescription, problem: &mut impl FnMut(String, String)) {
+    let structure = &md.model_structure;
+    let variables = &md.model_variables;
+    let count = variables.len() as u32;
+    let variable = |index: u32| {
+        (index as usize)
+            .checked_sub(1)
+            .and_then(|i| variables.get(i))
+    };
+    let lists = [
+        ("Outputs", &structure.outputs),
+        ("Derivatives", &structure.derivatives),
+        ("InitialUnknowns", &structure.initial_unknowns),
+    ];
+    for (list, unknowns) in lists {
+        for u in unknowns.iter().filter(|u| variable(u.index).is_none()) {
+            problem(
+                format!("ModelStructure/{list}"),
+                format!("index {} is outside 1..={count}", u.index),
+            );
+        }
+    }
+    // The states: the variables the `derivative` attributes of the listed derivatives name.
+    let mut states = HashSet::new();
+    for d in &structure.derivatives {
+        let Some(v) = variable(d.index) else { continue };
+        match &v.value {
+            VariableType::Real(r) => match r.derivative {
+                Some(state) if variable(state).is_some() => {
+                    states.insert(state);
+                }
+                Some(state) => problem(
+                    format!("variable \"{}\"", v.name),
+                    format!("derivative {state} is outside 1..={count}"),
+                ),
+                None => problem(
+                    "ModelStructure/Derivatives".into(),
+                    format!(
+                        "index {} (\"{}\") is no state derivative: it has no derivative attribute",
+                        d.index, v.name
+                    ),
+                ),
+            },
+            _ => problem(
+                "ModelStructure/Derivatives".into(),
+                format!("index {} (\"{}\") is not a Real variable", d.index, v.name),
+            ),
+        }
+    }
+    if md.model_exchange.is_some() {
+        let listed: HashSet<u32> = structure.derivatives.iter().map(|u| u.index).collect();
+        for (i, v) in variables.iter().enumerate() {
+            let index = i as u32 + 1;
+            if matches!(&v.value, VariableType::Real(r) if r.derivative.is_some())
+                && !listed.contains(&index)
+            {
+                problem(
+                    "ModelStructure/Derivatives".into(),
+                    format!(
+                        "misses {index} (\"{}\"): a Model Exchange FMU lists every state derivative",
+                        v.name
+                    ),
+                );
+            }
+        }
+    }
+
+    let listed = |u: &[crate::Unknown]| u.iter().map(|x| x.index).collect::<Vec<_>>();
+    let outputs: Vec<u32> = (variables.iter().enumerate())
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i as u32 + 1)
+        .collect();
+    if listed(&structure.outputs) != outputs {
+        problem(
+            "ModelStructure/Outputs".into(),
+            format!(
+                "lists {:?}, FMI 2.0 section 2.2.8 expects {outputs:?} (the variables with causality output)",
+                listed(&structure.outputs)
+            ),
+        );
+    }
+    let expected = initial_unknown_indices(variables, &structure.derivatives);
+    if listed(&structure.initial_unknowns) != expected {
+        problem(
+            "ModelStructure/InitialUnknowns".into(),
+            format!(
+                "lists {:?}, FMI 2.0 section 2.2.8 expects {expected:?}",
+                listed(&structure.initial_unknowns)
+            ),
+        );
+    }
+    check_dependencies(md, &states, problem);
+}
+
+/// Dependencies name knowns (FMI 2.0, section 2.2.8): of an output or a derivative, the inputs,
+/// the continuous states and the independent variable; of an initial unknown, the inputs, the
+/// variables with initial "exact" and the independent variable.
+///
+/// Accepted beyond the letter of the standard: an output or a derivative that depends on a
+/// parameter. A parameter does not change in Continuous-Time Mode (a tunable one changes only
+/// where an input would), so the dependency misleads no importer about the structure, and the
+/// Modelica Association's own Reference FMUs declare one (BouncingBall: `der(v)` on `g`, with
+/// `dependenciesKind="constant"`); FMPy and the FMU Compliance Checker accept it too.
+fn check_dependencies(
+    md: &ModelDescription,
+    states: &HashSet<u32>,
+    problem: &mut impl FnMut(String, String),
+) {
+    let structure = &md.model_structure;
+    let count = md.model_variables.len() as u32;
+    let lists = [
+        ("Outputs", &structure.outputs),
+        ("Derivatives", &structure.derivatives),
+        ("InitialUnknowns", &structure.initial_unknowns),
+    ];
+    for (list, unknowns) in lists {
+        for unknown in unknowns {
+            for &d in unknown.dependencies.iter().flatten() {
+                if d == 0 || d > count {
+                    problem(
+                        format!("ModelStructure/{list}"),
+                        format!(
+                            "unknown {}: dependency index {d} is outside 1..={count}",
+                            unknown.index
+                        ),
+                    );
+                    continue;
+                }
+                let known = &md.model_variables[d as usize - 1];
+                let common = matches!(known.causality, Causality::Input | Causality::Independent);
+                let allowed = match list {
+                    "InitialUnknowns" => common || effective_initial(known) == Some(Initial::Exact),
+                    _ => common || states.contains(&d) || known.causality == Causality::Parameter,
+                };
+                // A state that is an output may name itself: the output is the state.
+                let itself =
+                    d == unknown.index && (list == "InitialUnknowns" || !states.contains(&d));
+                if !allowed || itself {
+                    problem(
+                        format!("ModelStructure/{list}"),
+                        format!(
+                            "unknown {} depends on {d} (\"{}\"), which is not a known it may depend on",
+                            unknown.index, known.name
+                        ),
+                    );
+                }
+            }
+        }
     }
 }
