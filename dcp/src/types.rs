@@ -1,7 +1,5 @@
 //! DCP 1.0 enumerations (DCP.md §2, "Enumerations"), each with `TryFrom` its wire integer.
 
-use std::fmt;
-
 /// The value did not match any variant of the named enumeration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 #[error("{value:#x} is not a valid {enumeration}")]
@@ -45,11 +43,11 @@ macro_rules! wire_enum {
         }
 
         impl TryFrom<$repr> for $name {
-            type Error = InvalidEnumValue;
-            fn try_from(value: $repr) -> Result<Self, InvalidEnumValue> {
+            type Error = $crate::types::InvalidEnumValue;
+            fn try_from(value: $repr) -> Result<Self, $crate::types::InvalidEnumValue> {
                 match value {
                     $( $value => Ok($name::$variant), )+
-                    _ => Err(InvalidEnumValue { enumeration: $label, value: value as u16 }),
+                    _ => Err($crate::types::InvalidEnumValue { enumeration: $label, value: value as u16 }),
                 }
             }
         }
@@ -60,13 +58,15 @@ macro_rules! wire_enum {
             }
         }
 
-        impl fmt::Display for $name {
-            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        impl std::fmt::Display for $name {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
                 f.write_str(self.name())
             }
         }
     };
 }
+
+pub(crate) use wire_enum;
 
 wire_enum! {
     /// State of a DCP slave (`state_id`).
@@ -220,46 +220,8 @@ wire_enum! {
     }
 }
 
-wire_enum! {
-    /// PDU type identifiers (`type_id`, DCP.md §2).
-    #[allow(non_camel_case_types)]
-    PduType: u8, "type_id" {
-        STC_register = 0x01,
-        STC_deregister = 0x02,
-        STC_prepare = 0x03,
-        STC_configure = 0x04,
-        STC_initialize = 0x05,
-        STC_run = 0x06,
-        STC_do_step = 0x07,
-        STC_send_outputs = 0x08,
-        STC_stop = 0x09,
-        STC_reset = 0x0A,
-        CFG_time_res = 0x20,
-        CFG_steps = 0x21,
-        CFG_input = 0x22,
-        CFG_output = 0x23,
-        CFG_clear = 0x24,
-        CFG_target_network_information = 0x25,
-        CFG_source_network_information = 0x26,
-        CFG_parameter = 0x27,
-        CFG_tunable_parameter = 0x28,
-        CFG_param_network_information = 0x29,
-        CFG_logging = 0x2A,
-        CFG_scope = 0x2B,
-        INF_state = 0x80,
-        INF_error = 0x81,
-        INF_log = 0x82,
-        RSP_ack = 0xB0,
-        RSP_nack = 0xB1,
-        RSP_state_ack = 0xB2,
-        RSP_error_ack = 0xB3,
-        RSP_log_ack = 0xB4,
-        NTF_state_changed = 0xE0,
-        NTF_log = 0xE1,
-        DAT_input_output = 0xF0,
-        DAT_parameter = 0xF1,
-    }
-}
+/// PDU type identifiers: declared with each PDU's layout in the table of [`crate::pdu`].
+pub use crate::pdu::PduType;
 
 impl PduType {
     /// STC, CFG and INF PDUs: sent by the master, carry `pdu_seq_id` and `receiver`, and are
