@@ -10,7 +10,7 @@ use std::net::SocketAddr;
 use serde::{Deserialize, Serialize};
 
 use crate::pdu::Uuid;
-use crate::slave::SlaveSetup;
+use crate::slave::{SlaveSetup, Variable};
 use crate::types::OpMode;
 
 /// Reading, writing or validating a `.dcpx` failed.
@@ -27,143 +27,151 @@ pub enum DcpxError {
     Invalid(String),
 }
 
-fn is_none<T>(v: &Option<T>) -> bool {
-    v.is_none()
+/// A struct of the `.dcpx` schema, each field with how it maps to XML: `req` a required
+/// attribute or child, `opt` an optional one (`Option`, not written when `None`), `many` a
+/// repeated child (`Vec`, not written when empty), `dflt` a child that may be missing (then
+/// `Default`). Names starting with `@` are attributes.
+macro_rules! xml_struct {
+    (@fields $meta:tt $name:ident [$($out:tt)*]) => {
+        xml_struct!(@emit $meta $name [$($out)*]);
+    };
+    (@emit [$(#[$m:meta])*] $name:ident [$($out:tt)*]) => {
+        $(#[$m])*
+        pub struct $name { $($out)* }
+    };
+    (@fields $meta:tt $name:ident [$($out:tt)*]
+        $(#[$doc:meta])* req $xml:literal $field:ident: $t:ty, $($rest:tt)*) => {
+        xml_struct!(@fields $meta $name [$($out)*
+            $(#[$doc])* #[serde(rename = $xml)] pub $field: $t,
+        ] $($rest)*);
+    };
+    (@fields $meta:tt $name:ident [$($out:tt)*]
+        $(#[$doc:meta])* opt $xml:literal $field:ident: $t:ty, $($rest:tt)*) => {
+        xml_struct!(@fields $meta $name [$($out)*
+            $(#[$doc])*
+            #[serde(rename = $xml, default, skip_serializing_if = "Option::is_none")]
+            pub $field: Option<$t>,
+        ] $($rest)*);
+    };
+    (@fields $meta:tt $name:ident [$($out:tt)*]
+        $(#[$doc:meta])* many $xml:literal $field:ident: $t:ty, $($rest:tt)*) => {
+        xml_struct!(@fields $meta $name [$($out)*
+            $(#[$doc])*
+            #[serde(rename = $xml, default, skip_serializing_if = "Vec::is_empty")]
+            pub $field: Vec<$t>,
+        ] $($rest)*);
+    };
+    (@fields $meta:tt $name:ident [$($out:tt)*]
+        $(#[$doc:meta])* dflt $xml:literal $field:ident: $t:ty, $($rest:tt)*) => {
+        xml_struct!(@fields $meta $name [$($out)*
+            $(#[$doc])* #[serde(rename = $xml, default)] pub $field: $t,
+        ] $($rest)*);
+    };
+    ($(#[$m:meta])* pub struct $name:ident { $($fields:tt)* }) => {
+        xml_struct!(@fields [$(#[$m])*] $name [] $($fields)*);
+    };
 }
 
-/// Root element `dcpSlaveDescription`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename = "dcpSlaveDescription")]
-pub struct DcpSlaveDescription {
-    /// `dcpMajorVersion` (1).
-    #[serde(rename = "@dcpMajorVersion")]
-    pub dcp_major_version: u8,
-    /// `dcpMinorVersion` (0).
-    #[serde(rename = "@dcpMinorVersion")]
-    pub dcp_minor_version: u8,
-    /// `dcpSlaveName`.
-    #[serde(rename = "@dcpSlaveName")]
-    pub dcp_slave_name: String,
-    /// `uuid`, 8-4-4-4-12 hex.
-    #[serde(rename = "@uuid")]
-    pub uuid: String,
-    /// `description`.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-    /// `author`.
-    #[serde(rename = "@author", default, skip_serializing_if = "is_none")]
-    pub author: Option<String>,
-    /// `version`.
-    #[serde(rename = "@version", default, skip_serializing_if = "is_none")]
-    pub version: Option<String>,
-    /// `copyright`.
-    #[serde(rename = "@copyright", default, skip_serializing_if = "is_none")]
-    pub copyright: Option<String>,
-    /// `license`.
-    #[serde(rename = "@license", default, skip_serializing_if = "is_none")]
-    pub license: Option<String>,
-    /// `generationTool`.
-    #[serde(rename = "@generationTool", default, skip_serializing_if = "is_none")]
-    pub generation_tool: Option<String>,
-    /// `generationDateAndTime`.
-    #[serde(
-        rename = "@generationDateAndTime",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub generation_date_and_time: Option<String>,
-    /// `variableNamingConvention`: `flat` or `structured`.
-    #[serde(
-        rename = "@variableNamingConvention",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub variable_naming_convention: Option<String>,
-    /// `OpMode`.
-    #[serde(rename = "OpMode")]
-    pub op_mode: OpModes,
-    /// `TimeRes`.
-    #[serde(rename = "TimeRes")]
-    pub time_res: TimeRes,
-    /// `Heartbeat`.
-    #[serde(rename = "Heartbeat", default, skip_serializing_if = "is_none")]
-    pub heartbeat: Option<Heartbeat>,
-    /// `TransportProtocols`.
-    #[serde(rename = "TransportProtocols")]
-    pub transport_protocols: TransportProtocols,
-    /// `CapabilityFlags`.
-    #[serde(rename = "CapabilityFlags", default)]
-    pub capability_flags: CapabilityFlags,
-    /// `Variables`.
-    #[serde(rename = "Variables")]
-    pub variables: Variables,
+xml_struct! {
+    /// Root element `dcpSlaveDescription`.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[serde(rename = "dcpSlaveDescription")]
+    pub struct DcpSlaveDescription {
+        /// `dcpMajorVersion` (1).
+        req "@dcpMajorVersion" dcp_major_version: u8,
+        /// `dcpMinorVersion` (0).
+        req "@dcpMinorVersion" dcp_minor_version: u8,
+        /// `dcpSlaveName`.
+        req "@dcpSlaveName" dcp_slave_name: String,
+        /// `uuid`, 8-4-4-4-12 hex.
+        req "@uuid" uuid: String,
+        /// `description`.
+        opt "@description" description: String,
+        /// `author`.
+        opt "@author" author: String,
+        /// `version`.
+        opt "@version" version: String,
+        /// `copyright`.
+        opt "@copyright" copyright: String,
+        /// `license`.
+        opt "@license" license: String,
+        /// `generationTool`.
+        opt "@generationTool" generation_tool: String,
+        /// `generationDateAndTime`.
+        opt "@generationDateAndTime" generation_date_and_time: String,
+        /// `variableNamingConvention`: `flat` or `structured`.
+        opt "@variableNamingConvention" variable_naming_convention: String,
+        /// `OpMode`.
+        req "OpMode" op_mode: OpModes,
+        /// `TimeRes`.
+        req "TimeRes" time_res: TimeRes,
+        /// `Heartbeat`.
+        opt "Heartbeat" heartbeat: Heartbeat,
+        /// `TransportProtocols`.
+        req "TransportProtocols" transport_protocols: TransportProtocols,
+        /// `CapabilityFlags`.
+        dflt "CapabilityFlags" capability_flags: CapabilityFlags,
+        /// `Variables`.
+        req "Variables" variables: Variables,
+    }
 }
 
 /// An element without content of the subset (`<SoftRealTime/>`).
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Empty {}
 
-/// `OpMode`: at least one of its children.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct OpModes {
-    /// `HardRealTime`.
-    #[serde(rename = "HardRealTime", default, skip_serializing_if = "is_none")]
-    pub hard_real_time: Option<Empty>,
-    /// `SoftRealTime`.
-    #[serde(rename = "SoftRealTime", default, skip_serializing_if = "is_none")]
-    pub soft_real_time: Option<Empty>,
-    /// `NonRealTime`.
-    #[serde(rename = "NonRealTime", default, skip_serializing_if = "is_none")]
-    pub non_real_time: Option<Steps>,
+xml_struct! {
+    /// `OpMode`: at least one of its children.
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct OpModes {
+        /// `HardRealTime`.
+        opt "HardRealTime" hard_real_time: Empty,
+        /// `SoftRealTime`.
+        opt "SoftRealTime" soft_real_time: Empty,
+        /// `NonRealTime`.
+        opt "NonRealTime" non_real_time: Steps,
+    }
 }
 
-/// Step attributes of `NonRealTime` and `Output`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Steps {
-    /// `defaultSteps` (1).
-    #[serde(rename = "@defaultSteps", default, skip_serializing_if = "is_none")]
-    pub default_steps: Option<u32>,
-    /// `fixedSteps` (true).
-    #[serde(rename = "@fixedSteps", default, skip_serializing_if = "is_none")]
-    pub fixed_steps: Option<bool>,
-    /// `minSteps`.
-    #[serde(rename = "@minSteps", default, skip_serializing_if = "is_none")]
-    pub min_steps: Option<u32>,
-    /// `maxSteps`.
-    #[serde(rename = "@maxSteps", default, skip_serializing_if = "is_none")]
-    pub max_steps: Option<u32>,
+xml_struct! {
+    /// Step attributes of `NonRealTime` and `Output`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Steps {
+        /// `defaultSteps` (1).
+        opt "@defaultSteps" default_steps: u32,
+        /// `fixedSteps` (true).
+        opt "@fixedSteps" fixed_steps: bool,
+        /// `minSteps`.
+        opt "@minSteps" min_steps: u32,
+        /// `maxSteps`.
+        opt "@maxSteps" max_steps: u32,
+    }
 }
 
-/// `TimeRes`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TimeRes {
-    /// `Resolution` elements.
-    #[serde(rename = "Resolution", default, skip_serializing_if = "Vec::is_empty")]
-    pub resolution: Vec<Resolution>,
-    /// `ResolutionRange` elements.
-    #[serde(
-        rename = "ResolutionRange",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
-    pub resolution_range: Vec<ResolutionRange>,
+xml_struct! {
+    /// `TimeRes`.
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct TimeRes {
+        /// `Resolution` elements.
+        many "Resolution" resolution: Resolution,
+        /// `ResolutionRange` elements.
+        many "ResolutionRange" resolution_range: ResolutionRange,
+    }
 }
 
-/// `Resolution`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Resolution {
-    /// `numerator` (default 1).
-    #[serde(rename = "@numerator", default, skip_serializing_if = "is_none")]
-    pub numerator: Option<u32>,
-    /// `denominator` (default 1000).
-    #[serde(rename = "@denominator", default, skip_serializing_if = "is_none")]
-    pub denominator: Option<u32>,
-    /// `fixed` (default true).
-    #[serde(rename = "@fixed", default, skip_serializing_if = "is_none")]
-    pub fixed: Option<bool>,
-    /// `recommended`.
-    #[serde(rename = "@recommended", default, skip_serializing_if = "is_none")]
-    pub recommended: Option<bool>,
+xml_struct! {
+    /// `Resolution`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Resolution {
+        /// `numerator` (default 1).
+        opt "@numerator" numerator: u32,
+        /// `denominator` (default 1000).
+        opt "@denominator" denominator: u32,
+        /// `fixed` (default true).
+        opt "@fixed" fixed: bool,
+        /// `recommended`.
+        opt "@recommended" recommended: bool,
+    }
 }
 
 impl Resolution {
@@ -176,98 +184,87 @@ impl Resolution {
     }
 }
 
-/// `ResolutionRange`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct ResolutionRange {
-    /// `numeratorFrom`.
-    #[serde(rename = "@numeratorFrom", default, skip_serializing_if = "is_none")]
-    pub numerator_from: Option<u32>,
-    /// `numeratorTo`.
-    #[serde(rename = "@numeratorTo", default, skip_serializing_if = "is_none")]
-    pub numerator_to: Option<u32>,
-    /// `denominator`.
-    #[serde(rename = "@denominator", default, skip_serializing_if = "is_none")]
-    pub denominator: Option<u32>,
+xml_struct! {
+    /// `ResolutionRange`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct ResolutionRange {
+        /// `numeratorFrom`.
+        opt "@numeratorFrom" numerator_from: u32,
+        /// `numeratorTo`.
+        opt "@numeratorTo" numerator_to: u32,
+        /// `denominator`.
+        opt "@denominator" denominator: u32,
+    }
 }
 
-/// `Heartbeat`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Heartbeat {
-    /// `MaximumPeriodicInterval`.
-    #[serde(rename = "MaximumPeriodicInterval")]
-    pub maximum_periodic_interval: Fraction,
+xml_struct! {
+    /// `Heartbeat`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Heartbeat {
+        /// `MaximumPeriodicInterval`.
+        req "MaximumPeriodicInterval" maximum_periodic_interval: Fraction,
+    }
 }
 
-/// A numerator/denominator pair in seconds.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Fraction {
-    /// `numerator`.
-    #[serde(rename = "@numerator")]
-    pub numerator: u32,
-    /// `denominator`.
-    #[serde(rename = "@denominator")]
-    pub denominator: u32,
+xml_struct! {
+    /// A numerator/denominator pair in seconds.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Fraction {
+        /// `numerator`.
+        req "@numerator" numerator: u32,
+        /// `denominator`.
+        req "@denominator" denominator: u32,
+    }
 }
 
-/// `TransportProtocols`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TransportProtocols {
-    /// `UDP_IPv4`.
-    #[serde(rename = "UDP_IPv4", default, skip_serializing_if = "is_none")]
-    pub udp_ipv4: Option<Ipv4Transport>,
-    /// `TCP_IPv4`.
-    #[serde(rename = "TCP_IPv4", default, skip_serializing_if = "is_none")]
-    pub tcp_ipv4: Option<Ipv4Transport>,
+xml_struct! {
+    /// `TransportProtocols`.
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct TransportProtocols {
+        /// `UDP_IPv4`.
+        opt "UDP_IPv4" udp_ipv4: Ipv4Transport,
+        /// `TCP_IPv4`.
+        opt "TCP_IPv4" tcp_ipv4: Ipv4Transport,
+    }
 }
 
-/// `UDP_IPv4` / `TCP_IPv4`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct Ipv4Transport {
-    /// `maxPduSize` (65507 for UDP).
-    #[serde(rename = "@maxPduSize", default, skip_serializing_if = "is_none")]
-    pub max_pdu_size: Option<u32>,
+xml_struct! {
+    /// `UDP_IPv4` / `TCP_IPv4`.
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Ipv4Transport {
+        /// `maxPduSize` (65507 for UDP).
+        opt "@maxPduSize" max_pdu_size: u32,
+        /// `Control`.
+        opt "Control" control: Endpoint,
+        /// `DAT_input_output`: the ports allowed in CFG_source_network_information.
+        opt "DAT_input_output" dat_input_output: DataPorts,
+        /// `DAT_parameter`.
+        opt "DAT_parameter" dat_parameter: DataPorts,
+    }
+}
+
+xml_struct! {
     /// `Control`.
-    #[serde(rename = "Control", default, skip_serializing_if = "is_none")]
-    pub control: Option<Endpoint>,
-    /// `DAT_input_output`: the ports allowed in CFG_source_network_information.
-    #[serde(rename = "DAT_input_output", default, skip_serializing_if = "is_none")]
-    pub dat_input_output: Option<DataPorts>,
-    /// `DAT_parameter`.
-    #[serde(rename = "DAT_parameter", default, skip_serializing_if = "is_none")]
-    pub dat_parameter: Option<DataPorts>,
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Endpoint {
+        /// `host`.
+        opt "@host" host: String,
+        /// `port`.
+        opt "@port" port: u16,
+    }
 }
 
-/// `Control`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Endpoint {
-    /// `host`.
-    #[serde(rename = "@host", default, skip_serializing_if = "is_none")]
-    pub host: Option<String>,
-    /// `port`.
-    #[serde(rename = "@port", default, skip_serializing_if = "is_none")]
-    pub port: Option<u16>,
-}
-
-/// `DAT_input_output` / `DAT_parameter`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct DataPorts {
-    /// `host`.
-    #[serde(rename = "@host", default, skip_serializing_if = "is_none")]
-    pub host: Option<String>,
-    /// `AvailablePortRange` elements.
-    #[serde(
-        rename = "AvailablePortRange",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
-    pub available_port_range: Vec<PortRange>,
-    /// `AvailablePort` elements.
-    #[serde(
-        rename = "AvailablePort",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
-    pub available_port: Vec<Port>,
+xml_struct! {
+    /// `DAT_input_output` / `DAT_parameter`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct DataPorts {
+        /// `host`.
+        opt "@host" host: String,
+        /// `AvailablePortRange` elements.
+        many "AvailablePortRange" available_port_range: PortRange,
+        /// `AvailablePort` elements.
+        many "AvailablePort" available_port: Port,
+    }
 }
 
 impl DataPorts {
@@ -281,104 +278,73 @@ impl DataPorts {
     }
 }
 
-/// `AvailablePortRange`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct PortRange {
-    /// `from`.
-    #[serde(rename = "@from")]
-    pub from: u16,
-    /// `to`.
-    #[serde(rename = "@to")]
-    pub to: u16,
+xml_struct! {
+    /// `AvailablePortRange`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct PortRange {
+        /// `from`.
+        req "@from" from: u16,
+        /// `to`.
+        req "@to" to: u16,
+    }
 }
 
-/// `AvailablePort`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Port {
-    /// `port`.
-    #[serde(rename = "@port")]
-    pub port: u16,
+xml_struct! {
+    /// `AvailablePort`.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Port {
+        /// `port`.
+        req "@port" port: u16,
+    }
 }
 
-/// `CapabilityFlags` (all default to false).
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct CapabilityFlags {
-    /// `canAcceptConfigPdus`.
-    #[serde(
-        rename = "@canAcceptConfigPdus",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_accept_config_pdus: Option<bool>,
-    /// `canHandleReset`.
-    #[serde(rename = "@canHandleReset", default, skip_serializing_if = "is_none")]
-    pub can_handle_reset: Option<bool>,
-    /// `canHandleVariableSteps`.
-    #[serde(
-        rename = "@canHandleVariableSteps",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_handle_variable_steps: Option<bool>,
-    /// `canMonitorHeartbeat`.
-    #[serde(
-        rename = "@canMonitorHeartbeat",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_monitor_heartbeat: Option<bool>,
-    /// `canProvideLogOnRequest`.
-    #[serde(
-        rename = "@canProvideLogOnRequest",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_provide_log_on_request: Option<bool>,
-    /// `canProvideLogOnNotification`.
-    #[serde(
-        rename = "@canProvideLogOnNotification",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_provide_log_on_notification: Option<bool>,
+xml_struct! {
+    /// `CapabilityFlags` (all default to false).
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct CapabilityFlags {
+        /// `canAcceptConfigPdus`.
+        opt "@canAcceptConfigPdus" can_accept_config_pdus: bool,
+        /// `canHandleReset`.
+        opt "@canHandleReset" can_handle_reset: bool,
+        /// `canHandleVariableSteps`.
+        opt "@canHandleVariableSteps" can_handle_variable_steps: bool,
+        /// `canMonitorHeartbeat`.
+        opt "@canMonitorHeartbeat" can_monitor_heartbeat: bool,
+        /// `canProvideLogOnRequest`.
+        opt "@canProvideLogOnRequest" can_provide_log_on_request: bool,
+        /// `canProvideLogOnNotification`.
+        opt "@canProvideLogOnNotification" can_provide_log_on_notification: bool,
+    }
 }
 
-/// `Variables`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct Variables {
-    /// `Variable` elements (at least one).
-    #[serde(rename = "Variable", default)]
-    pub variable: Vec<VariableDescription>,
+xml_struct! {
+    /// `Variables`.
+    #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+    pub struct Variables {
+        /// `Variable` elements (at least one).
+        dflt "Variable" variable: Vec<VariableDescription>,
+    }
 }
 
-/// `Variable`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct VariableDescription {
-    /// `name`.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// `valueReference`.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u64,
-    /// `description`.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-    /// `variability`.
-    #[serde(rename = "@variability", default, skip_serializing_if = "is_none")]
-    pub variability: Option<String>,
-    /// `declaredType`.
-    #[serde(rename = "@declaredType", default, skip_serializing_if = "is_none")]
-    pub declared_type: Option<String>,
-    /// `maxConsecMissedPdus`.
-    #[serde(
-        rename = "@maxConsecMissedPdus",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub max_consec_missed_pdus: Option<u32>,
-    /// The one child: `Input`, `Output`, `Parameter` or `StructuralParameter`.
-    #[serde(rename = "$value")]
-    pub causality: Causality,
+xml_struct! {
+    /// `Variable`.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct VariableDescription {
+        /// `name`.
+        req "@name" name: String,
+        /// `valueReference`.
+        req "@valueReference" value_reference: u64,
+        /// `description`.
+        opt "@description" description: String,
+        /// `variability`.
+        opt "@variability" variability: String,
+        /// `declaredType`.
+        opt "@declaredType" declared_type: String,
+        /// `maxConsecMissedPdus`.
+        opt "@maxConsecMissedPdus" max_consec_missed_pdus: u32,
+        /// The one child: `Input`, `Output`, `Parameter` or `StructuralParameter`.
+        req "$value" causality: Causality,
+    }
 }
 
 /// The child of `Variable`.
@@ -394,35 +360,32 @@ pub enum Causality {
     StructuralParameter(Scalar),
 }
 
-/// An `Input`/`Parameter` body: one type element.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Scalar {
-    /// The type element.
-    #[serde(rename = "$value")]
-    pub value: TypedValue,
+xml_struct! {
+    /// An `Input`/`Parameter` body: one type element.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct Scalar {
+        /// The type element.
+        req "$value" value: TypedValue,
+    }
 }
 
-/// An `Output` body.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct OutputElement {
-    /// `defaultSteps`.
-    #[serde(rename = "@defaultSteps", default, skip_serializing_if = "is_none")]
-    pub default_steps: Option<u32>,
-    /// `fixedSteps`.
-    #[serde(rename = "@fixedSteps", default, skip_serializing_if = "is_none")]
-    pub fixed_steps: Option<bool>,
-    /// `minSteps`.
-    #[serde(rename = "@minSteps", default, skip_serializing_if = "is_none")]
-    pub min_steps: Option<u32>,
-    /// `maxSteps`.
-    #[serde(rename = "@maxSteps", default, skip_serializing_if = "is_none")]
-    pub max_steps: Option<u32>,
-    /// `initialization`.
-    #[serde(rename = "@initialization", default, skip_serializing_if = "is_none")]
-    pub initialization: Option<bool>,
-    /// The type element.
-    #[serde(rename = "$value")]
-    pub value: TypedValue,
+xml_struct! {
+    /// An `Output` body.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    pub struct OutputElement {
+        /// `defaultSteps`.
+        opt "@defaultSteps" default_steps: u32,
+        /// `fixedSteps`.
+        opt "@fixedSteps" fixed_steps: bool,
+        /// `minSteps`.
+        opt "@minSteps" min_steps: u32,
+        /// `maxSteps`.
+        opt "@maxSteps" max_steps: u32,
+        /// `initialization`.
+        opt "@initialization" initialization: bool,
+        /// The type element.
+        req "$value" value: TypedValue,
+    }
 }
 
 /// Type elements (`Int8`…`Float64`, `String`, `Binary`).
@@ -454,12 +417,13 @@ impl TypedValue {
     }
 }
 
-/// The `start` attribute of a type element.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Start {
-    /// `start` (kept as text: its type is the element's).
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<String>,
+xml_struct! {
+    /// The `start` attribute of a type element.
+    #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+    pub struct Start {
+        /// `start` (kept as text: its type is the element's).
+        opt "@start" start: String,
+    }
 }
 
 impl DcpSlaveDescription {
@@ -565,6 +529,64 @@ fn float64(start: Option<f64>) -> TypedValue {
     })
 }
 
+/// `Variable` of a slave variable with its causality element.
+fn variable(v: &Variable, causality: Causality) -> VariableDescription {
+    VariableDescription {
+        name: v.name.clone(),
+        value_reference: v.value_reference,
+        description: v.description.clone(),
+        variability: None,
+        declared_type: None,
+        max_consec_missed_pdus: None,
+        causality,
+    }
+}
+
+/// The inputs (with their start values), then the outputs (with the steps range).
+fn variables(setup: &SlaveSetup) -> Vec<VariableDescription> {
+    let steps = setup.steps;
+    let inputs = setup.inputs.iter().map(|v| {
+        let value = float64(Some(v.start));
+        variable(v, Causality::Input(Scalar { value }))
+    });
+    let outputs = setup.outputs.iter().map(|v| {
+        let output = OutputElement {
+            default_steps: Some(steps.default),
+            fixed_steps: Some(steps.fixed),
+            min_steps: Some(steps.min),
+            max_steps: Some(steps.max),
+            initialization: None,
+            value: float64(None),
+        };
+        variable(v, Causality::Output(output))
+    });
+    inputs.chain(outputs).collect()
+}
+
+/// UDP_IPv4 with the control endpoint; inputs arrive on it or on the extra input ports.
+fn udp_transport(setup: &SlaveSetup, control: SocketAddr) -> TransportProtocols {
+    let mut ports = vec![Port {
+        port: control.port(),
+    }];
+    ports.extend(setup.extra_input_ports.iter().map(|&port| Port { port }));
+    TransportProtocols {
+        udp_ipv4: Some(Ipv4Transport {
+            max_pdu_size: Some(65507),
+            control: Some(Endpoint {
+                host: Some(control.ip().to_string()),
+                port: Some(control.port()),
+            }),
+            dat_input_output: Some(DataPorts {
+                host: Some(control.ip().to_string()),
+                available_port_range: Vec::new(),
+                available_port: ports,
+            }),
+            dat_parameter: None,
+        }),
+        tcp_ipv4: None,
+    }
+}
+
 /// The description of a slave with this setup listening on `control`.
 pub(crate) fn describe(setup: &SlaveSetup, control: SocketAddr) -> DcpSlaveDescription {
     let steps = setup.steps;
@@ -574,37 +596,6 @@ pub(crate) fn describe(setup: &SlaveSetup, control: SocketAddr) -> DcpSlaveDescr
         min_steps: Some(steps.min),
         max_steps: Some(steps.max),
     };
-    let mut ports = vec![Port {
-        port: control.port(),
-    }];
-    ports.extend(setup.extra_input_ports.iter().map(|&port| Port { port }));
-    let inputs = setup.inputs.iter().map(|v| VariableDescription {
-        name: v.name.clone(),
-        value_reference: v.value_reference,
-        description: v.description.clone(),
-        variability: None,
-        declared_type: None,
-        max_consec_missed_pdus: None,
-        causality: Causality::Input(Scalar {
-            value: float64(Some(v.start)),
-        }),
-    });
-    let outputs = setup.outputs.iter().map(|v| VariableDescription {
-        name: v.name.clone(),
-        value_reference: v.value_reference,
-        description: v.description.clone(),
-        variability: None,
-        declared_type: None,
-        max_consec_missed_pdus: None,
-        causality: Causality::Output(OutputElement {
-            default_steps: Some(steps.default),
-            fixed_steps: Some(steps.fixed),
-            min_steps: Some(steps.min),
-            max_steps: Some(steps.max),
-            initialization: None,
-            value: float64(None),
-        }),
-    });
     let structured = setup
         .inputs
         .iter()
@@ -643,22 +634,7 @@ pub(crate) fn describe(setup: &SlaveSetup, control: SocketAddr) -> DcpSlaveDescr
                 denominator: 1000,
             },
         }),
-        transport_protocols: TransportProtocols {
-            udp_ipv4: Some(Ipv4Transport {
-                max_pdu_size: Some(65507),
-                control: Some(Endpoint {
-                    host: Some(control.ip().to_string()),
-                    port: Some(control.port()),
-                }),
-                dat_input_output: Some(DataPorts {
-                    host: Some(control.ip().to_string()),
-                    available_port_range: Vec::new(),
-                    available_port: ports,
-                }),
-                dat_parameter: None,
-            }),
-            tcp_ipv4: None,
-        },
+        transport_protocols: udp_transport(setup, control),
         capability_flags: CapabilityFlags {
             can_accept_config_pdus: Some(true),
             can_handle_reset: Some(true),
@@ -668,148 +644,10 @@ pub(crate) fn describe(setup: &SlaveSetup, control: SocketAddr) -> DcpSlaveDescr
             can_provide_log_on_notification: Some(false),
         },
         variables: Variables {
-            variable: inputs.chain(outputs).collect(),
+            variable: variables(setup),
         },
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::slave::Variable;
-
-    /// The minimal example of DCP.md §4, accepted by DCPLib.
-    const MINIMAL: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
-<dcpSlaveDescription dcpMajorVersion="1" dcpMinorVersion="0" dcpSlaveName="minimal2x2"
-                     uuid="db06d8da-118d-4b0d-a60f-699a090f0677">
-    <OpMode>
-        <NonRealTime/>
-    </OpMode>
-    <TimeRes>
-        <Resolution numerator="1" denominator="100"/>
-    </TimeRes>
-    <TransportProtocols>
-        <UDP_IPv4>
-            <Control host="127.0.0.1" port="8091"/>
-            <DAT_input_output>
-                <AvailablePortRange from="2048" to="65535"/>
-            </DAT_input_output>
-        </UDP_IPv4>
-    </TransportProtocols>
-    <CapabilityFlags/>
-    <Variables>
-        <Variable name="u1" valueReference="1"><Input><Float64 start="0"/></Input></Variable>
-        <Variable name="u2" valueReference="2"><Input><Float64 start="0"/></Input></Variable>
-        <Variable name="y1" valueReference="3"><Output><Float64/></Output></Variable>
-        <Variable name="y2" valueReference="4"><Output><Float64/></Output></Variable>
-    </Variables>
-</dcpSlaveDescription>
-"#;
-
-    #[test]
-    fn reads_the_minimal_example() {
-        let d = DcpSlaveDescription::from_xml(MINIMAL).unwrap();
-        assert_eq!(d.dcp_slave_name, "minimal2x2");
-        assert_eq!(
-            d.slave_uuid().unwrap().to_string(),
-            "db06d8da-118d-4b0d-a60f-699a090f0677"
-        );
-        assert!(d.supports(OpMode::NRT) && !d.supports(OpMode::SRT));
-        assert_eq!(d.op_mode.non_real_time, Some(Steps::default()));
-        assert_eq!(d.time_res.resolution[0].value(), (1, 100));
-        assert_eq!(
-            d.udp_control_address(),
-            Some("127.0.0.1:8091".parse().unwrap())
-        );
-        let dat = d
-            .transport_protocols
-            .udp_ipv4
-            .as_ref()
-            .unwrap()
-            .dat_input_output
-            .as_ref()
-            .unwrap();
-        assert!(dat.allows(8090) && !dat.allows(1024));
-        assert_eq!(d.variables.variable.len(), 4);
-        assert_eq!(d.value_reference("y2"), Some(4));
-        assert!(
-            matches!(&d.variables.variable[0].causality, Causality::Input(s) if s.value.start() == Some("0"))
-        );
-        assert!(
-            matches!(&d.variables.variable[2].causality, Causality::Output(o) if o.value == TypedValue::Float64(Start::default()))
-        );
-        // Round trip of a file someone else wrote.
-        let again = DcpSlaveDescription::from_xml(&d.to_xml().unwrap()).unwrap();
-        assert_eq!(again, d);
-    }
-
-    #[test]
-    fn a_slave_writes_its_own_description_and_reads_it_back() {
-        let mut setup = SlaveSetup::new(
-            "pam_arm_rig_emulator",
-            Uuid::from_seed(11),
-            (1..=4)
-                .map(|i| Variable::new(format!("valve[{i}].u"), i))
-                .collect(),
-            (1..=4)
-                .map(|i| Variable::new(format!("joint[{i}].angle"), 100 + i))
-                .collect(),
-        );
-        setup.inputs[0].start = 5.0;
-        setup.inputs[1].description = Some("valve voltage".into());
-        let control: SocketAddr = "127.0.0.1:40100".parse().unwrap();
-        let d = describe(&setup, control);
-        let xml = d.to_xml().unwrap();
-        assert!(
-            xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<dcpSlaveDescription")
-        );
-        assert!(xml.contains(r#"<Float64 start="5.0"/>"#), "{xml}");
-        assert!(
-            xml.contains(r#"<Control host="127.0.0.1" port="40100"/>"#),
-            "{xml}"
-        );
-        // xs:sequence order: OpMode, TimeRes, Heartbeat, TransportProtocols, CapabilityFlags, Variables.
-        let order = [
-            "<OpMode",
-            "<TimeRes",
-            "<Heartbeat",
-            "<TransportProtocols",
-            "<CapabilityFlags",
-            "<Variables",
-        ];
-        let positions: Vec<usize> = order.iter().map(|tag| xml.find(tag).unwrap()).collect();
-        assert!(positions.windows(2).all(|w| w[0] < w[1]), "{xml}");
-        let back = DcpSlaveDescription::from_xml(&xml).unwrap();
-        assert_eq!(back, d);
-        assert_eq!(back.udp_control_address(), Some(control));
-        assert_eq!(back.value_reference("joint[3].angle"), Some(103));
-        assert_eq!(
-            back.variable_naming_convention.as_deref(),
-            Some("structured")
-        );
-    }
-
-    #[test]
-    fn invalid_descriptions_are_refused() {
-        let bad_uuid = MINIMAL.replace("db06d8da-118d", "db06d8da118d-");
-        assert!(matches!(
-            DcpSlaveDescription::from_xml(&bad_uuid),
-            Err(DcpxError::Invalid(_))
-        ));
-        let no_start = MINIMAL.replace(
-            r#"<Float64 start="0"/></Input></Variable>
-        <Variable name="u2""#,
-            r#"<Float64/></Input></Variable>
-        <Variable name="u2""#,
-        );
-        assert!(matches!(
-            DcpSlaveDescription::from_xml(&no_start),
-            Err(DcpxError::Invalid(_))
-        ));
-        let version = MINIMAL.replace(r#"dcpMajorVersion="1""#, r#"dcpMajorVersion="2""#);
-        assert!(DcpSlaveDescription::from_xml(&version).is_err());
-        assert!(DcpSlaveDescription::from_xml("<dcpSlaveDescription").is_err());
-        let duplicate_vr = MINIMAL.replace(r#"valueReference="4""#, r#"valueReference="3""#);
-        assert!(DcpSlaveDescription::from_xml(&duplicate_vr).is_err());
-    }
-}
+mod tests;
