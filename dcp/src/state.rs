@@ -44,41 +44,16 @@ pub struct Transition {
 
 use StateId::*;
 
-/// States from PREPARING through SENDING_D: where STC_stop is accepted.
-const PREPARING_TO_SENDING_D: &[StateId] = &[
-    PREPARING,
-    PREPARED,
-    CONFIGURING,
-    CONFIGURED,
-    INITIALIZING,
-    INITIALIZED,
-    SENDING_I,
-    SYNCHRONIZING,
-    SYNCHRONIZED,
-    RUNNING,
-    COMPUTING,
-    COMPUTED,
-    SENDING_D,
-];
+/// The states from `from` through `through` in wire order (StateId values are consecutive).
+const fn states(from: StateId, through: StateId) -> &'static [StateId] {
+    let (_, tail) = StateId::ALL.split_at(from as usize);
+    tail.split_at(through as usize - from as usize + 1).0
+}
 
+/// States from PREPARING through SENDING_D: where STC_stop is accepted.
+const PREPARING_TO_SENDING_D: &[StateId] = states(PREPARING, SENDING_D);
 /// States in which an error (heartbeat missed, model failure) moves the slave to ERROR_HANDLING.
-const ERROR_SOURCES: &[StateId] = &[
-    CONFIGURATION,
-    PREPARING,
-    PREPARED,
-    CONFIGURING,
-    CONFIGURED,
-    INITIALIZING,
-    INITIALIZED,
-    SENDING_I,
-    SYNCHRONIZING,
-    SYNCHRONIZED,
-    RUNNING,
-    COMPUTING,
-    COMPUTED,
-    SENDING_D,
-    STOPPING,
-];
+const ERROR_SOURCES: &[StateId] = states(CONFIGURATION, STOPPING);
 
 const NRT: Option<&[OpMode]> = Some(&[OpMode::NRT]);
 
@@ -113,30 +88,21 @@ pub const TRANSITIONS: &[Transition] = &[
     t(&[CONFIGURED], Event::Pdu(PduType::STC_run), SYNCHRONIZING),
     t(&[SYNCHRONIZING], Event::Done, SYNCHRONIZED),
     t(&[SYNCHRONIZED], Event::Pdu(PduType::STC_run), RUNNING),
-    Transition {
-        from: &[SYNCHRONIZING, SYNCHRONIZED, RUNNING],
-        event: Event::Pdu(PduType::STC_do_step),
-        to: Target::To(COMPUTING),
-        modes: NRT,
-    },
-    Transition {
-        from: &[COMPUTING],
-        event: Event::Done,
-        to: Target::To(COMPUTED),
-        modes: NRT,
-    },
-    Transition {
-        from: &[COMPUTED],
-        event: Event::Pdu(PduType::STC_send_outputs),
-        to: Target::To(SENDING_D),
-        modes: NRT,
-    },
-    Transition {
-        from: &[SENDING_D],
-        event: Event::Done,
+    nrt(t(
+        &[SYNCHRONIZING, SYNCHRONIZED, RUNNING],
+        Event::Pdu(PduType::STC_do_step),
+        COMPUTING,
+    )),
+    nrt(t(&[COMPUTING], Event::Done, COMPUTED)),
+    nrt(t(
+        &[COMPUTED],
+        Event::Pdu(PduType::STC_send_outputs),
+        SENDING_D,
+    )),
+    nrt(Transition {
         to: Target::StepOrigin,
-        modes: NRT,
-    },
+        ..t(&[SENDING_D], Event::Done, SENDING_D)
+    }),
     t(
         PREPARING_TO_SENDING_D,
         Event::Pdu(PduType::STC_stop),
@@ -161,6 +127,11 @@ const fn t(from: &'static [StateId], event: Event, to: StateId) -> Transition {
     }
 }
 
+/// A row that applies in NRT only.
+const fn nrt(row: Transition) -> Transition {
+    Transition { modes: NRT, ..row }
+}
+
 /// Which states accept a PDU that does not change the state.
 #[derive(Debug, Clone, Copy)]
 pub struct Accepted {
@@ -171,115 +142,34 @@ pub struct Accepted {
 }
 
 const ALL_STATES: &[StateId] = StateId::ALL;
-const ALL_BUT_ALIVE: &[StateId] = &[
-    CONFIGURATION,
-    PREPARING,
-    PREPARED,
-    CONFIGURING,
-    CONFIGURED,
-    INITIALIZING,
-    INITIALIZED,
-    SENDING_I,
-    SYNCHRONIZING,
-    SYNCHRONIZED,
-    RUNNING,
-    COMPUTING,
-    COMPUTED,
-    SENDING_D,
-    STOPPING,
-    STOPPED,
-    ERROR_HANDLING,
-    ERROR_RESOLVED,
-];
+const ALL_BUT_ALIVE: &[StateId] = states(CONFIGURATION, ERROR_RESOLVED);
 /// CONFIGURED through STOPPED, and both error states.
-const DATA_STATES: &[StateId] = &[
-    CONFIGURED,
-    INITIALIZING,
-    INITIALIZED,
-    SENDING_I,
-    SYNCHRONIZING,
-    SYNCHRONIZED,
-    RUNNING,
-    COMPUTING,
-    COMPUTED,
-    SENDING_D,
-    STOPPING,
-    STOPPED,
-    ERROR_HANDLING,
-    ERROR_RESOLVED,
-];
+const DATA_STATES: &[StateId] = states(CONFIGURED, ERROR_RESOLVED);
 
 /// PDUs accepted without a state change (DCP.md §3 "Accepted per state").
 pub const ACCEPTED: &[Accepted] = &[
-    Accepted {
-        pdu: PduType::CFG_time_res,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_steps,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_input,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_output,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_clear,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_target_network_information,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_source_network_information,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_parameter,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_tunable_parameter,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_param_network_information,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_logging,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::CFG_scope,
-        states: &[CONFIGURATION],
-    },
-    Accepted {
-        pdu: PduType::INF_state,
-        states: ALL_STATES,
-    },
-    Accepted {
-        pdu: PduType::INF_log,
-        states: ALL_BUT_ALIVE,
-    },
-    Accepted {
-        pdu: PduType::INF_error,
-        states: &[ERROR_HANDLING, ERROR_RESOLVED],
-    },
-    Accepted {
-        pdu: PduType::DAT_input_output,
-        states: DATA_STATES,
-    },
-    Accepted {
-        pdu: PduType::DAT_parameter,
-        states: DATA_STATES,
-    },
+    a(PduType::CFG_time_res, &[CONFIGURATION]),
+    a(PduType::CFG_steps, &[CONFIGURATION]),
+    a(PduType::CFG_input, &[CONFIGURATION]),
+    a(PduType::CFG_output, &[CONFIGURATION]),
+    a(PduType::CFG_clear, &[CONFIGURATION]),
+    a(PduType::CFG_target_network_information, &[CONFIGURATION]),
+    a(PduType::CFG_source_network_information, &[CONFIGURATION]),
+    a(PduType::CFG_parameter, &[CONFIGURATION]),
+    a(PduType::CFG_tunable_parameter, &[CONFIGURATION]),
+    a(PduType::CFG_param_network_information, &[CONFIGURATION]),
+    a(PduType::CFG_logging, &[CONFIGURATION]),
+    a(PduType::CFG_scope, &[CONFIGURATION]),
+    a(PduType::INF_state, ALL_STATES),
+    a(PduType::INF_log, ALL_BUT_ALIVE),
+    a(PduType::INF_error, &[ERROR_HANDLING, ERROR_RESOLVED]),
+    a(PduType::DAT_input_output, DATA_STATES),
+    a(PduType::DAT_parameter, DATA_STATES),
 ];
+
+const fn a(pdu: PduType, states: &'static [StateId]) -> Accepted {
+    Accepted { pdu, states }
+}
 
 /// Outcome of [`check`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -323,6 +213,36 @@ mod tests {
 
     fn pdu(t: PduType) -> Event {
         Event::Pdu(t)
+    }
+
+    #[test]
+    fn state_spans_are_the_listed_states() {
+        assert_eq!(
+            PREPARING_TO_SENDING_D,
+            &[
+                PREPARING,
+                PREPARED,
+                CONFIGURING,
+                CONFIGURED,
+                INITIALIZING,
+                INITIALIZED,
+                SENDING_I,
+                SYNCHRONIZING,
+                SYNCHRONIZED,
+                RUNNING,
+                COMPUTING,
+                COMPUTED,
+                SENDING_D
+            ]
+        );
+        assert_eq!(ERROR_SOURCES.len(), 15);
+        assert_eq!(ERROR_SOURCES.last(), Some(&STOPPING));
+        assert_eq!(ALL_BUT_ALIVE, &StateId::ALL[1..]);
+        assert_eq!(DATA_STATES.first(), Some(&CONFIGURED));
+        assert_eq!(DATA_STATES.len(), 14);
+        for (i, s) in StateId::ALL.iter().enumerate() {
+            assert_eq!(s.value() as usize, i, "states() indexes ALL by value");
+        }
     }
 
     #[test]
