@@ -27,15 +27,29 @@ pub enum DcpxError {
     Invalid(String),
 }
 
+/// Whether a field that may be missing is left out when writing: `None`, or no elements.
+trait Skip {
+    fn skip(&self) -> bool;
+}
+
+impl<T> Skip for Option<T> {
+    fn skip(&self) -> bool {
+        self.is_none()
+    }
+}
+
+impl<T> Skip for Vec<T> {
+    fn skip(&self) -> bool {
+        self.is_empty()
+    }
+}
+
 /// A struct of the `.dcpx` schema, each field with how it maps to XML: `req` a required
-/// attribute or child, `opt` an optional one (`Option`, not written when `None`), `many` a
-/// repeated child (`Vec`, not written when empty), `dflt` a child that may be missing (then
-/// `Default`). Names starting with `@` are attributes.
+/// attribute or child; `opt` one that may be missing (an `Option` or a `Vec` of repeated
+/// children), not written when `None` or empty; `dflt` a child that may be missing (then
+/// `Default`), always written. Names starting with `@` are attributes.
 macro_rules! xml_struct {
-    (@fields $meta:tt $name:ident [$($out:tt)*]) => {
-        xml_struct!(@emit $meta $name [$($out)*]);
-    };
-    (@emit [$(#[$m:meta])*] $name:ident [$($out:tt)*]) => {
+    (@fields [$(#[$m:meta])*] $name:ident [$($out:tt)*]) => {
         $(#[$m])*
         pub struct $name { $($out)* }
     };
@@ -48,17 +62,8 @@ macro_rules! xml_struct {
     (@fields $meta:tt $name:ident [$($out:tt)*]
         $(#[$doc:meta])* opt $xml:literal $field:ident: $t:ty, $($rest:tt)*) => {
         xml_struct!(@fields $meta $name [$($out)*
-            $(#[$doc])*
-            #[serde(rename = $xml, default, skip_serializing_if = "Option::is_none")]
-            pub $field: Option<$t>,
-        ] $($rest)*);
-    };
-    (@fields $meta:tt $name:ident [$($out:tt)*]
-        $(#[$doc:meta])* many $xml:literal $field:ident: $t:ty, $($rest:tt)*) => {
-        xml_struct!(@fields $meta $name [$($out)*
-            $(#[$doc])*
-            #[serde(rename = $xml, default, skip_serializing_if = "Vec::is_empty")]
-            pub $field: Vec<$t>,
+            $(#[$doc])* #[serde(rename = $xml, default, skip_serializing_if = "Skip::skip")]
+            pub $field: $t,
         ] $($rest)*);
     };
     (@fields $meta:tt $name:ident [$($out:tt)*]
@@ -86,27 +91,27 @@ xml_struct! {
         /// `uuid`, 8-4-4-4-12 hex.
         req "@uuid" uuid: String,
         /// `description`.
-        opt "@description" description: String,
+        opt "@description" description: Option<String>,
         /// `author`.
-        opt "@author" author: String,
+        opt "@author" author: Option<String>,
         /// `version`.
-        opt "@version" version: String,
+        opt "@version" version: Option<String>,
         /// `copyright`.
-        opt "@copyright" copyright: String,
+        opt "@copyright" copyright: Option<String>,
         /// `license`.
-        opt "@license" license: String,
+        opt "@license" license: Option<String>,
         /// `generationTool`.
-        opt "@generationTool" generation_tool: String,
+        opt "@generationTool" generation_tool: Option<String>,
         /// `generationDateAndTime`.
-        opt "@generationDateAndTime" generation_date_and_time: String,
+        opt "@generationDateAndTime" generation_date_and_time: Option<String>,
         /// `variableNamingConvention`: `flat` or `structured`.
-        opt "@variableNamingConvention" variable_naming_convention: String,
+        opt "@variableNamingConvention" variable_naming_convention: Option<String>,
         /// `OpMode`.
         req "OpMode" op_mode: OpModes,
         /// `TimeRes`.
         req "TimeRes" time_res: TimeRes,
         /// `Heartbeat`.
-        opt "Heartbeat" heartbeat: Heartbeat,
+        opt "Heartbeat" heartbeat: Option<Heartbeat>,
         /// `TransportProtocols`.
         req "TransportProtocols" transport_protocols: TransportProtocols,
         /// `CapabilityFlags`.
@@ -125,11 +130,11 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
     pub struct OpModes {
         /// `HardRealTime`.
-        opt "HardRealTime" hard_real_time: Empty,
+        opt "HardRealTime" hard_real_time: Option<Empty>,
         /// `SoftRealTime`.
-        opt "SoftRealTime" soft_real_time: Empty,
+        opt "SoftRealTime" soft_real_time: Option<Empty>,
         /// `NonRealTime`.
-        opt "NonRealTime" non_real_time: Steps,
+        opt "NonRealTime" non_real_time: Option<Steps>,
     }
 }
 
@@ -138,13 +143,13 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct Steps {
         /// `defaultSteps` (1).
-        opt "@defaultSteps" default_steps: u32,
+        opt "@defaultSteps" default_steps: Option<u32>,
         /// `fixedSteps` (true).
-        opt "@fixedSteps" fixed_steps: bool,
+        opt "@fixedSteps" fixed_steps: Option<bool>,
         /// `minSteps`.
-        opt "@minSteps" min_steps: u32,
+        opt "@minSteps" min_steps: Option<u32>,
         /// `maxSteps`.
-        opt "@maxSteps" max_steps: u32,
+        opt "@maxSteps" max_steps: Option<u32>,
     }
 }
 
@@ -153,9 +158,9 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
     pub struct TimeRes {
         /// `Resolution` elements.
-        many "Resolution" resolution: Resolution,
+        opt "Resolution" resolution: Vec<Resolution>,
         /// `ResolutionRange` elements.
-        many "ResolutionRange" resolution_range: ResolutionRange,
+        opt "ResolutionRange" resolution_range: Vec<ResolutionRange>,
     }
 }
 
@@ -164,13 +169,13 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct Resolution {
         /// `numerator` (default 1).
-        opt "@numerator" numerator: u32,
+        opt "@numerator" numerator: Option<u32>,
         /// `denominator` (default 1000).
-        opt "@denominator" denominator: u32,
+        opt "@denominator" denominator: Option<u32>,
         /// `fixed` (default true).
-        opt "@fixed" fixed: bool,
+        opt "@fixed" fixed: Option<bool>,
         /// `recommended`.
-        opt "@recommended" recommended: bool,
+        opt "@recommended" recommended: Option<bool>,
     }
 }
 
@@ -189,11 +194,11 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct ResolutionRange {
         /// `numeratorFrom`.
-        opt "@numeratorFrom" numerator_from: u32,
+        opt "@numeratorFrom" numerator_from: Option<u32>,
         /// `numeratorTo`.
-        opt "@numeratorTo" numerator_to: u32,
+        opt "@numeratorTo" numerator_to: Option<u32>,
         /// `denominator`.
-        opt "@denominator" denominator: u32,
+        opt "@denominator" denominator: Option<u32>,
     }
 }
 
@@ -222,9 +227,9 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
     pub struct TransportProtocols {
         /// `UDP_IPv4`.
-        opt "UDP_IPv4" udp_ipv4: Ipv4Transport,
+        opt "UDP_IPv4" udp_ipv4: Option<Ipv4Transport>,
         /// `TCP_IPv4`.
-        opt "TCP_IPv4" tcp_ipv4: Ipv4Transport,
+        opt "TCP_IPv4" tcp_ipv4: Option<Ipv4Transport>,
     }
 }
 
@@ -233,13 +238,13 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
     pub struct Ipv4Transport {
         /// `maxPduSize` (65507 for UDP).
-        opt "@maxPduSize" max_pdu_size: u32,
+        opt "@maxPduSize" max_pdu_size: Option<u32>,
         /// `Control`.
-        opt "Control" control: Endpoint,
+        opt "Control" control: Option<Endpoint>,
         /// `DAT_input_output`: the ports allowed in CFG_source_network_information.
-        opt "DAT_input_output" dat_input_output: DataPorts,
+        opt "DAT_input_output" dat_input_output: Option<DataPorts>,
         /// `DAT_parameter`.
-        opt "DAT_parameter" dat_parameter: DataPorts,
+        opt "DAT_parameter" dat_parameter: Option<DataPorts>,
     }
 }
 
@@ -248,9 +253,9 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct Endpoint {
         /// `host`.
-        opt "@host" host: String,
+        opt "@host" host: Option<String>,
         /// `port`.
-        opt "@port" port: u16,
+        opt "@port" port: Option<u16>,
     }
 }
 
@@ -259,11 +264,11 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct DataPorts {
         /// `host`.
-        opt "@host" host: String,
+        opt "@host" host: Option<String>,
         /// `AvailablePortRange` elements.
-        many "AvailablePortRange" available_port_range: PortRange,
+        opt "AvailablePortRange" available_port_range: Vec<PortRange>,
         /// `AvailablePort` elements.
-        many "AvailablePort" available_port: Port,
+        opt "AvailablePort" available_port: Vec<Port>,
     }
 }
 
@@ -303,17 +308,17 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct CapabilityFlags {
         /// `canAcceptConfigPdus`.
-        opt "@canAcceptConfigPdus" can_accept_config_pdus: bool,
+        opt "@canAcceptConfigPdus" can_accept_config_pdus: Option<bool>,
         /// `canHandleReset`.
-        opt "@canHandleReset" can_handle_reset: bool,
+        opt "@canHandleReset" can_handle_reset: Option<bool>,
         /// `canHandleVariableSteps`.
-        opt "@canHandleVariableSteps" can_handle_variable_steps: bool,
+        opt "@canHandleVariableSteps" can_handle_variable_steps: Option<bool>,
         /// `canMonitorHeartbeat`.
-        opt "@canMonitorHeartbeat" can_monitor_heartbeat: bool,
+        opt "@canMonitorHeartbeat" can_monitor_heartbeat: Option<bool>,
         /// `canProvideLogOnRequest`.
-        opt "@canProvideLogOnRequest" can_provide_log_on_request: bool,
+        opt "@canProvideLogOnRequest" can_provide_log_on_request: Option<bool>,
         /// `canProvideLogOnNotification`.
-        opt "@canProvideLogOnNotification" can_provide_log_on_notification: bool,
+        opt "@canProvideLogOnNotification" can_provide_log_on_notification: Option<bool>,
     }
 }
 
@@ -335,13 +340,13 @@ xml_struct! {
         /// `valueReference`.
         req "@valueReference" value_reference: u64,
         /// `description`.
-        opt "@description" description: String,
+        opt "@description" description: Option<String>,
         /// `variability`.
-        opt "@variability" variability: String,
+        opt "@variability" variability: Option<String>,
         /// `declaredType`.
-        opt "@declaredType" declared_type: String,
+        opt "@declaredType" declared_type: Option<String>,
         /// `maxConsecMissedPdus`.
-        opt "@maxConsecMissedPdus" max_consec_missed_pdus: u32,
+        opt "@maxConsecMissedPdus" max_consec_missed_pdus: Option<u32>,
         /// The one child: `Input`, `Output`, `Parameter` or `StructuralParameter`.
         req "$value" causality: Causality,
     }
@@ -374,15 +379,15 @@ xml_struct! {
     #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
     pub struct OutputElement {
         /// `defaultSteps`.
-        opt "@defaultSteps" default_steps: u32,
+        opt "@defaultSteps" default_steps: Option<u32>,
         /// `fixedSteps`.
-        opt "@fixedSteps" fixed_steps: bool,
+        opt "@fixedSteps" fixed_steps: Option<bool>,
         /// `minSteps`.
-        opt "@minSteps" min_steps: u32,
+        opt "@minSteps" min_steps: Option<u32>,
         /// `maxSteps`.
-        opt "@maxSteps" max_steps: u32,
+        opt "@maxSteps" max_steps: Option<u32>,
         /// `initialization`.
-        opt "@initialization" initialization: bool,
+        opt "@initialization" initialization: Option<bool>,
         /// The type element.
         req "$value" value: TypedValue,
     }
@@ -422,7 +427,7 @@ xml_struct! {
     #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
     pub struct Start {
         /// `start` (kept as text: its type is the element's).
-        opt "@start" start: String,
+        opt "@start" start: Option<String>,
     }
 }
 

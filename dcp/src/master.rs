@@ -606,19 +606,28 @@ impl DcpMaster {
     /// sequence ids of the control link keep counting on both sides.
     pub fn reset(&mut self) -> Result<(), DcpError> {
         self.expect_state("reset", &[StateId::STOPPED, StateId::ERROR_RESOLVED])?;
-        let (id, state) = (self.config.slave_id, self.state);
-        self.change_state(
-            Transition::direct(state, StateId::CONFIGURATION),
-            None,
-            false,
-            |seq| Pdu::StcReset {
-                pdu_seq_id: seq,
-                receiver: id,
-                state_id: state,
-            },
-        )?;
+        self.change_directly(StateId::CONFIGURATION, |pdu_seq_id, receiver, state_id| {
+            Pdu::StcReset {
+                pdu_seq_id,
+                receiver,
+                state_id,
+            }
+        })?;
         self.reset_data_counters();
         Ok(())
+    }
+
+    /// A change straight to `to` by the STC PDU `build` makes of the sequence id, the slave id
+    /// and the current state.
+    fn change_directly(
+        &mut self,
+        to: StateId,
+        build: fn(u16, u8, StateId) -> Pdu,
+    ) -> Result<(), DcpError> {
+        let (id, state) = (self.config.slave_id, self.state);
+        let transition = Transition::direct(state, to);
+        self.change_state(transition, None, false, |seq| build(seq, id, state))
+            .map(drop)
     }
 
     /// STC_deregister: STOPPED, CONFIGURATION or ERROR_RESOLVED → ALIVE.
@@ -641,18 +650,13 @@ impl DcpMaster {
                 StateId::ERROR_RESOLVED,
             ],
         )?;
-        let (id, state) = (self.config.slave_id, self.state);
-        self.change_state(
-            Transition::direct(state, StateId::ALIVE),
-            None,
-            false,
-            |seq| Pdu::StcDeregister {
-                pdu_seq_id: seq,
-                receiver: id,
-                state_id: state,
-            },
-        )
-        .map(drop)
+        self.change_directly(StateId::ALIVE, |pdu_seq_id, receiver, state_id| {
+            Pdu::StcDeregister {
+                pdu_seq_id,
+                receiver,
+                state_id,
+            }
+        })
     }
 }
 

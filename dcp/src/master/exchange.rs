@@ -15,10 +15,9 @@ impl DcpMaster {
     /// INF_state: asks the slave its state (also serves as heartbeat for the slave's
     /// watchdog while the master has nothing else to send).
     pub fn query_state(&mut self) -> Result<StateId, DcpError> {
-        let id = self.config.slave_id;
-        match self.request(|seq| Pdu::InfState {
-            pdu_seq_id: seq,
-            receiver: id,
+        match self.inquire(|pdu_seq_id, receiver| Pdu::InfState {
+            pdu_seq_id,
+            receiver,
         })? {
             Pdu::RspStateAck { state_id, .. } => {
                 self.state = state_id;
@@ -35,14 +34,19 @@ impl DcpMaster {
 
     /// INF_error: the error code of a slave in ERROR_HANDLING or ERROR_RESOLVED.
     pub fn query_error(&mut self) -> Result<ErrorCode, DcpError> {
-        let id = self.config.slave_id;
-        match self.request(|seq| Pdu::InfError {
-            pdu_seq_id: seq,
-            receiver: id,
+        match self.inquire(|pdu_seq_id, receiver| Pdu::InfError {
+            pdu_seq_id,
+            receiver,
         })? {
             Pdu::RspErrorAck { error_code, .. } => Ok(error_code),
             other => Err(self.unexpected(PduType::INF_error, other)),
         }
+    }
+
+    /// Sends the INF request built from the next sequence id and the slave id; its RSP.
+    fn inquire(&mut self, build: impl FnOnce(u16, u8) -> Pdu) -> Result<Pdu, DcpError> {
+        let id = self.config.slave_id;
+        self.request(|seq| build(seq, id))
     }
 
     /// Sends any control PDU built from the next sequence id and returns the slave's RSP

@@ -33,13 +33,9 @@ macro_rules! golden {
 golden! {
     example_stc_register: "01 00 00 01 00 37 f1 a4 c3 bb 4a 46 25 97 f8 62 3f 80 f8 8a a9 02 01 00"
         => Pdu::StcRegister {
-            pdu_seq_id: 0,
-            receiver: 1,
-            state_id: StateId::ALIVE,
+            pdu_seq_id: 0, receiver: 1, state_id: StateId::ALIVE,
             slave_uuid: Uuid::parse("37f1a4c3-bb4a-4625-97f8-623f80f88aa9").unwrap(),
-            op_mode: OpMode::NRT,
-            major_version: 1,
-            minor_version: 0,
+            op_mode: OpMode::NRT, major_version: 1, minor_version: 0,
         },
     example_stc_deregister: "02 01 00 01 01"
         => Pdu::StcDeregister { pdu_seq_id: 1, receiver: 1, state_id: StateId::CONFIGURATION },
@@ -49,10 +45,7 @@ golden! {
         => Pdu::StcInitialize { pdu_seq_id: 14, receiver: 1, state_id: StateId::CONFIGURED },
     example_stc_run: "06 10 00 01 05 00 00 00 00 00 00 00 00"
         => Pdu::StcRun {
-            pdu_seq_id: 16,
-            receiver: 1,
-            state_id: StateId::CONFIGURED,
-            start_time: 0,
+            pdu_seq_id: 16, receiver: 1, state_id: StateId::CONFIGURED, start_time: 0,
         },
     example_stc_do_step: "07 13 00 01 0b 05 00 00 00"
         => Pdu::StcDoStep { pdu_seq_id: 19, receiver: 1, state_id: StateId::RUNNING, steps: 5 },
@@ -68,11 +61,7 @@ golden! {
         => Pdu::CfgSteps { pdu_seq_id: 9, receiver: 1, steps: 5, data_id: 1001 },
     example_cfg_input: "22 03 00 01 01 00 00 00 01 00 00 00 00 00 00 00 09"
         => Pdu::CfgInput {
-            pdu_seq_id: 3,
-            receiver: 1,
-            data_id: 1,
-            pos: 0,
-            target_vr: 1,
+            pdu_seq_id: 3, receiver: 1, data_id: 1, pos: 0, target_vr: 1,
             source_data_type: DataType::float64,
         },
     example_cfg_output: "23 07 00 01 e9 03 00 00 03 00 00 00 00 00 00 00"
@@ -81,32 +70,22 @@ golden! {
         => Pdu::CfgClear { pdu_seq_id: 7, receiver: 1 },
     example_cfg_target_network_information: "25 0b 00 01 e9 03 00 91 1f 01 00 00 7f"
         => Pdu::CfgTargetNetworkInformation {
-            pdu_seq_id: 11,
-            receiver: 1,
-            data_id: 1001,
+            pdu_seq_id: 11, receiver: 1, data_id: 1001,
             network: NetworkInfo::udp(Ipv4Addr::LOCALHOST, 8081),
         },
     example_cfg_source_network_information: "26 06 00 01 01 00 00 9a 1f 01 00 00 7f"
         => Pdu::CfgSourceNetworkInformation {
-            pdu_seq_id: 6,
-            receiver: 1,
-            data_id: 1,
+            pdu_seq_id: 6, receiver: 1, data_id: 1,
             network: NetworkInfo::udp(Ipv4Addr::LOCALHOST, 8090),
         },
     example_cfg_logging: "2a 03 00 01 01 03 02"
         => Pdu::CfgLogging {
-            pdu_seq_id: 3,
-            receiver: 1,
-            log_category: 1,
-            log_level: LogLevel::INFORMATION,
+            pdu_seq_id: 3, receiver: 1, log_category: 1, log_level: LogLevel::INFORMATION,
             log_mode: LogMode::LOG_ON_NOTIFICATION,
         },
     example_cfg_scope: "2b 05 00 01 01 00 00"
         => Pdu::CfgScope {
-            pdu_seq_id: 5,
-            receiver: 1,
-            data_id: 1,
-            scope: Scope::Initialization_Run_NonRealTime,
+            pdu_seq_id: 5, receiver: 1, data_id: 1, scope: Scope::Initialization_Run_NonRealTime,
         },
     example_inf_state: "80 01 00 01"
         => Pdu::InfState { pdu_seq_id: 1, receiver: 1 },
@@ -118,9 +97,7 @@ golden! {
         => Pdu::RspAck { resp_seq_id: 0, sender: 1 },
     example_rsp_nack: "b1 02 00 01 03 00 03 10"
         => Pdu::RspNack {
-            resp_seq_id: 2,
-            sender: 1,
-            exp_seq_id: 3,
+            resp_seq_id: 2, sender: 1, exp_seq_id: 3,
             error_code: ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE,
         },
     example_rsp_state_ack: "b2 01 00 01 01"
