@@ -107,19 +107,7 @@ impl Double {
             });
             return;
         }
-        let allowed = match (&pdu, self.state) {
-            (Pdu::StcRegister { .. }, S::ALIVE) => true,
-            (Pdu::StcPrepare { .. }, S::CONFIGURATION) => true,
-            (Pdu::StcConfigure { .. }, S::PREPARED) => true,
-            (Pdu::StcInitialize { .. }, S::CONFIGURED) => true,
-            (Pdu::StcSendOutputs { .. }, S::INITIALIZED | S::COMPUTED) => true,
-            (Pdu::StcRun { .. }, S::CONFIGURED | S::SYNCHRONIZED) => true,
-            (Pdu::StcDoStep { .. }, S::SYNCHRONIZED | S::RUNNING) => true,
-            (Pdu::StcStop { .. }, s) => s != S::STOPPED && s != S::CONFIGURATION,
-            (Pdu::StcDeregister { .. }, S::STOPPED | S::CONFIGURATION) => true,
-            (p, S::CONFIGURATION) => p.pdu_type().value() & 0xF0 == 0x20,
-            _ => false,
-        };
+        let allowed = allowed(&pdu, self.state);
         if !allowed {
             self.log.lock().unwrap().not_allowed.push(format!(
                 "It is not allowed to receive {} in state {}",
@@ -164,6 +152,24 @@ impl Double {
             Pdu::StcDeregister { .. } => self.notify(S::ALIVE),
             _ => {}
         }
+    }
+}
+
+/// Which PDUs DCPLib's slave accepts in which state.
+fn allowed(pdu: &Pdu, state: StateId) -> bool {
+    use StateId as S;
+    match (pdu, state) {
+        (Pdu::StcRegister { .. }, S::ALIVE) => true,
+        (Pdu::StcPrepare { .. }, S::CONFIGURATION) => true,
+        (Pdu::StcConfigure { .. }, S::PREPARED) => true,
+        (Pdu::StcInitialize { .. }, S::CONFIGURED) => true,
+        (Pdu::StcSendOutputs { .. }, S::INITIALIZED | S::COMPUTED) => true,
+        (Pdu::StcRun { .. }, S::CONFIGURED | S::SYNCHRONIZED) => true,
+        (Pdu::StcDoStep { .. }, S::SYNCHRONIZED | S::RUNNING) => true,
+        (Pdu::StcStop { .. }, s) => s != S::STOPPED && s != S::CONFIGURATION,
+        (Pdu::StcDeregister { .. }, S::STOPPED | S::CONFIGURATION) => true,
+        (p, S::CONFIGURATION) => p.pdu_type().value() & 0xF0 == 0x20,
+        _ => false,
     }
 }
 
