@@ -2,7 +2,7 @@
 //! the pneumatic-muscle rehabilitation arm needs.
 //!
 //! * [`pdu`]: every STC/CFG/INF/RSP/NTF/DAT PDU with `encode`/`decode` (wire layouts of
-//!   `shared/DCP.md` §2).
+//!   `shared/DCP.md` §2), all declared once in one table per PDU family.
 //! * [`types`]: state ids, op modes, data types, error codes, … with `TryFrom` their wire value.
 //! * [`state`]: the slave state machine as one transition table and one guard.
 //! * [`master`]: [`DcpMaster`], which registers, configures and steps one slave.

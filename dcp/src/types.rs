@@ -1,4 +1,8 @@
 //! DCP 1.0 enumerations (DCP.md §2, "Enumerations"), each with `TryFrom` its wire integer.
+//!
+//! Each enumeration is one `wire_enum!` table of names and wire values (data: the values are
+//! written out so that a wire dump can be read against them). [`PduType`] is declared with the
+//! PDU layouts in [`crate::pdu`] and re-exported here.
 
 /// The value did not match any variant of the named enumeration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
