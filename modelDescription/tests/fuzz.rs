@@ -9,7 +9,7 @@ use proptest::prelude::*;
 fn seeds() -> Vec<String> {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut seeds = Vec::new();
-    for folder in [root.to_path_buf(), root.join("../master/tests/c")] {
+    for folder in [root.to_path_buf(), root.join("../pamsim/tests/c")] {
         let Ok(entries) = std::fs::read_dir(&folder) else {
             continue;
         };

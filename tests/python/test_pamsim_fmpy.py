@@ -22,8 +22,8 @@ from fmpy.ssp.ssd import read_ssv  # noqa: E402
 from fmpy.util import read_csv  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-C_DIR = ROOT / "master" / "tests" / "c"
-HEADERS = ROOT / "master" / "c"
+C_DIR = ROOT / "pamsim" / "tests" / "c"
+HEADERS = ROOT / "fmi-import" / "c"
 
 
 def pamsim_binary():

@@ -1,0 +1,657 @@
+//! The objective: the config's experiments run in-process with the fitted values as parameter
+//! overrides, turned into one residual vector (time-series residuals on the communication grid,
+//! then scalar targets), whose half sum of squares is the cost.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use model_description::{BaseType, Causality};
+
+use super::config::{Config, TargetConfig, TargetKind, parameter_text};
+use crate::{Error, Result};
+use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
+use cosim::results::{InputTable, Results};
+use fmi_import::read_model_description_from_fmu;
+use ssp::SystemFile;
+
+struct Signal {
+    model: String,
+    measured: String,
+    /// Column of `measured` in the measured table.
+    measured_column: usize,
+    weight: f64,
+    scale: f64,
+    window: Option<[f64; 2]>,
+}
+
+struct Experiment {
+    name: String,
+    options: RunOptions,
+    measured_path: Option<PathBuf>,
+    measured: Option<InputTable>,
+    measured_span: (f64, f64),
+    signals: Vec<Signal>,
+    targets: Vec<TargetConfig>,
+}
+
+/// One signal of one experiment after a run: the grid points it compares and their residuals.
+#[derive(Debug, Clone)]
+pub struct SignalOutcome {
+    pub label: String,
+    pub time: Vec<f64>,
+    pub model: Vec<f64>,
+    pub measured: Vec<f64>,
+    /// weight * (model - measured) / scale
+    pub residuals: Vec<f64>,
+}
+
+impl SignalOutcome {
+    /// RMS of model - measured in the signal's own unit.
+    pub fn rms_error(&self) -> f64 {
+        rms(self.model.iter().zip(&self.measured).map(|(m, y)| m - y))
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct TargetOutcome {
+    pub label: String,
+    pub value: f64,
+    pub target: f64,
+    pub tolerance: f64,
+}
+
+#[derive(Debug)]
+pub struct ExperimentOutcome {
+    pub name: String,
+    pub run: RunResult,
+    pub signals: Vec<SignalOutcome>,
+    pub targets: Vec<TargetOutcome>,
+}
+
+/// All experiments of a config, prepared once (system opened, inputs and measured data read,
+/// columns checked).
+pub struct Objective {
+    system: SystemFile,
+    names: Vec<String>,
+    experiments: Vec<Experiment>,
+}
+
+impl std::fmt::Debug for Objective {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Objective")
+            .field("parameters", &self.names)
+            .field(
+                "experiments",
+                &self.experiments.iter().map(|e| &e.name).collect::<Vec<_>>(),
+            )
+            .finish()
+    }
+}
+
+fn rms(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, count) = values.fold((0.0, 0usize), |(s, n), v| (s + v * v, n + 1));
+    if count == 0 {
+        f64::NAN
+    } else {
+        (sum / count as f64).sqrt()
+    }
+}
+
+fn in_window(window: Option<[f64; 2]>, time: f64) -> bool {
+    window.is_none_or(|[from, to]| time >= from - 1e-12 && time <= to + 1e-12)
+}
+
+fn listing(names: &[String]) -> String {
+    let shown: Vec<&str> = names.iter().take(12).map(String::as_str).collect();
+    let more = if names.len() > shown.len() {
+        format!(", ... ({} in all)", names.len())
+    } else {
+        String::new()
+    };
+    format!("{}{more}", shown.join(", "))
+}
+
+impl Objective {
+    /// Prepares the config's experiments; `data` replaces measured files by experiment name.
+    pub fn new(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<Objective> {
+        for name in data.keys() {
+            if !config.experiments.iter().any(|e| &e.name == name) {
+                return Err(Error::Usage(format!(
+                    "--data {name}=...: no experiment `{name}` (experiments: {})",
+                    config
+                        .experiments
+                        .iter()
+                        .map(|e| e.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        }
+        let system_path = config.resolve(&config.system);
+        let system = SystemFile::open_any(&system_path)?;
+        check_fitted_parameters(config, &system)?;
+        let names = config.parameter_names();
+        let mut experiments = Vec::new();
+        for e in &config.experiments {
+            let key = format!("experiments `{}`", e.name);
+            let inputs = e
+                .input
+                .as_ref()
+                .map(|p| InputTable::read(&config.resolve(p)))
+                .transpose()?;
+            let mut parameters = Vec::new();
+            for (name, value) in &e.parameters {
+                let text = parameter_text(value).map_err(|what| {
+                    Error::Usage(format!(
+                        "calibration config: {key}.parameters.{name}: {what}"
+                    ))
+                })?;
+                parameters.push((name.clone(), text));
+            }
+            let options = RunOptions {
+                start_time: e.start_time,
+                stop_time: e.stop_time,
+                step_size: e.step,
+                decimation: 1,
+                inputs,
+                parameters,
+                algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
+                ..RunOptions::default()
+            };
+            let measured_path = data
+                .get(&e.name)
+                .cloned()
+                .or_else(|| e.measured.as_ref().map(|p| config.resolve(p)));
+            let measured = measured_path
+                .as_ref()
+                .map(|p| Results::read_csv(p))
+                .transpose()?;
+            let measured_span = measured
+                .as_ref()
+                .map(|m| {
+                    let time = m.time();
+                    (
+                        time.first().copied().unwrap_or(0.0),
+                        time.last().copied().unwrap_or(0.0),
+                    )
+                })
+                .unwrap_or((0.0, 0.0));
+            // The recorded columns of this experiment's run (instantiated, not run).
+            let columns = Simulation::new(&system, options.clone())
+                .map_err(|error| Error::Usage(format!("{key}: {error}")))?
+                .column_names();
+            let mut signals = Vec::new();
+            for s in &e.signals {
+                if !columns.contains(&s.model) {
+                    return Err(Error::Usage(format!(
+                        "{key}: signal model = `{}` is not a recorded column of {} (columns: {})",
+                        s.model,
+                        system_path.display(),
+                        listing(&columns)
+                    )));
+                }
+                let table = measured.as_ref().expect("checked: signals need measured");
+                let path = measured_path.as_ref().expect("with the table");
+                let measured_name = s.measured_column();
+                let measured_column = table.column_index(measured_name).ok_or_else(|| {
+                    Error::Usage(format!(
+                        "{key}: measured file {} has no column `{measured_name}` (columns: {})",
+                        path.display(),
+                        listing(&table.names)
+                    ))
+                })?;
+                if table.len() < 2 {
+                    return Err(Error::Usage(format!(
+                        "{key}: measured file {} has {} rows, expected at least 2",
+                        path.display(),
+                        table.len()
+                    )));
+                }
+                signals.push(Signal {
+                    model: s.model.clone(),
+                    measured: measured_name.to_string(),
+                    measured_column,
+                    weight: s.weight,
+                    scale: s.scale,
+                    window: s.window,
+                });
+            }
+            for t in &e.targets {
+                for column in [&t.reference, &t.actual].into_iter().flatten() {
+                    if !columns.contains(column) {
+                        return Err(Error::Usage(format!(
+                            "{key}: target `{}`: `{column}` is not a recorded column (columns: {})",
+                            t.label(),
+                            listing(&columns)
+                        )));
+                    }
+                }
+            }
+            experiments.push(Experiment {
+                name: e.name.clone(),
+                options,
+                measured_path,
+                measured: measured.map(InputTable::from_results),
+                measured_span,
+                signals,
+                targets: e.targets.clone(),
+            });
+        }
+        Ok(Objective {
+            system,
+            names,
+            experiments,
+        })
+    }
+
+    pub fn parameter_names(&self) -> &[String] {
+        &self.names
+    }
+
+    pub fn experiment_names(&self) -> Vec<String> {
+        self.experiments.iter().map(|e| e.name.clone()).collect()
+    }
+
+    /// The measured file each experiment compares against (after `--data`).
+    pub fn measured_paths(&self) -> Vec<(String, Option<PathBuf>)> {
+        self.experiments
+            .iter()
+            .map(|e| (e.name.clone(), e.measured_path.clone()))
+            .collect()
+    }
+
+    /// Runs every experiment with `values` for the fitted parameters.
+    pub fn outcomes(&self, values: &[f64]) -> Result<Vec<ExperimentOutcome>> {
+        self.experiments
+            .iter()
+            .map(|e| self.run_experiment(e, values))
+            .collect()
+    }
+
+    /// The residual vector at `values`.
+    pub fn residuals(&self, values: &[f64]) -> Result<Vec<f64>> {
+        Ok(flatten(&self.outcomes(values)?))
+    }
+
+    fn run_experiment(&self, experiment: &Experiment, values: &[f64]) -> Result<ExperimentOutcome> {
+        let mut options = experiment.options.clone();
+        options.progress = false;
+        options.parameters.extend(
+            self.names
+                .iter()
+                .zip(values)
+                .map(|(name, value)| (name.clone(), format!("{value:?}"))),
+        );
+        let context = |error: Error| {
+            let point = self
+                .names
+                .iter()
+                .zip(values)
+                .map(|(n, v)| format!("{n}={v:.6e}"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            Error::System(format!(
+                "experiment `{}` at {point}: {error}",
+                experiment.name
+            ))
+        };
+        let run = Simulation::new(&self.system, options)
+            .map_err(|error| context(error.into()))?
+            .run();
+        match &run.stop {
+            Stop::Finished => {}
+            Stop::Discarded { last_good_time, .. } => {
+                return Err(context(Error::System(format!(
+                    "the run was discarded at t = {last_good_time}"
+                ))));
+            }
+            Stop::Failed { .. } => return Err(context(run.into_result().unwrap_err().into())),
+            Stop::Interrupted { last_good_time } => {
+                return Err(context(Error::System(format!(
+                    "the run was interrupted at t = {last_good_time}"
+                ))));
+            }
+        }
+        let mut signals = Vec::new();
+        for signal in &experiment.signals {
+            signals.push(signal_outcome(experiment, signal, &run.results)?);
+        }
+        let mut targets = Vec::new();
+        for target in &experiment.targets {
+            let value = target_value(target, &run).map_err(|what| {
+                Error::System(format!(
+                    "experiment `{}`: target `{}`: {what}",
+                    experiment.name,
+                    target.label()
+                ))
+            })?;
+            targets.push(TargetOutcome {
+                label: target.label(),
+                value,
+                target: target.target,
+                tolerance: target.tolerance,
+            });
+        }
+        Ok(ExperimentOutcome {
+            name: experiment.name.clone(),
+            run,
+            signals,
+            targets,
+        })
+    }
+}
+
+/// The residual vector of a set of outcomes: every signal's residuals, then every target's
+/// (value - target) / tolerance.
+pub fn flatten(outcomes: &[ExperimentOutcome]) -> Vec<f64> {
+    let mut residuals = Vec::new();
+    for outcome in outcomes {
+        for signal in &outcome.signals {
+            residuals.extend_from_slice(&signal.residuals);
+        }
+        for target in &outcome.targets {
+            residuals.push((target.value - target.target) / target.tolerance);
+        }
+    }
+    residuals
+}
+
+fn signal_outcome(
+    experiment: &Experiment,
+    signal: &Signal,
+    results: &Results,
+) -> Result<SignalOutcome> {
+    let table = experiment.measured.as_ref().expect("checked");
+    let column = results
+        .column_index(&signal.model)
+        .ok_or_else(|| Error::System(format!("no column `{}`", signal.model)))?
+        + 1;
+    let (first, last) = experiment.measured_span;
+    let mut outcome = SignalOutcome {
+        label: if signal.model == signal.measured {
+            signal.model.clone()
+        } else {
+            format!("{} vs measured {}", signal.model, signal.measured)
+        },
+        time: Vec::new(),
+        model: Vec::new(),
+        measured: Vec::new(),
+        residuals: Vec::new(),
+    };
+    for index in 0..results.len() {
+        let row = results.row(index);
+        let time = row[0];
+        if !in_window(signal.window, time) || time < first - 1e-12 || time > last + 1e-12 {
+            continue;
+        }
+        let measured = table.value(signal.measured_column, time, true);
+        outcome.time.push(time);
+        outcome.model.push(row[column]);
+        outcome.measured.push(measured);
+        outcome
+            .residuals
+            .push(signal.weight * (row[column] - measured) / signal.scale);
+    }
+    if outcome.time.is_empty() {
+        return Err(Error::Usage(format!(
+            "experiment `{}`: signal `{}`: no point of the communication grid lies in the window {:?} and the measured time span [{first}, {last}]",
+            experiment.name, signal.model, signal.window
+        )));
+    }
+    Ok(outcome)
+}
+
+fn windowed(results: &Results, name: &str, window: Option<[f64; 2]>) -> (Vec<f64>, Vec<f64>) {
+    let column = results.column_index(name).map(|c| c + 1);
+    let mut time = Vec::new();
+    let mut values = Vec::new();
+    if let Some(column) = column {
+        for index in 0..results.len() {
+            let row = results.row(index);
+            if in_window(window, row[0]) {
+                time.push(row[0]);
+                values.push(row[column]);
+            }
+        }
+    }
+    (time, values)
+}
+
+/// The value a scalar target computes from a run.
+pub fn target_value(target: &TargetConfig, run: &RunResult) -> std::result::Result<f64, String> {
+    let ilc_trials = || {
+        run.ilc
+            .as_ref()
+            .filter(|s| !s.trials.is_empty())
+            .ok_or_else(|| {
+                "the run has no ILC controller output (`trial`, `rmse[i]`) or finished no trial"
+                    .to_string()
+            })
+    };
+    let axis_of = |values: &[f64]| -> std::result::Result<f64, String> {
+        let axis = target.axis.unwrap_or(1);
+        values.get(axis - 1).copied().ok_or_else(|| {
+            format!(
+                "axis = {axis}, but the controller reports {} axes",
+                values.len()
+            )
+        })
+    };
+    match target.kind {
+        TargetKind::IlcRmse => {
+            let summary = ilc_trials()?;
+            let trial = target.trial.unwrap_or(1);
+            let (_, values) = summary
+                .trials
+                .iter()
+                .find(|(n, _)| *n == trial)
+                .ok_or_else(|| {
+                    format!(
+                        "trial = {trial}, but the run finished trials {}..={}",
+                        summary.trials[0].0,
+                        summary.trials[summary.trials.len() - 1].0
+                    )
+                })?;
+            axis_of(values)
+        }
+        TargetKind::IlcMinRmse | TargetKind::IlcBestTrial => {
+            let summary = ilc_trials()?;
+            let mut best = (0, f64::INFINITY);
+            for (trial, values) in &summary.trials {
+                let value = axis_of(values)?;
+                if value < best.1 {
+                    best = (*trial, value);
+                }
+            }
+            Ok(if target.kind == TargetKind::IlcMinRmse {
+                best.1
+            } else {
+                f64::from(best.0)
+            })
+        }
+        TargetKind::Rmse | TargetKind::MaxError => {
+            let reference = target.reference.as_deref().unwrap_or("");
+            let actual = target.actual.as_deref().unwrap_or("");
+            let (_, r) = windowed(&run.results, reference, target.window);
+            let (_, a) = windowed(&run.results, actual, target.window);
+            if r.is_empty() {
+                return Err(format!("no rows in the window {:?}", target.window));
+            }
+            let errors = r.iter().zip(&a).map(|(r, a)| r - a);
+            Ok(target.factor
+                * if target.kind == TargetKind::Rmse {
+                    rms(errors)
+                } else {
+                    errors.map(f64::abs).fold(0.0, f64::max)
+                })
+        }
+        TargetKind::RiseTime => {
+            let actual = target.actual.as_deref().unwrap_or("");
+            let (time, values) = windowed(&run.results, actual, target.window);
+            if values.len() < 2 {
+                return Err(format!(
+                    "fewer than 2 rows in the window {:?}",
+                    target.window
+                ));
+            }
+            let (first, last) = (values[0], values[values.len() - 1]);
+            let threshold = first + target.fraction.unwrap_or(0.9) * (last - first);
+            let rising = last >= first;
+            time.iter()
+                .zip(&values)
+                .find(|(_, v)| {
+                    if rising {
+                        **v >= threshold
+                    } else {
+                        **v <= threshold
+                    }
+                })
+                .map(|(t, _)| t - time[0])
+                .ok_or_else(|| "the signal never reaches the threshold".to_string())
+        }
+    }
+}
+
+/// Every fitted parameter must be a Real parameter of a component of the system.
+fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
+    let mut descriptions = BTreeMap::new();
+    for (index, parameter) in config.parameters.iter().enumerate() {
+        let key = format!("calibration config: parameters[{index}].name");
+        let (component, variable) = parameter.name.split_once('.').expect("checked");
+        let Some(c) = system.system.component(component) else {
+            return Err(Error::Usage(format!(
+                "{key}: `{}`: the system has no component `{component}` (components: {})",
+                parameter.name,
+                system
+                    .system
+                    .components
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        };
+        if !descriptions.contains_key(component) {
+            descriptions.insert(
+                component.to_string(),
+                read_model_description_from_fmu(&system.component_path(c))?,
+            );
+        }
+        let description = &descriptions[component];
+        let Some(scalar) = description.variable(variable) else {
+            return Err(Error::Usage(format!(
+                "{key}: `{}`: component `{component}` has no variable `{variable}`",
+                parameter.name
+            )));
+        };
+        // The typed parameter tables tag descriptions `[E; fittable] ...`: say so when a fit
+        // touches a parameter its model does not call fittable (allowed: the user decides).
+        if let Some(tag) = scalar
+            .description
+            .as_deref()
+            .and_then(|d| d.strip_prefix('['))
+            .and_then(|d| d.split_once(']'))
+            .map(|(tag, _)| tag)
+            && !tag.contains("fittable")
+        {
+            log::warn!(
+                "{}: the model does not mark this parameter fittable (its source tag is [{tag}])",
+                parameter.name
+            );
+        }
+        if scalar.value.base_type() != BaseType::Real
+            || !matches!(
+                scalar.causality,
+                Causality::Parameter | Causality::Input | Causality::Local
+            )
+        {
+            return Err(Error::Usage(format!(
+                "{key}: `{}`: expected a Real parameter, the variable is a {:?} {:?}",
+                parameter.name,
+                scalar.value.base_type(),
+                scalar.causality
+            )));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cosim::algorithms::IlcSummary;
+    use std::time::Duration;
+
+    fn run_with(names: &[&str], rows: &[&[f64]], trials: Vec<(i32, Vec<f64>)>) -> RunResult {
+        let mut results = Results::new(names.iter().map(|n| n.to_string()).collect());
+        for row in rows {
+            results.push_row(row[0], &row[1..]);
+        }
+        RunResult {
+            results,
+            stop: Stop::Finished,
+            steps: rows.len() as u64,
+            ilc: Some(IlcSummary {
+                component: "c".into(),
+                axes: vec!["rmse[1]".into(), "rmse[2]".into()],
+                trials,
+                unit: "deg".into(),
+                scale: 1.0,
+            }),
+            wall_time: Duration::ZERO,
+        }
+    }
+
+    fn target(kind: TargetKind) -> TargetConfig {
+        TargetConfig {
+            name: None,
+            kind,
+            target: 0.0,
+            tolerance: 1.0,
+            axis: Some(2),
+            trial: Some(2),
+            reference: Some("r".into()),
+            actual: Some("a".into()),
+            window: None,
+            factor: 1.0,
+            fraction: None,
+        }
+    }
+
+    #[test]
+    fn scalar_targets_on_a_hand_checkable_run() {
+        // r - a = 0, 3, -4, 0 at t = 0..3: RMSE sqrt(25/4) = 2.5, max error 4.
+        let run = run_with(
+            &["r", "a"],
+            &[
+                &[0.0, 1.0, 1.0],
+                &[1.0, 4.0, 1.0],
+                &[2.0, 0.0, 4.0],
+                &[3.0, 2.0, 2.0],
+            ],
+            vec![
+                (1, vec![9.0, 3.0]),
+                (2, vec![8.0, 1.5]),
+                (3, vec![7.0, 2.0]),
+            ],
+        );
+        let value = |t: TargetConfig| target_value(&t, &run).unwrap();
+        assert_eq!(value(target(TargetKind::Rmse)), 2.5);
+        assert_eq!(value(target(TargetKind::MaxError)), 4.0);
+        let mut windowed = target(TargetKind::MaxError);
+        windowed.window = Some([0.5, 1.5]);
+        assert_eq!(value(windowed), 3.0);
+        assert_eq!(value(target(TargetKind::IlcRmse)), 1.5);
+        assert_eq!(value(target(TargetKind::IlcMinRmse)), 1.5);
+        assert_eq!(value(target(TargetKind::IlcBestTrial)), 2.0);
+        // `a` goes 1 -> 2 over the run; 90 % (1.9) is first reached at t = 2 (a = 4).
+        assert_eq!(value(target(TargetKind::RiseTime)), 2.0);
+        let mut missing = target(TargetKind::IlcRmse);
+        missing.trial = Some(7);
+        let error = target_value(&missing, &run).unwrap_err();
+        assert!(
+            error.contains("trial = 7") && error.contains("1..=3"),
+            "{error}"
+        );
+    }
+}

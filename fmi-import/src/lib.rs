@@ -1,0 +1,453 @@
+//! FMI 2.0 Co-Simulation importer: opens an `.fmu`, loads its shared library, and gives safe,
+//! typed instances. All of pamsim's `unsafe` lives in this module.
+
+pub mod archive;
+mod call;
+pub mod error;
+mod instance;
+pub mod logging;
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use fmi_sys::fmi2::Fmi2Binding;
+use model_description::{BaseType, ModelDescription, ScalarVariable};
+
+pub use archive::{ExtractLimits, TempFolder, remove_temp_root, set_temp_root, temp_root};
+pub use call::{Fmi2Call, set_call_timeout};
+pub use error::{Error, Result, Status};
+pub use instance::{FmuState, Instance};
+pub use logging::warning_count;
+
+/// A typed value of an FMI 2.0 variable (Enumeration values are Integers).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    /// Parses the text of a start value or parameter for a variable of `base_type`.
+    pub fn parse(base_type: BaseType, text: &str) -> Result<Value> {
+        let text = text.trim();
+        let bad = || Error::Usage(format!("`{text}` is not a valid {base_type:?} value"));
+        Ok(match base_type {
+            BaseType::Real => Value::Real(text.parse().map_err(|_| bad())?),
+            BaseType::Integer => Value::Integer(text.parse().map_err(|_| bad())?),
+            BaseType::Boolean => Value::Boolean(match text {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => return Err(bad()),
+            }),
+            BaseType::String => Value::String(text.to_string()),
+        })
+    }
+
+    /// The value as a number for results: Boolean 0/1, String NaN.
+    pub fn as_f64(&self) -> f64 {
+        match self {
+            Value::Real(v) => *v,
+            Value::Integer(v) => f64::from(*v),
+            Value::Boolean(v) => f64::from(u8::from(*v)),
+            Value::String(_) => f64::NAN,
+        }
+    }
+}
+
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(v) => write!(f, "{v:?}"),
+            Value::Integer(v) => write!(f, "{v}"),
+            Value::Boolean(v) => write!(f, "{v}"),
+            Value::String(v) => f.write_str(v),
+        }
+    }
+}
+
+/// The functions pamsim calls on every Co-Simulation FMU; an FMU lacking one is refused at load.
+const REQUIRED_FUNCTIONS: &[&str] = &[
+    "fmi2GetVersion",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2DoStep",
+];
+
+pub(crate) struct FmuInner {
+    // Field order is drop order: the library is closed before its folder is removed.
+    pub(crate) binding: Fmi2Binding,
+    pub(crate) description: ModelDescription,
+    pub(crate) resource_uri: String,
+    pub(crate) archive_path: PathBuf,
+    pub(crate) library_path: PathBuf,
+    pub(crate) dir: TempFolder,
+}
+
+/// An opened FMU: extracted archive, parsed model description and loaded library.
+/// Cheap to clone; every instance keeps the library loaded.
+#[derive(Clone)]
+pub struct Fmu {
+    pub(crate) inner: Arc<FmuInner>,
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Fmu")
+            .field("archive", &self.inner.archive_path)
+            .field("model", &self.inner.description.model_name)
+            .finish()
+    }
+}
+
+/// Reads and parses `modelDescription.xml` from an extracted FMU folder and applies the
+/// `model-description` validation (value-reference and name collisions, ModelStructure indices, start
+/// values): every problem is listed in one [`Error::Validation`].
+pub fn read_model_description(archive_path: &Path, folder: &Path) -> Result<ModelDescription> {
+    let description = read_model_description_unchecked(archive_path, folder)?;
+    validated(archive_path, description)
+}
+
+fn validated(archive_path: &Path, description: ModelDescription) -> Result<ModelDescription> {
+    let problems = description.validate();
+    if problems.is_empty() {
+        return Ok(description);
+    }
+    Err(Error::Validation(format!(
+        "{}: modelDescription.xml: {} problem(s):\n  {}",
+        archive_path.display(),
+        problems.len(),
+        problems
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join("\n  ")
+    )))
+}
+
+/// Reads and parses `modelDescription.xml` from an extracted FMU folder, without the validation.
+pub fn read_model_description_unchecked(
+    archive_path: &Path,
+    folder: &Path,
+) -> Result<ModelDescription> {
+    let xml_path = folder.join("modelDescription.xml");
+    let refuse = |reason: String| Error::ModelDescription {
+        path: archive_path.to_path_buf(),
+        reason,
+    };
+    let size = std::fs::metadata(&xml_path)
+        .map_err(|e| refuse(format!("cannot be read: {e}")))?
+        .len();
+    if size > model_description::MAX_MODEL_DESCRIPTION_BYTES as u64 {
+        return Err(refuse(format!(
+            "{size} bytes, more than the limit of {} bytes",
+            model_description::MAX_MODEL_DESCRIPTION_BYTES
+        )));
+    }
+    let xml =
+        std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    ModelDescription::from_xml(&xml).map_err(|e| Error::ModelDescription {
+        path: archive_path.to_path_buf(),
+        reason: e.to_string(),
+    })
+}
+
+/// Reads the model description of an `.fmu` without loading its library (validated, see
+/// [`read_model_description`]).
+pub fn read_model_description_from_fmu(path: &Path) -> Result<ModelDescription> {
+    let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
+    read_model_description(path, dir.path())
+}
+
+/// [`read_model_description_from_fmu`] without the validation (for `pamsim validate`, which lists
+/// the problems itself).
+pub fn read_model_description_from_fmu_unchecked(path: &Path) -> Result<ModelDescription> {
+    let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
+    read_model_description_unchecked(path, dir.path())
+}
+
+/// Reads `modelDescription.xml` straight from the `.fmu` archive at `path` (nothing extracted), at
+/// most [`model_description::MAX_MODEL_DESCRIPTION_BYTES`]; not validated.
+pub fn read_model_description_from_archive(path: &Path) -> Result<ModelDescription> {
+    use std::io::Read;
+    let refuse = |reason: String| Error::ModelDescription {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let file = archive::open_regular_file(path)?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| Error::Archive {
+        path: path.to_path_buf(),
+        reason: format!("not a zip archive: {e}"),
+    })?;
+    let entry = zip
+        .by_name("modelDescription.xml")
+        .map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    let limit = model_description::MAX_MODEL_DESCRIPTION_BYTES as u64;
+    let mut xml = String::new();
+    entry
+        .take(limit + 1)
+        .read_to_string(&mut xml)
+        .map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    if xml.len() as u64 > limit {
+        return Err(refuse(format!("more than the limit of {limit} bytes")));
+    }
+    ModelDescription::from_xml(&xml).map_err(|e| refuse(e.to_string()))
+}
+
+/// The same error naming `shown_as` where it named `path`.
+fn rename(error: Error, path: &Path, shown_as: &Path) -> Error {
+    let swap = |p: PathBuf| if p == path { shown_as.to_path_buf() } else { p };
+    match error {
+        Error::Io { path, source } => Error::Io {
+            path: swap(path),
+            source,
+        },
+        Error::Archive { path, reason } => Error::Archive {
+            path: swap(path),
+            reason,
+        },
+        other => other,
+    }
+}
+
+/// `file://` URI of a folder, percent-encoded, ending with `/`.
+pub fn file_uri(path: &Path) -> String {
+    let mut uri = String::from("file://");
+    for byte in path.to_string_lossy().bytes() {
+        match byte {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b'/' => {
+                uri.push(byte as char)
+            }
+            other => uri.push_str(&format!("%{other:02X}")),
+        }
+    }
+    if !uri.ends_with('/') {
+        uri.push('/');
+    }
+    uri
+}
+
+impl Fmu {
+    /// Opens an FMI 2.0 Co-Simulation FMU with the default extraction limits.
+    pub fn open(path: impl AsRef<Path>) -> Result<Fmu> {
+        Fmu::open_with_limits(path, ExtractLimits::default())
+    }
+
+    /// Opens the FMU at `path` and names it `shown_as` in every error and message (an FMU inside an
+    /// `.ssp` is named `system.ssp:resources/x.fmu`, not by its temporary folder).
+    pub fn open_as(path: impl AsRef<Path>, shown_as: impl AsRef<Path>) -> Result<Fmu> {
+        Fmu::open_from(path.as_ref(), shown_as.as_ref(), ExtractLimits::default())
+    }
+
+    pub fn open_with_limits(path: impl AsRef<Path>, limits: ExtractLimits) -> Result<Fmu> {
+        Fmu::open_from(path.as_ref(), path.as_ref(), limits)
+    }
+
+    fn open_from(path: &Path, shown_as: &Path, limits: ExtractLimits) -> Result<Fmu> {
+        let archive_path = shown_as.to_path_buf();
+        let dir = archive::extract_to_temp(path, limits).map_err(|e| rename(e, path, shown_as))?;
+        let description = read_model_description(&archive_path, dir.path())?;
+        if !description.fmi_version.starts_with("2.") {
+            return Err(Error::ModelDescription {
+                path: archive_path,
+                reason: format!("fmiVersion {} is not FMI 2.0", description.fmi_version),
+            });
+        }
+        let Some(co_simulation) = &description.co_simulation else {
+            return Err(Error::ModelDescription {
+                path: archive_path,
+                reason: "the FMU does not support Co-Simulation".into(),
+            });
+        };
+        let identifier = co_simulation.model_identifier.clone();
+        if identifier.is_empty() || identifier.contains(['/', '\\']) || identifier.contains("..") {
+            return Err(Error::ModelDescription {
+                path: archive_path,
+                reason: format!("invalid modelIdentifier `{identifier}`"),
+            });
+        }
+        let library_path = dir
+            .path()
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{identifier}.so"));
+        if !library_path.is_file() {
+            return Err(Error::Library {
+                path: archive_path,
+                reason: format!("binaries/linux64/{identifier}.so is missing"),
+            });
+        }
+        // dlopen maps the file: a segment past its end is a SIGBUS when touched (issue 9, item 2).
+        check_elf_file(&library_path).map_err(|reason| Error::Library {
+            path: archive_path.clone(),
+            reason: format!("binaries/linux64/{identifier}.so: {reason}"),
+        })?;
+        // SAFETY: loading a shared library runs its initialisers; that is the contract of importing
+        // an FMU at all. The file comes from our private folder, extracted with the checks above.
+        let binding = unsafe { Fmi2Binding::new(&library_path) }.map_err(|e| Error::Library {
+            path: archive_path.clone(),
+            // The loader's message names the extracted file: name the entry instead.
+            reason: format!(
+                "cannot load {identifier}.so: {}",
+                e.to_string()
+                    .replace(&format!("{}/", dir.path().display()), "")
+            ),
+        })?;
+        let missing: Vec<&str> = REQUIRED_FUNCTIONS
+            .iter()
+            .copied()
+            .filter(|name| !has_function(&binding, name))
+            .collect();
+        if !missing.is_empty() {
+            return Err(Error::Library {
+                path: archive_path,
+                reason: format!("{identifier}.so lacks {}", missing.join(", ")),
+            });
+        }
+        let resource_uri = file_uri(&dir.path().join("resources"));
+        Ok(Fmu {
+            inner: Arc::new(FmuInner {
+                binding,
+                description,
+                resource_uri,
+                archive_path,
+                library_path,
+                dir,
+            }),
+        })
+    }
+
+    pub fn description(&self) -> &ModelDescription {
+        &self.inner.description
+    }
+
+    pub fn model_identifier(&self) -> &str {
+        self.inner
+            .description
+            .co_simulation
+            .as_ref()
+            .map(|c| c.model_identifier.as_str())
+            .unwrap_or("")
+    }
+
+    pub fn archive_path(&self) -> &Path {
+        &self.inner.archive_path
+    }
+
+    pub fn unzip_dir(&self) -> &Path {
+        self.inner.dir.path()
+    }
+
+    pub fn library_path(&self) -> &Path {
+        &self.inner.library_path
+    }
+
+    /// The `file://` URI of the FMU's `resources/` folder, as given to fmi2Instantiate.
+    pub fn resource_uri(&self) -> &str {
+        &self.inner.resource_uri
+    }
+
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.inner.description.variable(name)
+    }
+
+    /// Whether the library exports `name` (e.g. "fmi2GetFMUstate").
+    pub fn has_function(&self, name: &str) -> bool {
+        has_function(&self.inner.binding, name)
+    }
+
+    /// Creates a Co-Simulation instance (fmi2Instantiate, not visible).
+    pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance> {
+        Instance::new(self, instance_name, logging_on)
+    }
+}
+
+/// Checks that `path` is a complete 64-bit ELF file: its header, program headers and section headers
+/// parse, and every segment and section lies inside the file. A truncated library would otherwise be
+/// mapped by dlopen and crash the process with SIGBUS when a page past its end is touched.
+pub fn check_elf_file(path: &Path) -> Result<(), String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot be read: {e}"))?;
+    check_elf(&bytes)
+}
+
+/// [`check_elf_file`] on bytes in memory.
+pub fn check_elf(bytes: &[u8]) -> Result<(), String> {
+    use object::read::elf::{FileHeader, ProgramHeader, SectionHeader};
+    let length = bytes.len() as u64;
+    let broken = |what: &str, e: object::Error| {
+        format!("not a complete 64-bit ELF shared library ({length} bytes): {what}: {e}")
+    };
+    let header = object::elf::FileHeader64::<object::Endianness>::parse(bytes)
+        .map_err(|e| broken("header", e))?;
+    let endian = header.endian().map_err(|e| broken("header", e))?;
+    for segment in header
+        .program_headers(endian, bytes)
+        .map_err(|e| broken("program headers", e))?
+    {
+        let (offset, size) = segment.file_range(endian);
+        if offset.checked_add(size).is_none_or(|end| end > length) {
+            return Err(format!(
+                "a truncated ELF file: a segment spans bytes {offset}..{} but the file has {length} bytes",
+                offset.saturating_add(size)
+            ));
+        }
+    }
+    let sections = header
+        .sections(endian, bytes)
+        .map_err(|e| broken("section headers", e))?;
+    for section in sections.iter() {
+        if let Some((offset, size)) = section.file_range(endian)
+            && offset.checked_add(size).is_none_or(|end| end > length)
+        {
+            return Err(format!(
+                "a truncated ELF file: a section spans bytes {offset}..{} but the file has {length} bytes",
+                offset.saturating_add(size)
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn has_function(binding: &Fmi2Binding, name: &str) -> bool {
+    match name {
+        "fmi2GetTypesPlatform" => binding.fmi2GetTypesPlatform.is_ok(),
+        "fmi2GetVersion" => binding.fmi2GetVersion.is_ok(),
+        "fmi2SetDebugLogging" => binding.fmi2SetDebugLogging.is_ok(),
+        "fmi2Instantiate" => binding.fmi2Instantiate.is_ok(),
+        "fmi2FreeInstance" => binding.fmi2FreeInstance.is_ok(),
+        "fmi2SetupExperiment" => binding.fmi2SetupExperiment.is_ok(),
+        "fmi2EnterInitializationMode" => binding.fmi2EnterInitializationMode.is_ok(),
+        "fmi2ExitInitializationMode" => binding.fmi2ExitInitializationMode.is_ok(),
+        "fmi2Terminate" => binding.fmi2Terminate.is_ok(),
+        "fmi2Reset" => binding.fmi2Reset.is_ok(),
+        "fmi2GetReal" => binding.fmi2GetReal.is_ok(),
+        "fmi2GetInteger" => binding.fmi2GetInteger.is_ok(),
+        "fmi2GetBoolean" => binding.fmi2GetBoolean.is_ok(),
+        "fmi2GetString" => binding.fmi2GetString.is_ok(),
+        "fmi2SetReal" => binding.fmi2SetReal.is_ok(),
+        "fmi2SetInteger" => binding.fmi2SetInteger.is_ok(),
+        "fmi2SetBoolean" => binding.fmi2SetBoolean.is_ok(),
+        "fmi2SetString" => binding.fmi2SetString.is_ok(),
+        "fmi2GetFMUstate" => binding.fmi2GetFMUstate.is_ok(),
+        "fmi2SetFMUstate" => binding.fmi2SetFMUstate.is_ok(),
+        "fmi2FreeFMUstate" => binding.fmi2FreeFMUstate.is_ok(),
+        "fmi2DoStep" => binding.fmi2DoStep.is_ok(),
+        "fmi2CancelStep" => binding.fmi2CancelStep.is_ok(),
+        "fmi2GetStatus" => binding.fmi2GetStatus.is_ok(),
+        "fmi2GetRealStatus" => binding.fmi2GetRealStatus.is_ok(),
+        _ => false,
+    }
+}
