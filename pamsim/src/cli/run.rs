@@ -1,0 +1,240 @@
+//! `pamsim run SYSTEM`: one run, its CSV, plots and RMSE table, the exit code of its outcome.
+
+use super::*;
+
+impl RunArgs {
+    pub(super) fn options(&self, params: &[String]) -> Result<RunOptions> {
+        Ok(RunOptions {
+            algorithm: match self.algorithm {
+                AlgorithmArg::Jacobi => AlgorithmKind::Jacobi,
+                AlgorithmArg::GaussSeidel => AlgorithmKind::GaussSeidel,
+            },
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            step_size: self.step,
+            decimation: self.decimate,
+            inputs: self.input.as_deref().map(InputTable::read).transpose()?,
+            parameters: parameter_set_values(self.parameter_set.as_deref())?
+                .into_iter()
+                .chain(
+                    params
+                        .iter()
+                        .map(|p| key_value(p))
+                        .collect::<Result<Vec<_>>>()?,
+                )
+                .collect(),
+            logging_on: self.fmu_logging,
+            progress: !self.no_progress,
+        })
+    }
+}
+
+/// The `component.variable` = value pairs of an `.ssv` file (for `--parameter-set`).
+fn parameter_set_values(path: Option<&Path>) -> Result<Vec<(String, String)>> {
+    let Some(path) = path else {
+        return Ok(Vec::new());
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    Ok(ssp::read_ssv_text(&text)
+        .map_err(|e| Error::Usage(format!("--parameter-set {}: {e}", path.display())))?
+        .into_iter()
+        .map(|(name, _, value)| (name, value))
+        .collect())
+}
+
+pub(super) fn command(
+    system: &Path,
+    run: &RunArgs,
+    out: Option<&Path>,
+    plot: Option<&Path>,
+    params: &[String],
+) -> Result<i32> {
+    let options = run.options(params)?;
+    let file = SystemFile::open_any(system)?;
+    let mut outputs: Vec<(&str, PathBuf)> = Vec::new();
+    if let Some(out) = &out {
+        outputs.push(("--out", out.to_path_buf()));
+    }
+    if let Some(plot) = &plot {
+        outputs.push(("--plot", plot.to_path_buf()));
+        outputs.push(("--plot (RMSE figure)", plot::rmse_plot_path(plot)));
+    }
+    check_outputs(&outputs, &input_paths(&file, run.input.as_deref()))?;
+    let mut simulation = Simulation::new(&file, options)?;
+    run_and_report(&mut simulation, run, out, plot)
+}
+
+pub(super) fn stop_text(stop: &Stop) -> String {
+    stop.describe()
+}
+
+/// Every file a run reads: the system, its components' FMUs and the input table.
+pub(super) fn input_paths(file: &SystemFile, input: Option<&Path>) -> Vec<PathBuf> {
+    let mut inputs = vec![file.path.clone()];
+    inputs.extend(
+        file.system
+            .components
+            .iter()
+            .map(|c| file.component_path(c)),
+    );
+    inputs.extend(input.map(Path::to_path_buf));
+    inputs
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (std::fs::metadata(a), std::fs::metadata(b)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// The path as it will be opened: absolute, with `.` and `..` resolved through the real parent.
+fn resolved(path: &Path) -> PathBuf {
+    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    match (absolute.parent(), absolute.file_name()) {
+        (Some(parent), Some(name)) => std::fs::canonicalize(parent)
+            .map(|p| p.join(name))
+            .unwrap_or(absolute),
+        _ => absolute,
+    }
+}
+
+/// Checks every output path before anything runs (issue 9 item 9): none is an input or another
+/// output, none is a folder, each one's folder exists and takes a new file.
+pub(super) fn check_outputs(outputs: &[(&str, PathBuf)], inputs: &[PathBuf]) -> Result<()> {
+    let mut probed: Vec<PathBuf> = Vec::new();
+    let mut seen: std::collections::HashMap<PathBuf, &str> = std::collections::HashMap::new();
+    for (flag, path) in outputs {
+        if let Some(input) = inputs.iter().find(|input| same_file(path, input)) {
+            return Err(Error::Usage(format!(
+                "{flag} {} is an input of the run ({}); refusing to overwrite it",
+                path.display(),
+                input.display()
+            )));
+        }
+        if let Some(other) = seen.insert(resolved(path), flag) {
+            return Err(Error::Usage(format!(
+                "{flag} {} is also the path of {other}",
+                path.display()
+            )));
+        }
+        if path.is_dir() {
+            return Err(Error::Usage(format!(
+                "{flag} {} is a folder, not a file",
+                path.display()
+            )));
+        }
+        let parent = match path.parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        if !parent.is_dir() {
+            return Err(Error::io(
+                path,
+                std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    format!("{flag}: the folder {} does not exist", parent.display()),
+                ),
+            ));
+        }
+        if path.exists() {
+            std::fs::OpenOptions::new()
+                .append(true)
+                .open(path)
+                .map_err(|e| Error::io(path, e))?;
+        } else if !probed.contains(&parent) {
+            // A probe file, removed at once: the folder takes new files.
+            tempfile::Builder::new()
+                .prefix(".pamsim-probe-")
+                .tempfile_in(&parent)
+                .map_err(|e| Error::io(path, e))?;
+            probed.push(parent);
+        }
+    }
+    Ok(())
+}
+
+/// Runs with the observers the command line asked for (CSV streamed to `--out`, the columns of
+/// `--plot` in memory, the ILC summary, the progress bar) and reports the outcome.
+fn run_and_report(
+    simulation: &mut Simulation,
+    run: &RunArgs,
+    out: Option<&Path>,
+    plot: Option<&Path>,
+) -> Result<i32> {
+    let mut csv = out.map(CsvRecorder::create).transpose()?;
+    let mut plotted =
+        plot.map(|_| MemoryRecorder::columns(&plot::columns_needed(&simulation.column_names())));
+    let mut ilc = IlcObserver::new();
+    let mut progress = ProgressObserver::new(
+        simulation.start_time(),
+        simulation.stop_time(),
+        !run.no_progress,
+    );
+    let outcome = {
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut ilc];
+        if progress.is_enabled() {
+            observers.push(&mut progress);
+        }
+        if let Some(csv) = csv.as_mut() {
+            observers.push(csv);
+        }
+        if let Some(plotted) = plotted.as_mut() {
+            observers.push(plotted);
+        }
+        simulation.run_with(&mut observers)
+    };
+    if let (Some(path), Some(plotted)) = (plot, plotted.as_ref())
+        && !plotted.results().is_empty()
+    {
+        for written in plot::plot_results(plotted.results(), ilc.summary(), path)? {
+            println!("wrote {}", written.display());
+        }
+    }
+    // A run that failed before its first trial ended has no table to show (not an empty header).
+    if let Some(summary) = ilc.summary().filter(|s| !s.trials.is_empty()) {
+        print!("{}", summary.table());
+    }
+    report_outcome(&outcome, run.accept_discard)
+}
+
+fn report_outcome(outcome: &Outcome, accept_discard: bool) -> Result<i32> {
+    let mut stdout = std::io::stdout();
+    let _ = writeln!(
+        stdout,
+        "{} steps in {:.3} s, {}",
+        outcome.steps,
+        outcome.wall_time.as_secs_f64(),
+        stop_text(&outcome.stop)
+    );
+    let warnings = fmi_import::warning_count();
+    if warnings > 0 {
+        eprintln!("warning: the FMUs reported {warnings} warning(s) (shown above)");
+    }
+    match &outcome.stop {
+        Stop::Finished => Ok(0),
+        Stop::Discarded { .. } if accept_discard => {
+            eprintln!(
+                "warning: {} (accepted: --accept-discard)",
+                stop_text(&outcome.stop)
+            );
+            Ok(0)
+        }
+        Stop::Discarded { .. } => {
+            eprintln!(
+                "error: {}; the results end there (--accept-discard accepts a run ended early)",
+                stop_text(&outcome.stop)
+            );
+            Ok(1)
+        }
+        Stop::Failed { error, .. } => {
+            eprintln!("error: {error}");
+            Ok(cosim_exit_code(error))
+        }
+        Stop::Interrupted { .. } => {
+            eprintln!("error: {}", stop_text(&outcome.stop));
+            Ok(interrupt::EXIT_CODE)
+        }
+    }
+}
