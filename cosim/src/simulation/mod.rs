@@ -6,15 +6,15 @@
 //! loop knows nothing about what its observers do.
 //!
 //! ```no_run
-//! use pamsim::simulation::{MemoryRecorder, Observer, RunOptions, Simulation};
-//! use pamsim::system::SystemFile;
+//! use cosim::simulation::{MemoryRecorder, Observer, RunOptions, Simulation};
+//! use ssp::SystemFile;
 //! let file = SystemFile::open_any("dist/rehab-ilc.ssp")?;
 //! let mut simulation = Simulation::new(&file, RunOptions::default())?;
 //! let mut recorder = MemoryRecorder::columns(&["plant.joint[1].angle"]);
 //! simulation.initialize()?;
 //! simulation.step_until(10.0, &mut [&mut recorder as &mut dyn Observer])?;
 //! simulation.terminate()?;
-//! # Ok::<(), pamsim::Error>(())
+//! # Ok::<(), cosim::Error>(())
 //! ```
 
 pub mod interrupt;
