@@ -180,36 +180,71 @@ impl Link {
         self.delayed.iter().map(|d| d.0).min()
     }
 
-    /// Receives one datagram, waiting at most `timeout` (at least 1 ms). `Ok(None)` on timeout.
-    /// Sends delayed datagrams that became due first.
+    /// Receives one datagram, waiting at most `timeout`. `Ok(None)` on timeout. Sends delayed
+    /// datagrams that became due first.
+    ///
+    /// A socket read timeout (SO_RCVTIMEO) is counted in kernel ticks: a wait of 100 us lasts 4 to
+    /// 12 ms on a kernel of 250 Hz, which made every drain of an SRT master's queue cost a tick
+    /// and the master fall behind the rig for good (issue 20, finding 14). So a wait shorter than
+    /// [`SHORT_WAIT`] polls the socket without blocking, sleeping (a high-resolution timer) in
+    /// between; a zero wait is one poll. (The polls switch the socket to non-blocking and back:
+    /// a clone of it must not be read elsewhere meanwhile; the master reads its socket alone.)
     pub fn recv_timeout(
         &mut self,
         timeout: Duration,
         buf: &mut [u8],
     ) -> io::Result<Option<(usize, SocketAddr)>> {
         self.flush_due()?;
-        let mut wait = timeout.max(Duration::from_millis(1));
+        let mut wait = timeout;
         if let Some(due) = self.next_due() {
             wait = wait.min(
                 due.saturating_duration_since(Instant::now())
                     .max(Duration::from_micros(200)),
             );
         }
-        self.socket.set_read_timeout(Some(wait))?;
-        match self.socket.recv_from(buf) {
-            Ok((n, from)) => Ok(Some((n, from))),
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut
-                ) =>
-            {
-                Ok(None)
-            }
-            // On some platforms an ICMP port-unreachable for an earlier send shows up here.
-            Err(e) if e.kind() == io::ErrorKind::ConnectionReset => Ok(None),
-            Err(e) => Err(e),
+        if wait < SHORT_WAIT {
+            return self.poll(wait, buf);
         }
+        self.socket.set_read_timeout(Some(wait))?;
+        received(self.socket.recv_from(buf))
+    }
+
+    /// Non-blocking reads until one succeeds or `wait` is over.
+    fn poll(&mut self, wait: Duration, buf: &mut [u8]) -> io::Result<Option<(usize, SocketAddr)>> {
+        let until = Instant::now() + wait;
+        self.socket.set_nonblocking(true)?;
+        let got = loop {
+            match received(self.socket.recv_from(buf)) {
+                Ok(None) if Instant::now() < until => {
+                    let left = until.saturating_duration_since(Instant::now());
+                    std::thread::sleep(left.min(POLL_INTERVAL));
+                }
+                other => break other,
+            }
+        };
+        self.socket.set_nonblocking(false)?;
+        got
+    }
+}
+
+/// Waits shorter than this poll (see [`Link::recv_timeout`]).
+pub const SHORT_WAIT: Duration = Duration::from_millis(20);
+const POLL_INTERVAL: Duration = Duration::from_micros(100);
+
+fn received(result: io::Result<(usize, SocketAddr)>) -> io::Result<Option<(usize, SocketAddr)>> {
+    match result {
+        Ok((n, from)) => Ok(Some((n, from))),
+        Err(e)
+            if matches!(
+                e.kind(),
+                io::ErrorKind::WouldBlock | io::ErrorKind::TimedOut
+            ) =>
+        {
+            Ok(None)
+        }
+        // On some platforms an ICMP port-unreachable for an earlier send shows up here.
+        Err(e) if e.kind() == io::ErrorKind::ConnectionReset => Ok(None),
+        Err(e) => Err(e),
     }
 }
 

@@ -5,10 +5,14 @@
 //!
 //! * `rig.mode = lock_step` (DCP NRT): doStep sends the valve commands, STC_do_step for `h`, and waits
 //!   (at most `rig.timeout`) for the measurements of that very step.
-//! * `rig.mode = soft_real_time` (DCP SRT): the slave runs on its own clock with period `rig.period`;
-//!   doStep sends the commands, sleeps until wall time reaches `t + h` (relative to the first step) and
-//!   takes the newest measurements. `rig.lateness`, `rig.max_lateness` and `rig.late_steps` report how
-//!   late the importer called doStep.
+//! * `rig.mode = soft_real_time` (DCP SRT): the slave runs on its own clock with period `rig.period`,
+//!   started at the first doStep (STC_run then); doStep sends the commands, sleeps until the step's
+//!   absolute deadline and takes the newest measurements, waiting for a fresh one at most 0.4 of a
+//!   period ([`pacing`]). `rig.lateness`, `rig.max_lateness` and `rig.late_steps` report how late
+//!   the importer called doStep; a step more than a step late is said once (fmi2Warning).
+//! * A step is counted in ticks of the rig's 1 ms: within rounding (1e-6 of a tick) is on the grid,
+//!   and a step below one tick (another master's remainder before its stop time) is a step of zero
+//!   ticks, which exchanges nothing (fmi2Warning when it is more than rounding).
 //! * A timeout is fmi2Error with the reason (`rig.on_link_loss = error`), or, with `hold_last`, the
 //!   outputs are frozen at the last measurement, `rig.link_ok` turns false and a warning is logged.
 //! * Safety on this side: valve commands outside 0..10 V are refused by the table (fmi2SetReal) and
@@ -33,6 +37,9 @@ use fmi2_export::{
 };
 use pam_arm_fmi::{PlantVariables, declare_plant_variables, valve_commands};
 use serde::{Deserialize, Serialize};
+
+mod pacing;
+use pacing::{Pacing, WallClock};
 
 /// Model identifier.
 pub const RIG_IDENTIFIER: &str = "pam_arm_rig";
@@ -218,13 +225,6 @@ enum LinkLoss {
     HoldLast,
 }
 
-/// Soft real-time pacing: wall clock of the first step.
-#[derive(Debug)]
-struct Pacing {
-    wall_start: Instant,
-    sim_start: f64,
-}
-
 /// The link to one rig (not clonable, not serializable: it holds a socket).
 struct RigLink {
     address: SocketAddr,
@@ -236,9 +236,13 @@ struct RigLink {
     output_vrs: Vec<u32>,
     last_outputs: Vec<f64>,
     lost: Option<String>,
+    /// Soft real time: the rig's cycle, and the schedule from the first step on.
+    period: Duration,
     pacing: Option<Pacing>,
     max_lateness: f64,
     late_steps: i32,
+    /// Whether "cannot keep up" was said (once a session).
+    behind_said: bool,
 }
 
 fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
@@ -307,22 +311,63 @@ fn error(message: impl Into<String>) -> ModelError {
     ModelError::new(message)
 }
 
-/// `h` in steps of the rig's resolution; `what` names the value in the error (`rig.period` or
-/// `communicationStepSize`).
-fn steps_of(what: &str, h: f64) -> Result<u32, ModelError> {
+fn closed() -> ModelError {
+    error("the link to the rig is closed (fmi2Terminate was called)")
+}
+
+/// `h` in ticks of the rig's resolution (1 ms), or `None` when `h` is not a whole number of
+/// ticks. Within rounding is on the grid: an importer's time that is a sum of steps drifts off it
+/// by a few ulps (OMSimulator's last step before a stop time of 600 s is 6.2e-14 s, zero ticks).
+fn ticks(h: f64) -> Option<u32> {
     let per_second = f64::from(RESOLUTION.1) / f64::from(RESOLUTION.0);
-    let steps = (h * per_second).round();
-    if !steps.is_finite()
-        || steps < 1.0
-        || (steps - h * per_second).abs() > 1e-6
-        || steps > f64::from(u32::MAX)
-    {
-        return Err(error(format!(
-            "{what} {} s is not a whole number of the rig's 1 ms resolution",
-            fmi2_export::readable(h)
-        )));
+    let exact = h * per_second;
+    let ticks = exact.round();
+    // 1e-6 of a tick is far above the rounding of a sum of steps (1e-9 of a tick after 10^6 steps
+    // of 10 ms) and far below any intended step.
+    let on_grid = ticks.is_finite()
+        && ticks >= 0.0
+        && ticks <= f64::from(u32::MAX)
+        && (ticks - exact).abs() <= 1e-6;
+    on_grid.then_some(ticks as u32)
+}
+
+fn off_grid(what: &str, h: f64) -> ModelError {
+    error(format!(
+        "{what} {} s is not a whole number of the rig's 1 ms resolution",
+        fmi2_export::readable(h)
+    ))
+}
+
+/// `rig.period` in ticks: at least one.
+fn period_ticks(h: f64) -> Result<u32, ModelError> {
+    ticks(h)
+        .filter(|&n| n >= 1)
+        .ok_or_else(|| off_grid("rig.period", h))
+}
+
+/// A communication step in ticks. Below one tick it is a step of zero ticks, which moves nothing
+/// (a master's remainder before its stop time); `Ok(Err(h))` when that remainder is more than
+/// rounding, so that the caller says so.
+fn step_ticks(h: f64) -> Result<Result<u32, f64>, ModelError> {
+    let tick = f64::from(RESOLUTION.0) / f64::from(RESOLUTION.1);
+    match ticks(h) {
+        Some(n) => Ok(Ok(n)),
+        None if h > 0.0 && h < tick => Ok(Err(h)),
+        None => Err(off_grid("communicationStepSize", h)),
     }
-    Ok(steps as u32)
+}
+
+/// Lock-step: everything up to RUNNING. Soft real time: up to CONFIGURED with the initial
+/// measurements; STC_run waits for the first doStep (the rig's clock starts then).
+fn open_session(master: &mut DcpMaster, mode: OpMode, u0: &[f64]) -> Result<Vec<f64>, DcpError> {
+    if mode == OpMode::NRT {
+        return master.start(u0);
+    }
+    master.register()?;
+    master.send_configuration()?;
+    master.prepare()?;
+    master.configure()?;
+    master.initialize(u0)
 }
 
 impl RigModel {
@@ -349,6 +394,47 @@ impl RigModel {
             }
         }
         Ok(())
+    }
+
+    /// Soft real time: starts the rig's clock at the first step, sends the commands and takes
+    /// the measurements at the step's deadline ([`pacing`]); `None` keeps the last measurements.
+    fn paced_step(
+        link: &mut RigLink,
+        values: &mut Values,
+        context: &Context,
+        u: &[f64],
+        time: f64,
+        step: f64,
+    ) -> Result<Option<Vec<f64>>, DcpError> {
+        let vars = &rig_interface().1;
+        let Some(master) = link.master.as_mut() else {
+            return Err(DcpError::Protocol("the link to the rig is closed".into()));
+        };
+        if link.pacing.is_none() {
+            master.run(0)?;
+        }
+        let period = link.period;
+        let pacing = link
+            .pacing
+            .get_or_insert_with(|| Pacing::new(Instant::now(), time, period));
+        let lateness = pacing.lateness(Instant::now(), time).as_secs_f64();
+        values.set_real(vars.lateness, lateness);
+        link.max_lateness = link.max_lateness.max(lateness);
+        if lateness > 0.1 * step {
+            link.late_steps += 1;
+        }
+        if lateness > step.max(link.period.as_secs_f64()) && !link.behind_said {
+            link.behind_said = true;
+            context.warn(format!(
+                "soft real time cannot keep up: doStep at t = {} s was called {} ms after its \
+                 deadline (more than a step); the rig runs on regardless. rig.late_steps counts \
+                 the steps called more than 10 % of a step late, rig.max_lateness the worst",
+                fmi2_export::readable(time),
+                fmi2_export::readable(lateness * 1e3)
+            ));
+        }
+        master.send_inputs(u)?;
+        pacing.measurements(&WallClock, master, time + step, step, link.timeout)
     }
 
     fn lost_link(
@@ -402,7 +488,7 @@ impl CoSimModel for RigModel {
             other => return Err(error(format!("rig.on_link_loss {other} is not 1 or 2"))),
         };
         let timeout = Duration::from_secs_f64(values.real(vars.timeout));
-        let period_steps = steps_of("rig.period", values.real(vars.period))?;
+        let period_steps = period_ticks(values.real(vars.period))?;
         let (inputs, outputs) = exchanged_variables();
         let mut config = MasterConfig::new(
             address,
@@ -422,7 +508,7 @@ impl CoSimModel for RigModel {
         let mut master = DcpMaster::new(config)
             .map_err(|e| error(format!("cannot open the link to the rig at {address}: {e}")))?;
         let u0 = valve_commands(values, &vars.plant);
-        let y0 = master.start(&u0).map_err(|e| {
+        let y0 = open_session(&mut master, mode, &u0).map_err(|e| {
             // A rig that does not answer may not be running; one that answers and refuses
             // (another master holds it, a wrong uuid, a state it cannot leave) is told why.
             let hint = match e {
@@ -452,9 +538,13 @@ impl CoSimModel for RigModel {
             output_vrs: outputs.iter().map(|(_, vr)| *vr).collect(),
             last_outputs: y0.clone(),
             lost: None,
+            period: Duration::from_secs_f64(
+                f64::from(period_steps) * f64::from(RESOLUTION.0) / f64::from(RESOLUTION.1),
+            ),
             pacing: None,
             max_lateness: 0.0,
             late_steps: 0,
+            behind_said: false,
         };
         Self::write(values, &link, &y0);
         if let Err(why) = Self::check_angles(values) {
@@ -498,49 +588,38 @@ impl CoSimModel for RigModel {
                 i + 1
             )));
         }
-        let steps = steps_of("communicationStepSize", step)?;
-        let Some(master) = link.master.as_mut() else {
-            return Err(error(
-                "the link to the rig is closed (fmi2Terminate was called)",
-            ));
+        let steps = match step_ticks(step)? {
+            Ok(n) => n,
+            Err(h) => {
+                context.warn(format!(
+                    "communicationStepSize {} s at t = {} s is below the rig's 1 ms resolution: \
+                     a step of zero ticks, the rig does not advance",
+                    fmi2_export::readable(h),
+                    fmi2_export::readable(time)
+                ));
+                0
+            }
         };
+        if link.master.is_none() {
+            return Err(closed());
+        }
+        if steps == 0 {
+            // Nothing to advance: the outputs are those of `time`.
+            return Ok(());
+        }
         let result = match link.mode {
             OpMode::NRT => {
                 values.set_real(vars.lateness, 0.0);
-                master.do_steps(&u, steps)
-            }
-            _ => {
-                let now = Instant::now();
-                let pacing = link.pacing.get_or_insert(Pacing {
-                    wall_start: now,
-                    sim_start: time,
-                });
-                let due =
-                    pacing.wall_start + Duration::from_secs_f64((time - pacing.sim_start).max(0.0));
-                let lateness = now.saturating_duration_since(due).as_secs_f64();
-                values.set_real(vars.lateness, lateness);
-                link.max_lateness = link.max_lateness.max(lateness);
-                if lateness > 0.1 * step {
-                    link.late_steps += 1;
+                match link.master.as_mut() {
+                    Some(master) => master.do_steps(&u, steps).map(Some),
+                    None => return Err(closed()),
                 }
-                let end = pacing.wall_start
-                    + Duration::from_secs_f64((time + step - pacing.sim_start).max(0.0));
-                let timeout = link.timeout;
-                master.send_inputs(&u).and_then(|()| {
-                    std::thread::sleep(end.saturating_duration_since(Instant::now()));
-                    match master.receive_outputs(timeout)? {
-                        Some(o) => Ok(o.values),
-                        None => Err(DcpError::Timeout {
-                            waiting_for: "fresh measurements (DAT_input_output) from the rig"
-                                .into(),
-                            after: timeout,
-                        }),
-                    }
-                })
             }
+            _ => Self::paced_step(link, values, context, &u, time, step),
         };
         match result {
             Ok(y) => {
+                let y = y.unwrap_or_else(|| link.last_outputs.clone());
                 link.last_outputs = y.clone();
                 Self::write(values, link, &y);
                 if let Err(why) = Self::check_angles(values) {

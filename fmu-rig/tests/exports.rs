@@ -6,139 +6,15 @@ use std::net::UdpSocket;
 use std::time::{Duration, Instant};
 
 use dcp::{FaultConfig, OpMode, Pdu};
+use fmi2_export::CoSimModel;
 use fmi2_export::sys::*;
-use fmi2_export::{CoSimModel, Context, RealVar};
 use fmi2_testkit::{Instance, exports::*};
 use fmu_rig as _;
 use pam_control::{ArmController, ControllerConfig};
-use rig_emulator::{Emulator, EmulatorHandle, EmulatorOptions};
+use rig_emulator::EmulatorOptions;
 
-fn vr(name: &str) -> u32 {
-    fmu_rig::RigModel::interface()
-        .model_description()
-        .variable(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
-
-fn valve_vrs() -> [u32; 4] {
-    std::array::from_fn(|i| vr(&format!("valve[{}].u", i + 1)))
-}
-
-fn output_vrs() -> Vec<u32> {
-    fmu_rig::exchanged_variables()
-        .1
-        .into_iter()
-        .map(|(_, v)| v)
-        .collect()
-}
-
-fn angle_vrs() -> [u32; 4] {
-    std::array::from_fn(|i| vr(&format!("joint[{}].angle", i + 1)))
-}
-
-fn emulator(options: EmulatorOptions) -> EmulatorHandle {
-    Emulator::start(options).expect("emulator starts")
-}
-
-struct Setup<'a> {
-    address: String,
-    mode: i32,
-    timeout_s: f64,
-    on_link_loss: i32,
-    name: &'a str,
-}
-
-impl Setup<'_> {
-    fn nrt(address: std::net::SocketAddr) -> Setup<'static> {
-        Setup {
-            address: address.to_string(),
-            mode: 1,
-            timeout_s: 0.5,
-            on_link_loss: 1,
-            name: "rig",
-        }
-    }
-}
-
-/// Instantiate, set the rig parameters, initialize: the status of ExitInitializationMode.
-fn start(setup: &Setup) -> (Instance, fmi2Status) {
-    let guid = fmu_rig::RigModel::interface().guid().to_string();
-    let inst = Instance::new(setup.name, &guid, None).unwrap_or_else(|r| panic!("{}", r.text()));
-    let address = CString::new(setup.address.as_str()).unwrap();
-    let ptr = address.as_ptr();
-    // SAFETY: live instance, one element each.
-    let status = unsafe {
-        let mut s = fmi2SetupExperiment(inst.c, 0, 0.0, 0.0, 0, 0.0);
-        s = s.max(fmi2SetString(inst.c, &vr("rig.address"), 1, &ptr));
-        s = s.max(fmi2SetInteger(inst.c, &vr("rig.mode"), 1, &setup.mode));
-        s = s.max(fmi2SetInteger(
-            inst.c,
-            &vr("rig.on_link_loss"),
-            1,
-            &setup.on_link_loss,
-        ));
-        s = s.max(fmi2SetReal(inst.c, &vr("rig.timeout"), 1, &setup.timeout_s));
-        s = s.max(fmi2EnterInitializationMode(inst.c));
-        s.max(fmi2ExitInitializationMode(inst.c))
-    };
-    (inst, status)
-}
-
-fn terminate(inst: &Instance) -> fmi2Status {
-    // SAFETY: live instance.
-    unsafe { fmi2Terminate(inst.c) }
-}
-
-/// The simulated plant, exactly as pam_arm_plant.fmu runs it (its CoSimModel, without the C layer:
-/// two FMU crates cannot be linked into one test binary).
-struct ReferencePlant {
-    model: pam_arm_fmi::PlantModel,
-    values: fmi2_export::Values,
-    context: Context,
-    time: f64,
-}
-
-impl ReferencePlant {
-    fn new() -> ReferencePlant {
-        let mut values = pam_arm_fmi::PlantModel::interface().start_values().clone();
-        let context = Context::default();
-        let model = pam_arm_fmi::PlantModel::initialize(&mut values, &context).unwrap();
-        ReferencePlant {
-            model,
-            values,
-            context,
-            time: 0.0,
-        }
-    }
-    fn step(&mut self, u: [f64; 4], h: f64) {
-        for (v, x) in valve_vrs().iter().zip(u) {
-            self.values.set_real(RealVar(*v), x);
-        }
-        self.model
-            .do_step(&mut self.values, self.time, h, &self.context)
-            .unwrap();
-        self.time += h;
-    }
-    fn reals(&self, vrs: &[u32]) -> Vec<f64> {
-        vrs.iter().map(|v| self.values.reals[*v as usize]).collect()
-    }
-}
-
-fn set_valves(inst: &Instance, u: [f64; 4]) {
-    for (v, x) in valve_vrs().iter().zip(u) {
-        assert_eq!(
-            inst.set_real(*v, x),
-            fmi2Status_fmi2OK,
-            "{}",
-            inst.recorder.text()
-        );
-    }
-}
-
-fn test_input(k: usize) -> [f64; 4] {
-    std::array::from_fn(|i| 5.0 + 1.5 * ((k as f64) * 0.03 + i as f64).sin())
-}
+mod common;
+use common::*;
 
 /// The swap: a full 30 s ILC trial of pam-control, once with the simulated plant and once with the rig
 /// FMU against the emulator in lock-step. Outputs and commands agree to 1e-9 (in fact bit for bit).
