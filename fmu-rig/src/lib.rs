@@ -426,11 +426,11 @@ impl RigModel {
         if lateness > step.max(link.period.as_secs_f64()) && !link.behind_said {
             link.behind_said = true;
             context.warn(format!(
-                "soft real time cannot keep up: doStep at t = {} s was called {} ms after its \
+                "soft real time cannot keep up: doStep at t = {} s was called {:.1} ms after its \
                  deadline (more than a step); the rig runs on regardless. rig.late_steps counts \
                  the steps called more than 10 % of a step late, rig.max_lateness the worst",
                 fmi2_export::readable(time),
-                fmi2_export::readable(lateness * 1e3)
+                lateness * 1e3
             ));
         }
         master.send_inputs(u)?;
