@@ -82,7 +82,7 @@ fn call_logger(
 ) {
     if let Some(logger) = callbacks.logger {
         let category = c_string(category);
-        let message = c_string(message);
+        let message = c_string(&crate::compact_numbers(message));
         // SAFETY: the logger is the importer's function pointer given to fmi2Instantiate, valid until
         // fmi2FreeInstance; every string argument is a NUL-terminated CString alive for the call, and the
         // format "%s" consumes exactly the one string argument passed.

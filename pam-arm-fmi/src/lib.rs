@@ -242,10 +242,26 @@ fn plant_interface() -> &'static (Interface, PlantVariables) {
     })
 }
 
-/// The simulated plant as an FMU model.
+/// The simulated plant as an FMU model. A deserialized one (fmi2DeSerializeFMUstate) is checked
+/// against the plant's physical limits first ([`Plant::check_restored`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(try_from = "UncheckedPlantModel")]
 pub struct PlantModel {
     plant: Plant,
+}
+
+/// A [`PlantModel`] as read, before its check.
+#[derive(Deserialize)]
+struct UncheckedPlantModel {
+    plant: Plant,
+}
+
+impl TryFrom<UncheckedPlantModel> for PlantModel {
+    type Error = pam_arm::PlantError;
+    fn try_from(read: UncheckedPlantModel) -> Result<Self, Self::Error> {
+        read.plant.check_restored()?;
+        Ok(PlantModel { plant: read.plant })
+    }
 }
 
 impl CoSimModel for PlantModel {

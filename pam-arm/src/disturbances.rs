@@ -101,6 +101,41 @@ pub struct Disturbances {
     wearer_rng: SplitMix64,
 }
 
+impl Disturbances {
+    /// A restored state's disturbances within physical limits (`plant/restore.rs`), naming the
+    /// value and the limit.
+    pub(crate) fn check_restored(&self) -> Result<(), crate::PlantError> {
+        let pi = std::f64::consts::PI;
+        let mut values = vec![
+            ("supply_flow_kg_s", self.supply_flow_kg_s, -1e3, 1e3),
+            ("ripple_phase_rad", self.ripple_phase_rad, -1e12, 1e12),
+            (
+                "drift_temperature_k",
+                self.drift_temperature_k,
+                -200.0,
+                200.0,
+            ),
+        ];
+        for i in 0..AXES {
+            values.push(("play_v", self.play_v[i], -10.0, 10.0));
+            values.push(("drift_contraction", self.drift_contraction[i], -1.0, 1.0));
+            values.push(("wearer_torque_n_m", self.wearer_torque_n_m[i], -1e4, 1e4));
+            values.push(("reset_offset_rad", self.reset_offset_rad[i], -pi, pi));
+        }
+        match values
+            .into_iter()
+            .find(|(_, v, lo, hi)| !(v.is_finite() && v >= lo && v <= hi))
+        {
+            None => Ok(()),
+            Some((name, value, lo, hi)) => Err(crate::PlantError::ImplausibleState {
+                what: format!("disturbance {name}"),
+                value,
+                limit: format!("outside [{}, {}]", crate::readable(lo), crate::readable(hi)),
+            }),
+        }
+    }
+}
+
 /// x e^{−Δt/τ} + σ √(1 − e^{−2Δt/τ}) ξ: one exact step of an Ornstein-Uhlenbeck process of stationary
 /// standard deviation σ and correlation time τ.
 fn ornstein_uhlenbeck(

@@ -79,34 +79,60 @@ pub enum ParameterError {
     },
 }
 
+/// A number for a message: the shortest text that reads back the same, in exponent form outside
+/// 1e-4..1e15 (`{}` prints 1e300 and 1e-300 with 300 digits), as `fmi2_export::readable` does.
+pub fn readable(value: f64) -> String {
+    let magnitude = value.abs();
+    if value.is_finite() && magnitude != 0.0 && !(1e-4..1e15).contains(&magnitude) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
 /// A refused or failed integration step.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PlantError {
     /// The step is not finite and positive.
-    #[error("step size dt = {dt} s must be finite and > 0")]
+    #[error("step size dt = {} s must be finite and > 0", readable(*.dt))]
     InvalidStep { dt: f64 },
     /// A valve voltage is NaN or infinite (finite voltages outside 0..10 V are clamped by the valve).
     #[error("valve {axis} voltage {value} V is not finite (the valve accepts 0..10 V)")]
     NonFiniteInput { axis: usize, value: f64 },
     /// More than 10⁹ substeps in one call.
     #[error(
-        "step size dt = {dt} s needs more than 1e9 substeps; the longest accepted step is {max} s"
+        "step size dt = {} s needs more than 1e9 substeps; the longest accepted step is {} s",
+        readable(*.dt),
+        readable(*.max)
     )]
     StepTooLong { dt: f64, max: f64 },
     /// The state became non-finite (it is left as it was before the call).
-    #[error("the state became non-finite during the step starting at t = {time} s")]
+    #[error(
+        "the state became non-finite during the step starting at t = {} s",
+        readable(*.time)
+    )]
     Diverged { time: f64 },
     /// The adaptive integrator could not meet its tolerances even with a vanishing step (the state is left
     /// as it was before the call).
     #[error(
-        "the integrator's step fell to {step_s} s (limit 1e-14 of the step) in the step starting at t = {time} s"
+        "the integrator's step fell to {} s (limit 1e-14 of the step) in the step starting at t = {} s",
+        readable(*.step_s),
+        readable(*.time)
     )]
     StepSizeUnderflow { time: f64, step_s: f64 },
     /// An external joint torque is NaN or infinite.
     #[error("external torque on axis {axis} = {value} N·m is not finite")]
     NonFiniteTorque { axis: usize, value: f64 },
+    /// A deserialized (restored) plant state holds a value beyond its physical limit (a crafted or
+    /// corrupt FMU state with a valid checksum): refused before any step is taken.
+    #[error("restored plant state: {what} = {} is {limit}", readable(*.value))]
+    ImplausibleState {
+        what: String,
+        value: f64,
+        limit: String,
+    },
     /// A solver setting outside its range.
-    #[error("solver setting `{name}` = {value} {limit}")]
+    #[error("solver setting `{name}` = {} {limit}", readable(*.value))]
     InvalidSolverSetting {
         name: &'static str,
         value: f64,

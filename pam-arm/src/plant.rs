@@ -2,6 +2,7 @@
 
 mod integrator;
 mod model;
+mod restore;
 mod rosenbrock;
 
 use crate::disturbances::{Disturbances, supply_mass_flow};

@@ -89,6 +89,39 @@ impl SolverSettings {
                 });
             }
         }
+        // Tolerances the integrator cannot meet in double precision (issue 20, finding 13: a
+        // crafted FMU state with 1e-300 ran a step for seconds before failing): about 1e4 ulps
+        // of the variable's scale (angles ~1 rad, pressures ~1e5 Pa).
+        for (name, value, floor, limit) in [
+            (
+                "angle_tolerance_rad",
+                self.angle_tolerance_rad,
+                1e-12,
+                "must be >= 1e-12",
+            ),
+            (
+                "velocity_tolerance_rad_s",
+                self.velocity_tolerance_rad_s,
+                1e-12,
+                "must be >= 1e-12",
+            ),
+            (
+                "pressure_tolerance_pa",
+                self.pressure_tolerance_pa,
+                1e-6,
+                "must be >= 1e-6",
+            ),
+            (
+                "hysteresis_tolerance",
+                self.hysteresis_tolerance,
+                1e-12,
+                "must be >= 1e-12",
+            ),
+        ] {
+            if value < floor {
+                return Err(PlantError::InvalidSolverSetting { name, value, limit });
+            }
+        }
         if !(self.contact_tolerance_factor > 0.0 && self.contact_tolerance_factor <= 1.0) {
             return Err(PlantError::InvalidSolverSetting {
                 name: "contact_tolerance_factor",
@@ -424,6 +457,13 @@ pub struct StiffMemory {
     /// LU factors of I/(hγ) − T for the last step h (a cache, recomputed from `jacobian` when missing).
     #[serde(skip)]
     factors: Option<Box<Factors<N>>>,
+}
+
+impl StiffMemory {
+    /// Every entry of the Jacobian (a restored state is checked: `restore.rs`).
+    pub(crate) fn jacobian_values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.jacobian.iter().flatten().copied()
+    }
 }
 
 impl PartialEq for StiffMemory {
