@@ -293,14 +293,18 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    fn lookup(&self, base: BaseType, vr: u32) -> Result<&'static ScalarVariable, Refusal> {
+    pub(crate) fn lookup(
+        &self,
+        base: BaseType,
+        vr: u32,
+    ) -> Result<&'static ScalarVariable, Refusal> {
         M::interface()
             .variable(base, vr)
             .ok_or_else(|| unknown(base, vr))
     }
 
     /// Reading in initialization mode computes what is calculated from the current parameters.
-    fn prepare_read(&mut self) -> Result<(), Refusal> {
+    pub(crate) fn prepare_read(&mut self) -> Result<(), Refusal> {
         if self.snapshot.state == State::InitializationMode {
             self.ensure_model()?;
         }

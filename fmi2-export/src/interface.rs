@@ -284,6 +284,8 @@ pub struct Interface {
     start: Values,
     /// Why FMU states are not offered (when `canGetAndSetFMUstate` is false).
     state_refusal_reason: Option<String>,
+    /// What the FMI 3.0 glue needs of the same table: token and value-reference map.
+    pub(crate) fmi3: crate::fmi3::Fmi3Parts,
 }
 
 fn base_slot(base: BaseType) -> usize {
@@ -743,6 +745,7 @@ impl InterfaceBuilder {
         );
         Interface {
             model_identifier: self.model_identifier,
+            fmi3: crate::fmi3::Fmi3Parts::new(&self.description, self.model_identifier),
             description: self.description,
             index,
             start: self.start,

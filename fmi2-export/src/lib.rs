@@ -15,6 +15,7 @@
 //!   naming the variable and the value, and no variable of the instance changes;
 //! * FMU state save/restore is exact, serialized bytes carry a format version, the GUID and a checksum.
 
+pub mod fmi3;
 pub mod glue;
 mod instance;
 mod interface;
@@ -22,6 +23,7 @@ mod snapshot;
 pub mod state;
 
 pub use fmi_sys::fmi2 as sys;
+pub use fmi_sys::fmi3 as sys3;
 pub use interface::{
     BoolVar, Context, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError, ModelStatus,
     RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
@@ -30,6 +32,22 @@ pub use model_description;
 
 /// The default [`CoSimModel::max_communication_step`]: 10 s per fmi2DoStep.
 pub const DEFAULT_MAX_COMMUNICATION_STEP: f64 = 10.0;
+
+/// What a `<modelIdentifier>-description` binary prints for its arguments: the FMI 2.0
+/// modelDescription.xml with none, the FMI 3.0 one with `--fmi3`; anything else is refused by name.
+pub fn description_for_args<M: CoSimModel>(
+    args: impl IntoIterator<Item = String>,
+) -> Result<String, String> {
+    let args: Vec<String> = args.into_iter().collect();
+    match args.as_slice() {
+        [] => Ok(M::interface().model_description().to_xml()),
+        [flag] if flag == "--fmi3" => Ok(M::interface().fmi3_model_description().to_xml()),
+        other => Err(format!(
+            "unknown arguments {other:?}; usage: {}-description [--fmi3]",
+            M::interface().model_identifier
+        )),
+    }
+}
 
 /// A number as people read it: `1e308`, not 309 digits; `0.01` stays `0.01`.
 pub fn readable(value: f64) -> String {
@@ -92,13 +110,16 @@ pub trait CoSimModel:
     }
 }
 
-/// Emits every `fmi2*` function of a Co-Simulation FMU for the model type, as `#[no_mangle]` C symbols.
+/// Emits every `fmi2*` and every `fmi3*` function of a Co-Simulation FMU for the model type, as
+/// `#[no_mangle]` C symbols: one shared library serves the FMI 2.0 and the FMI 3.0 archive (the two
+/// standards' names do not clash; see [`fmi3`]).
 ///
 /// Use once per shared library: `fmi2_export::export_fmu!(PlantModel);`
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
         $crate::__export_fmu_functions!($model);
+        $crate::__export_fmi3_functions!($model);
     };
 }
 

@@ -1,9 +1,12 @@
-//! `fmu-pack`: writes an FMI 2.0 `.fmu` archive.
+//! `fmu-pack`: writes an FMI 2.0 or FMI 3.0 `.fmu` archive.
 //!
 //! ```text
 //! fmu-pack --model-description MD.xml --binary libfmu_plant.so --out dist/pam_arm_plant.fmu
-//!          [--readme README.md]... [--resources DIR]
+//!          [--readme README.md]... [--resources DIR] [--fmi3-model-description MD3.xml]
 //! ```
+//! With `--fmi3-model-description` the archive is FMI 3.0: that description at the root and the
+//! binary under `binaries/x86_64-linux/`; the FMI 2.0 description of the same table is still checked
+//! and documents the variables.
 //! Layout: `modelDescription.xml` at the root, `binaries/linux64/<modelIdentifier>.so` (no `lib`
 //! prefix), `documentation/index.html` (variables, units, the model's README with its equations) and
 //! `resources/` when a folder is given. The description is validated before anything is written.
@@ -34,6 +37,9 @@ struct Args {
     /// A folder copied to resources/
     #[arg(long, value_name = "DIR")]
     resources: Option<PathBuf>,
+    /// Write an FMI 3.0 archive with this modelDescription.xml (binaries/x86_64-linux/)
+    #[arg(long, value_name = "MD3.xml")]
+    fmi3_model_description: Option<PathBuf>,
 }
 
 impl From<Args> for fmu_pack::Package {
@@ -44,6 +50,7 @@ impl From<Args> for fmu_pack::Package {
             out: a.out,
             readme: a.readme,
             resources: a.resources,
+            fmi3_model_description: a.fmi3_model_description,
         }
     }
 }

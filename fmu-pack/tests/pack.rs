@@ -28,6 +28,7 @@ fn packs_the_standard_layout() {
         out: out.clone(),
         readme: vec![],
         resources: Some(res),
+        fmi3_model_description: None,
     })
     .unwrap();
     assert!(
@@ -71,6 +72,7 @@ fn refuses_an_invalid_description_before_writing() {
         out: out.clone(),
         readme: vec![],
         resources: None,
+        fmi3_model_description: None,
     })
     .unwrap_err();
     assert!(err.to_string().contains("ModelStructure/Outputs"), "{err}");

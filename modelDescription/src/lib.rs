@@ -9,6 +9,7 @@
 //! and [`guid_for`] hashes the interface, so that the GUID changes whenever the interface changes.
 #![forbid(unsafe_code)]
 
+pub mod fmi3;
 mod structure;
 mod validate;
 
@@ -854,13 +855,18 @@ impl ModelDescription {
 /// The GUID of an interface: a SHA-256 over everything a tool can see of it (model identifier, units,
 /// types, variables), printed in the 8-4-4-4-12 form. It changes whenever the interface changes.
 pub fn guid_for(model_identifier: &str, md: &ModelDescription) -> String {
-    let mut hasher = Sha256::new();
-    hasher.update(model_identifier.as_bytes());
     let mut canonical = md.clone();
     canonical.guid = String::new();
     canonical.generation_tool = None;
     canonical.description = None;
-    hasher.update(canonical.to_xml().as_bytes());
+    guid_from_text(model_identifier, &canonical.to_xml())
+}
+
+/// The GUID form of a SHA-256 over the model identifier and a canonical description text.
+pub(crate) fn guid_from_text(model_identifier: &str, canonical_xml: &str) -> String {
+    let mut hasher = Sha256::new();
+    hasher.update(model_identifier.as_bytes());
+    hasher.update(canonical_xml.as_bytes());
     let digest = hasher.finalize();
     let hex: String = digest.iter().take(16).map(|b| format!("{b:02x}")).collect();
     format!(

@@ -1,0 +1,713 @@
+//! The FMI 3.0 modelDescription.xml of an FMU, generated from its FMI 2.0 description (the same variable
+//! table), with the types of the `fmi-schema` crate where they say what the standard says.
+//!
+//! What is taken from `fmi-schema` 0.8 (rust-fmi): the interface types (`CoSimulation`, `ModelExchange`),
+//! the `Float64`, `Int32`, `Boolean` and `String` variables, `TypeDefinitions` (`Float64Type`,
+//! `EnumerationType`), `LogCategories`, `DefaultExperiment`, `DisplayUnit` and `ModelStructure`.
+//! What is written here, because `fmi-schema` 0.8 cannot express it:
+//! * the `Enumeration` variable: its `Variable` enum has no such element, and its `ModelVariables` reads
+//!   non-strictly, so an `<Enumeration>` variable is silently dropped when read;
+//! * `BaseUnit`: it names the ampere and kelvin exponents `a` and `k`, the XSD says `A` and `K`, so it
+//!   writes an invalid volt (`A="-1"`) and kelvin, and refuses a correct one (strict attributes);
+//! * hence the root element and `ModelVariables`, which hold those two.
+//!
+//! Its `Float64` variable has no `unit`, `displayUnit` or `nominal` attribute; units are therefore given
+//! the way the Modelica Association's Reference FMUs give them: one `Float64Type` per (unit, display
+//! unit, nominal) and `declaredType` on the variable. Tools read the unit through the type.
+//!
+//! The mapping, one rule each:
+//! * value references: FMI 3.0 has one value-reference space for all types; `time` (the independent
+//!   variable FMI 3.0 requires) is 0 and the variable at FMI 2.0 ModelStructure `index` i (1-based
+//!   position in ModelVariables) is value reference i. So ModelStructure indices become value
+//!   references unchanged, and [`Fmi3ValueReferences`] maps back to the FMI 2.0 (base type, value
+//!   reference) the shared instance code indexes by.
+//! * names, causality, variability, initial, start, min, max: unchanged (scalars; see the exporter
+//!   README for why no arrays);
+//! * Real → Float64, Integer → Int32, Enumeration → Enumeration, Boolean, String;
+//! * `instantiationToken`: the GUID scheme of FMI 2.0 ([`crate::guid_for`]) over the FMI 3.0 text.
+
+use hard_xml::{XmlRead, XmlWrite};
+
+pub use fmi_schema::fmi3 as schema;
+use fmi_schema::utils::AttrList;
+
+use crate::{
+    BaseType, Causality, Initial, ModelDescription, SimpleTypeKind, Variability, VariableType,
+};
+
+/// The value reference of the independent variable `time`.
+pub const TIME_VALUE_REFERENCE: u32 = 0;
+
+/// `fmiModelDescription` of FMI 3.0 (the elements this toolkit writes and reads).
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
+#[xml(
+    tag = "fmiModelDescription",
+    strict(unknown_attribute, unknown_element)
+)]
+pub struct Fmi3ModelDescription {
+    /// "3.0".
+    #[xml(attr = "fmiVersion")]
+    pub fmi_version: String,
+    /// The name of the model.
+    #[xml(attr = "modelName")]
+    pub model_name: String,
+    /// Checked by fmi3Instantiate*: the FMU and its description belong together.
+    #[xml(attr = "instantiationToken")]
+    pub instantiation_token: String,
+    /// A brief description of the model.
+    #[xml(attr = "description")]
+    pub description: Option<String>,
+    /// Name and organization of the model author.
+    #[xml(attr = "author")]
+    pub author: Option<String>,
+    /// Version of the model.
+    #[xml(attr = "version")]
+    pub version: Option<String>,
+    /// Name of the tool that generated the XML file.
+    #[xml(attr = "generationTool")]
+    pub generation_tool: Option<String>,
+    /// "flat" or "structured".
+    #[xml(attr = "variableNamingConvention")]
+    pub variable_naming_convention: Option<String>,
+    /// Present if the FMU supports Model Exchange.
+    #[xml(child = "ModelExchange")]
+    pub model_exchange: Option<schema::Fmi3ModelExchange>,
+    /// Present if the FMU supports Co-Simulation.
+    #[xml(child = "CoSimulation")]
+    pub co_simulation: Option<schema::Fmi3CoSimulation>,
+    /// Units and display units.
+    #[xml(child = "UnitDefinitions")]
+    pub unit_definitions: Option<UnitDefinitions>,
+    /// Types used by the variables (units of Float64, items of Enumeration).
+    #[xml(child = "TypeDefinitions")]
+    pub type_definitions: Option<schema::TypeDefinitions>,
+    /// Categories for fmi3SetDebugLogging.
+    #[xml(child = "LogCategories")]
+    pub log_categories: Option<schema::LogCategories>,
+    /// Default start, stop and step.
+    #[xml(child = "DefaultExperiment")]
+    pub default_experiment: Option<schema::DefaultExperiment>,
+    /// The variables.
+    #[xml(child = "ModelVariables", default)]
+    pub model_variables: ModelVariables,
+    /// Outputs and initial unknowns with their dependencies (by value reference).
+    #[xml(child = "ModelStructure", default)]
+    pub model_structure: schema::ModelStructure,
+}
+
+/// `UnitDefinitions`.
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
+#[xml(tag = "UnitDefinitions", strict(unknown_attribute, unknown_element))]
+pub struct UnitDefinitions {
+    /// The units.
+    #[xml(child = "Unit")]
+    pub units: Vec<Unit>,
+}
+
+/// `Unit`: a unit with its SI base-unit exponents and display units.
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
+#[xml(tag = "Unit", strict(unknown_attribute, unknown_element))]
+pub struct Unit {
+    /// Name of the unit (as used in `unit` attributes).
+    #[xml(attr = "name")]
+    pub name: String,
+    /// The unit in SI base units.
+    #[xml(child = "BaseUnit")]
+    pub base_unit: Option<BaseUnit>,
+    /// Units to show values in.
+    #[xml(child = "DisplayUnit")]
+    pub display_units: Vec<schema::DisplayUnit>,
+}
+
+/// `BaseUnit`: value_SI = factor · value + offset, in kg^kg · m^m · s^s · A^A · K^K · mol^mol · cd^cd ·
+/// rad^rad.
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
+#[xml(tag = "BaseUnit", strict(unknown_attribute, unknown_element))]
+pub struct BaseUnit {
+    /// Exponent of kg.
+    #[xml(attr = "kg")]
+    pub kg: Option<i32>,
+    /// Exponent of m.
+    #[xml(attr = "m")]
+    pub m: Option<i32>,
+    /// Exponent of s.
+    #[xml(attr = "s")]
+    pub s: Option<i32>,
+    /// Exponent of A (ampere).
+    #[xml(attr = "A")]
+    pub ampere: Option<i32>,
+    /// Exponent of K (kelvin).
+    #[xml(attr = "K")]
+    pub kelvin: Option<i32>,
+    /// Exponent of mol.
+    #[xml(attr = "mol")]
+    pub mol: Option<i32>,
+    /// Exponent of cd.
+    #[xml(attr = "cd")]
+    pub cd: Option<i32>,
+    /// Exponent of rad.
+    #[xml(attr = "rad")]
+    pub rad: Option<i32>,
+    /// Factor (default 1).
+    #[xml(attr = "factor")]
+    pub factor: Option<f64>,
+    /// Offset (default 0).
+    #[xml(attr = "offset")]
+    pub offset: Option<f64>,
+}
+
+/// `ModelVariables` of FMI 3.0, with the variable kinds this toolkit uses.
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
+#[xml(tag = "ModelVariables", strict(unknown_attribute, unknown_element))]
+pub struct ModelVariables {
+    /// The variables, in order.
+    #[xml(
+        child = "Float64",
+        child = "Int32",
+        child = "Boolean",
+        child = "String",
+        child = "Enumeration"
+    )]
+    pub variables: Vec<Variable>,
+}
+
+/// One variable.
+#[derive(Debug, PartialEq, XmlRead, XmlWrite)]
+pub enum Variable {
+    /// `Float64`.
+    #[xml(tag = "Float64")]
+    Float64(schema::FmiFloat64),
+    /// `Int32`.
+    #[xml(tag = "Int32")]
+    Int32(schema::FmiInt32),
+    /// `Boolean`.
+    #[xml(tag = "Boolean")]
+    Boolean(schema::FmiBoolean),
+    /// `String`.
+    #[xml(tag = "String")]
+    String(schema::FmiString),
+    /// `Enumeration` (accessed with fmi3GetInt64/fmi3SetInt64).
+    #[xml(tag = "Enumeration")]
+    Enumeration(Enumeration),
+}
+
+/// `Enumeration`: a variable whose values are the items of its declared `EnumerationType`.
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
+#[xml(tag = "Enumeration", strict(unknown_attribute, unknown_element))]
+pub struct Enumeration {
+    /// The full, unique name of the variable.
+    #[xml(attr = "name")]
+    pub name: String,
+    /// Its value reference.
+    #[xml(attr = "valueReference")]
+    pub value_reference: u32,
+    /// What it is.
+    #[xml(attr = "description")]
+    pub description: Option<String>,
+    /// Causality (default local).
+    #[xml(attr = "causality")]
+    pub causality: Option<schema::Causality>,
+    /// Variability (default discrete).
+    #[xml(attr = "variability")]
+    pub variability: Option<schema::Variability>,
+    /// The `EnumerationType` with the items.
+    #[xml(attr = "declaredType")]
+    pub declared_type: String,
+    /// Initial.
+    #[xml(attr = "initial")]
+    pub initial: Option<schema::Initial>,
+    /// Smallest item value allowed.
+    #[xml(attr = "min")]
+    pub min: Option<i64>,
+    /// Largest item value allowed.
+    #[xml(attr = "max")]
+    pub max: Option<i64>,
+    /// Start value(s).
+    #[xml(attr = "start")]
+    pub start: Option<AttrList<i64>>,
+}
+
+impl Variable {
+    /// The variable's name.
+    pub fn name(&self) -> &str {
+        match self {
+            Variable::Float64(v) => &v.name,
+            Variable::Int32(v) => &v.name,
+            Variable::Boolean(v) => &v.name,
+            Variable::String(v) => &v.name,
+            Variable::Enumeration(v) => &v.name,
+        }
+    }
+    /// Its value reference.
+    pub fn value_reference(&self) -> u32 {
+        match self {
+            Variable::Float64(v) => v.value_reference,
+            Variable::Int32(v) => v.value_reference,
+            Variable::Boolean(v) => v.value_reference,
+            Variable::String(v) => v.value_reference,
+            Variable::Enumeration(v) => v.value_reference,
+        }
+    }
+}
+
+/// The FMI 3.0 C type through which a variable is read and written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi3Type {
+    /// fmi3GetFloat64 / fmi3SetFloat64.
+    Float64,
+    /// fmi3GetInt32 / fmi3SetInt32.
+    Int32,
+    /// fmi3GetInt64 / fmi3SetInt64 (Enumeration variables).
+    Enumeration,
+    /// fmi3GetBoolean / fmi3SetBoolean.
+    Boolean,
+    /// fmi3GetString / fmi3SetString.
+    String,
+}
+
+impl Fmi3Type {
+    /// The element name, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Fmi3Type::Float64 => "Float64",
+            Fmi3Type::Int32 => "Int32",
+            Fmi3Type::Enumeration => "Enumeration",
+            Fmi3Type::Boolean => "Boolean",
+            Fmi3Type::String => "String",
+        }
+    }
+}
+
+/// Where an FMI 3.0 value reference points: `time`, or a variable of the FMI 2.0 table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fmi3Target {
+    /// The independent variable (value reference [`TIME_VALUE_REFERENCE`]).
+    Time,
+    /// A variable: its FMI 3.0 type, its FMI 2.0 base type and value reference.
+    Variable {
+        /// How FMI 3.0 accesses it.
+        kind: Fmi3Type,
+        /// The FMI 2.0 base type (the shared values are kept by it).
+        base: BaseType,
+        /// The FMI 2.0 value reference.
+        value_reference: u32,
+    },
+}
+
+/// The map from FMI 3.0 value references to the FMI 2.0 table (built once per interface).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Fmi3ValueReferences {
+    targets: Vec<Fmi3Target>,
+}
+
+impl Fmi3ValueReferences {
+    /// The map of a description: 0 is `time`, i is the variable at position i (1-based).
+    pub fn new(md: &ModelDescription) -> Fmi3ValueReferences {
+        let mut targets = vec![Fmi3Target::Time];
+        targets.extend(md.model_variables.iter().map(|v| Fmi3Target::Variable {
+            kind: fmi3_type(&v.value),
+            base: v.value.base_type(),
+            value_reference: v.value_reference,
+        }));
+        Fmi3ValueReferences { targets }
+    }
+    /// What a value reference points to (None: no such value reference).
+    pub fn target(&self, value_reference: u32) -> Option<Fmi3Target> {
+        self.targets.get(value_reference as usize).copied()
+    }
+    /// How many value references there are (time included).
+    pub fn len(&self) -> usize {
+        self.targets.len()
+    }
+    /// Never: `time` is always there.
+    pub fn is_empty(&self) -> bool {
+        self.targets.is_empty()
+    }
+}
+
+fn fmi3_type(value: &VariableType) -> Fmi3Type {
+    match value {
+        VariableType::Real(_) => Fmi3Type::Float64,
+        VariableType::Integer(_) => Fmi3Type::Int32,
+        VariableType::Enumeration(_) => Fmi3Type::Enumeration,
+        VariableType::Boolean(_) => Fmi3Type::Boolean,
+        VariableType::String(_) => Fmi3Type::String,
+    }
+}
+
+/// Errors of reading an FMI 3.0 description.
+#[derive(Debug, thiserror::Error)]
+pub enum Fmi3Error {
+    /// Not well-formed, or an element or attribute this reader does not know.
+    #[error("the FMI 3.0 modelDescription does not parse: {0}")]
+    Parse(String),
+    /// Not FMI 3.0.
+    #[error("fmiVersion is {0}, not 3.0")]
+    Version(String),
+}
+
+impl Fmi3ModelDescription {
+    /// Reads an FMI 3.0 modelDescription.xml written by this toolkit.
+    pub fn from_xml(xml: &str) -> Result<Fmi3ModelDescription, Fmi3Error> {
+        let md = Fmi3ModelDescription::from_str(xml.trim_start_matches('\u{feff}'))
+            .map_err(|e| Fmi3Error::Parse(e.to_string()))?;
+        if !md.fmi_version.starts_with("3.") {
+            return Err(Fmi3Error::Version(md.fmi_version));
+        }
+        Ok(md)
+    }
+
+    /// Writes the modelDescription.xml (UTF-8, with XML declaration, one element per line).
+    pub fn to_xml(&self) -> String {
+        let body = XmlWrite::to_string(self).expect("an FMI 3.0 description always serializes");
+        format!(
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{}",
+            indent(&body)
+        )
+    }
+
+    /// The model identifier of the Co-Simulation interface.
+    pub fn co_simulation_identifier(&self) -> Option<&str> {
+        self.co_simulation
+            .as_ref()
+            .map(|c| c.model_identifier.as_str())
+    }
+}
+
+/// One element per line, indented by two spaces per level. The writer escapes `<` and `>` inside
+/// attribute values and no element has text content, so every `<` starts a tag.
+fn indent(xml: &str) -> String {
+    let mut out = String::with_capacity(xml.len() + xml.len() / 8);
+    let mut depth = 0usize;
+    for piece in xml.split_inclusive('>') {
+        let tag = piece.trim();
+        if tag.is_empty() {
+            continue;
+        }
+        let closing = tag.starts_with("</");
+        if closing {
+            depth = depth.saturating_sub(1);
+        }
+        out.push_str(&"  ".repeat(depth));
+        out.push_str(tag);
+        out.push('\n');
+        if !closing && !tag.ends_with("/>") && !tag.starts_with("<?") {
+            depth += 1;
+        }
+    }
+    out
+}
+
+/// Options of the FMI 3.0 interface that FMI 2.0 does not have.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Fmi3Options {
+    /// `hasEventMode` of CoSimulation (this toolkit: false).
+    pub has_event_mode: bool,
+}
+
+/// The FMI 3.0 description of the same interface as the FMI 2.0 `md`, with its instantiation token.
+pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDescription {
+    let mut types = FloatTypes::default();
+    let mut variables = vec![Variable::Float64(schema::FmiFloat64 {
+        name: "time".into(),
+        value_reference: TIME_VALUE_REFERENCE,
+        description: Some("Simulation time".into()),
+        causality: Some(schema::Causality::Independent),
+        variability: Some(schema::Variability::Continuous),
+        ..Default::default()
+    })];
+    for (i, v) in md.model_variables.iter().enumerate() {
+        variables.push(variable(v, i as u32 + 1, &mut types));
+    }
+    let mut type_definitions = types.definitions;
+    for t in &md.type_definitions {
+        if let SimpleTypeKind::Enumeration(e) = &t.kind {
+            type_definitions.push(schema::TypeDefinition::Enumeration(
+                schema::EnumerationType {
+                    name: t.name.clone(),
+                    description: t.description.clone(),
+                    annotations: None,
+                    quantity: e.quantity.clone(),
+                    items: e
+                        .items
+                        .iter()
+                        .map(|item| schema::EnumerationItem {
+                            name: item.name.clone(),
+                            value: i64::from(item.value),
+                            description: item.description.clone(),
+                            annotations: None,
+                        })
+                        .collect(),
+                },
+            ));
+        }
+    }
+    let mut fmi3 = Fmi3ModelDescription {
+        fmi_version: "3.0".into(),
+        model_name: md.model_name.clone(),
+        instantiation_token: String::new(),
+        description: md.description.clone(),
+        author: md.author.clone(),
+        version: md.version.clone(),
+        generation_tool: md.generation_tool.clone(),
+        variable_naming_convention: md.variable_naming_convention.clone(),
+        model_exchange: None,
+        co_simulation: md
+            .co_simulation
+            .as_ref()
+            .map(|cs| schema::Fmi3CoSimulation {
+                model_identifier: model_identifier.into(),
+                can_handle_variable_communication_step_size: Some(
+                    cs.can_handle_variable_communication_step_size,
+                ),
+                can_get_and_set_fmu_state: Some(cs.can_get_and_set_fmu_state),
+                can_serialize_fmu_state: Some(cs.can_serialize_fmu_state),
+                provides_intermediate_update: Some(false),
+                might_return_early_from_do_step: Some(false),
+                can_return_early_after_intermediate_update: Some(false),
+                has_event_mode: Some(false),
+                ..Default::default()
+            }),
+        unit_definitions: (!md.unit_definitions.is_empty()).then(|| UnitDefinitions {
+            units: md.unit_definitions.iter().map(unit).collect(),
+        }),
+        type_definitions: (!type_definitions.is_empty())
+            .then_some(schema::TypeDefinitions { type_definitions }),
+        log_categories: (!md.log_categories.is_empty()).then(|| schema::LogCategories {
+            categories: md
+                .log_categories
+                .iter()
+                .map(|c| schema::Category {
+                    annotations: None,
+                    name: c.name.clone(),
+                    description: c.description.as_ref().map(|d| d.replace("fmi2", "fmi3")),
+                })
+                .collect(),
+        }),
+        default_experiment: md
+            .default_experiment
+            .as_ref()
+            .map(|d| schema::DefaultExperiment {
+                annotations: None,
+                start_time: d.start_time,
+                stop_time: d.stop_time,
+                tolerance: d.tolerance,
+                step_size: d.step_size,
+            }),
+        model_variables: ModelVariables { variables },
+        model_structure: structure(md),
+    };
+    fmi3.instantiation_token = instantiation_token(model_identifier, &fmi3);
+    fmi3
+}
+
+/// The instantiation token: the FMI 2.0 GUID scheme (SHA-256 of the model identifier and the
+/// description without token, generation tool and description text) over the FMI 3.0 text.
+pub fn instantiation_token(model_identifier: &str, md: &Fmi3ModelDescription) -> String {
+    let canonical = Fmi3ModelDescription {
+        instantiation_token: String::new(),
+        generation_tool: None,
+        description: None,
+        ..copy(md)
+    };
+    crate::guid_from_text(model_identifier, &canonical.to_xml())
+}
+
+/// A deep copy (the schema types are not Clone): through the text, which round-trips.
+fn copy(md: &Fmi3ModelDescription) -> Fmi3ModelDescription {
+    Fmi3ModelDescription::from_xml(&md.to_xml()).expect("a written description reads back")
+}
+
+/// The Float64Type of each (unit, display unit, nominal) used by a variable.
+#[derive(Default)]
+struct FloatTypes {
+    definitions: Vec<schema::TypeDefinition>,
+}
+
+impl FloatTypes {
+    fn declared(
+        &mut self,
+        unit: Option<&str>,
+        display: Option<&str>,
+        nominal: Option<f64>,
+    ) -> Option<String> {
+        let unit = unit?;
+        let mut name = unit.to_owned();
+        if let Some(d) = display {
+            name = format!("{name} in {d}");
+        }
+        if let Some(n) = nominal {
+            name = format!("{name}, nominal {n}");
+        }
+        let known = self.definitions.iter().any(|t| match t {
+            schema::TypeDefinition::Float64(f) => f.name == name,
+            _ => false,
+        });
+        if !known {
+            self.definitions
+                .push(schema::TypeDefinition::Float64(schema::Float64Type {
+                    name: name.clone(),
+                    unit: Some(unit.into()),
+                    display_unit: display.map(Into::into),
+                    nominal,
+                    ..Default::default()
+                }));
+        }
+        Some(name)
+    }
+}
+
+fn causality(c: Causality) -> schema::Causality {
+    match c {
+        Causality::Parameter => schema::Causality::Parameter,
+        Causality::CalculatedParameter => schema::Causality::CalculatedParameter,
+        Causality::Input => schema::Causality::Input,
+        Causality::Output => schema::Causality::Output,
+        Causality::Local => schema::Causality::Local,
+        Causality::Independent => schema::Causality::Independent,
+    }
+}
+
+fn variability(v: Variability) -> schema::Variability {
+    match v {
+        Variability::Constant => schema::Variability::Constant,
+        Variability::Fixed => schema::Variability::Fixed,
+        Variability::Tunable => schema::Variability::Tunable,
+        Variability::Discrete => schema::Variability::Discrete,
+        Variability::Continuous => schema::Variability::Continuous,
+    }
+}
+
+fn initial(i: Option<Initial>) -> Option<schema::Initial> {
+    i.map(|i| match i {
+        Initial::Exact => schema::Initial::Exact,
+        Initial::Approx => schema::Initial::Approx,
+        Initial::Calculated => schema::Initial::Calculated,
+    })
+}
+
+fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTypes) -> Variable {
+    let name = v.name.clone();
+    let description = v.description.clone();
+    let c = Some(causality(v.causality));
+    let var = Some(variability(v.variability));
+    let init = initial(v.initial);
+    match &v.value {
+        VariableType::Real(r) => Variable::Float64(schema::FmiFloat64 {
+            name,
+            value_reference,
+            description,
+            causality: c,
+            variability: var,
+            declared_type: types.declared(r.unit.as_deref(), r.display_unit.as_deref(), r.nominal),
+            start: r.start.map(|s| AttrList(vec![s])),
+            initial: init,
+            min: r.min,
+            max: r.max,
+            ..Default::default()
+        }),
+        VariableType::Integer(i) => Variable::Int32(schema::FmiInt32 {
+            name,
+            value_reference,
+            description,
+            causality: c,
+            variability: var,
+            start: i.start.map(|s| AttrList(vec![s])),
+            initial: init,
+            min: i.min,
+            max: i.max,
+            ..Default::default()
+        }),
+        VariableType::Enumeration(e) => Variable::Enumeration(Enumeration {
+            name,
+            value_reference,
+            description,
+            causality: c,
+            variability: var,
+            declared_type: e.declared_type.clone(),
+            initial: init,
+            min: e.min.map(i64::from),
+            max: e.max.map(i64::from),
+            start: e.start.map(|s| AttrList(vec![i64::from(s)])),
+        }),
+        VariableType::Boolean(b) => Variable::Boolean(schema::FmiBoolean {
+            start: b.start.map(|s| AttrList(vec![s])),
+            ..schema::FmiBoolean::new(
+                name,
+                value_reference,
+                description,
+                c.unwrap(),
+                var.unwrap(),
+                None,
+                init,
+            )
+        }),
+        VariableType::String(s) => Variable::String(schema::FmiString::new(
+            name,
+            value_reference,
+            description,
+            c.unwrap(),
+            var.unwrap(),
+            s.start.clone().map(|s| vec![s]),
+            init,
+        )),
+    }
+}
+
+fn unit(u: &crate::Unit) -> Unit {
+    Unit {
+        name: u.name.clone(),
+        base_unit: u.base_unit.as_ref().map(|b| BaseUnit {
+            kg: b.kg,
+            m: b.m,
+            s: b.s,
+            ampere: b.ampere,
+            kelvin: b.kelvin,
+            mol: b.mol,
+            cd: b.cd,
+            rad: b.rad,
+            factor: b.factor,
+            offset: b.offset,
+        }),
+        display_units: u
+            .display_units
+            .iter()
+            .map(|d| schema::DisplayUnit {
+                annotations: None,
+                name: d.name.clone(),
+                factor: d.factor,
+                offset: d.offset,
+                inverse: None,
+            })
+            .collect(),
+    }
+}
+
+/// ModelStructure: FMI 2.0 indices are FMI 3.0 value references (see the module documentation).
+fn structure(md: &ModelDescription) -> schema::ModelStructure {
+    let unknown = |u: &crate::Unknown| schema::Fmi3Unknown {
+        annotations: None,
+        value_reference: u.index,
+        dependencies: u.dependencies.clone().map(AttrList),
+        dependencies_kind: None,
+    };
+    let mut unknowns: Vec<schema::VariableDependency> = md
+        .model_structure
+        .outputs
+        .iter()
+        .map(|u| schema::VariableDependency::Output(unknown(u)))
+        .collect();
+    unknowns.extend(
+        md.model_structure
+            .derivatives
+            .iter()
+            .map(|u| schema::VariableDependency::ContinuousStateDerivative(unknown(u))),
+    );
+    unknowns.extend(
+        md.model_structure
+            .initial_unknowns
+            .iter()
+            .map(|u| schema::VariableDependency::InitialUnknown(unknown(u))),
+    );
+    schema::ModelStructure { unknowns }
+}
