@@ -19,6 +19,7 @@ pub mod fmi3;
 pub mod glue;
 mod instance;
 mod interface;
+pub mod parameters;
 mod snapshot;
 pub mod state;
 

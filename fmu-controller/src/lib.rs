@@ -17,11 +17,11 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use fmi2_export::model_description::{Causality, Variability};
+use fmi2_export::parameters::{ParameterVar, declare_table, numeric_value, text_value};
 use fmi2_export::{
     CoSimModel, Context, IntVar, Interface, InterfaceBuilder, ModelError, RealAttributes, RealVar,
     Values,
 };
-use pam_arm_fmi::table::{ParameterVar, declare_table, numeric_value, text_value};
 use pam_control::{
     ANGLE_INPUT_LIMIT_RAD, ArmController, ControlOutput, ControllerConfig, TrajectoryKind,
     usable_angle,

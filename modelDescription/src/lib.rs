@@ -12,6 +12,7 @@
 pub mod fmi3;
 mod structure;
 mod validate;
+pub mod values;
 
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};

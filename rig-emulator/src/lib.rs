@@ -25,7 +25,7 @@ use dcp::{
     AllowedMaster, DcpSlave, DcpSlaveDescription, FaultConfig, OpMode, SlaveHandle, SlaveModel,
     SlaveSetup, SlaveStats, Uuid, Variable,
 };
-use fmi2_export::Values;
+use model_description::values::Values;
 use pam_arm::{AXES, Plant, PlantParameters};
 use pam_arm_fmi::write_outputs;
 

@@ -1,10 +1,14 @@
 //! The FMI side of a model's [`ParameterTable`]: one variable per [`ParameterSpec`], declared by its kind
 //! (Real, Integer, Boolean, Enumeration, String), with its unit, display unit, range, start value,
-//! variability and the tagged description (`[E; fittable] ...`, see `parameter_table`). Used by the
-//! plant and rig FMUs (through [`crate::declare_plant_variables`]) and by the controller FMU.
+//! variability and the tagged description (`[E; fittable] ...`, see `parameter_table`). Generic over
+//! the table: used by the plant and rig FMUs (through `pam_arm_fmi::declare_plant_variables`) and by the
+//! controller FMU, which both reach the exporter; it lived in the plant's interface crate before (issue
+//! 18), from where the controller had to import it.
 
-use fmi2_export::model_description::{Causality, Variability as FmiVariability};
-use fmi2_export::{BoolVar, IntVar, InterfaceBuilder, RealAttributes, RealVar, StrVar, Values};
+use crate::interface::{
+    BoolVar, IntVar, InterfaceBuilder, RealAttributes, RealVar, StrVar, Values,
+};
+use model_description::{Causality, Variability as FmiVariability};
 use parameter_table::{Kind, ParameterSpec, ParameterTable, Variability};
 
 /// The FMU variable of one table parameter.
