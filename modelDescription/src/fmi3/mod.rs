@@ -38,194 +38,8 @@ use crate::{
 /// The value reference of the independent variable `time`.
 pub const TIME_VALUE_REFERENCE: u32 = 0;
 
-/// `fmiModelDescription` of FMI 3.0 (the elements this toolkit writes and reads).
-#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
-#[xml(
-    tag = "fmiModelDescription",
-    strict(unknown_attribute, unknown_element)
-)]
-pub struct Fmi3ModelDescription {
-    /// "3.0".
-    #[xml(attr = "fmiVersion")]
-    pub fmi_version: String,
-    /// The name of the model.
-    #[xml(attr = "modelName")]
-    pub model_name: String,
-    /// Checked by fmi3Instantiate*: the FMU and its description belong together.
-    #[xml(attr = "instantiationToken")]
-    pub instantiation_token: String,
-    /// A brief description of the model.
-    #[xml(attr = "description")]
-    pub description: Option<String>,
-    /// Name and organization of the model author.
-    #[xml(attr = "author")]
-    pub author: Option<String>,
-    /// Version of the model.
-    #[xml(attr = "version")]
-    pub version: Option<String>,
-    /// Name of the tool that generated the XML file.
-    #[xml(attr = "generationTool")]
-    pub generation_tool: Option<String>,
-    /// "flat" or "structured".
-    #[xml(attr = "variableNamingConvention")]
-    pub variable_naming_convention: Option<String>,
-    /// Present if the FMU supports Model Exchange.
-    #[xml(child = "ModelExchange")]
-    pub model_exchange: Option<schema::Fmi3ModelExchange>,
-    /// Present if the FMU supports Co-Simulation.
-    #[xml(child = "CoSimulation")]
-    pub co_simulation: Option<schema::Fmi3CoSimulation>,
-    /// Units and display units.
-    #[xml(child = "UnitDefinitions")]
-    pub unit_definitions: Option<UnitDefinitions>,
-    /// Types used by the variables (units of Float64, items of Enumeration).
-    #[xml(child = "TypeDefinitions")]
-    pub type_definitions: Option<schema::TypeDefinitions>,
-    /// Categories for fmi3SetDebugLogging.
-    #[xml(child = "LogCategories")]
-    pub log_categories: Option<schema::LogCategories>,
-    /// Default start, stop and step.
-    #[xml(child = "DefaultExperiment")]
-    pub default_experiment: Option<schema::DefaultExperiment>,
-    /// The variables.
-    #[xml(child = "ModelVariables", default)]
-    pub model_variables: ModelVariables,
-    /// Outputs and initial unknowns with their dependencies (by value reference).
-    #[xml(child = "ModelStructure", default)]
-    pub model_structure: schema::ModelStructure,
-}
-
-/// `UnitDefinitions`.
-#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
-#[xml(tag = "UnitDefinitions", strict(unknown_attribute, unknown_element))]
-pub struct UnitDefinitions {
-    /// The units.
-    #[xml(child = "Unit")]
-    pub units: Vec<Unit>,
-}
-
-/// `Unit`: a unit with its SI base-unit exponents and display units.
-#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
-#[xml(tag = "Unit", strict(unknown_attribute, unknown_element))]
-pub struct Unit {
-    /// Name of the unit (as used in `unit` attributes).
-    #[xml(attr = "name")]
-    pub name: String,
-    /// The unit in SI base units.
-    #[xml(child = "BaseUnit")]
-    pub base_unit: Option<BaseUnit>,
-    /// Units to show values in.
-    #[xml(child = "DisplayUnit")]
-    pub display_units: Vec<schema::DisplayUnit>,
-}
-
-/// `BaseUnit`: value_SI = factor · value + offset, in kg^kg · m^m · s^s · A^A · K^K · mol^mol · cd^cd ·
-/// rad^rad.
-#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
-#[xml(tag = "BaseUnit", strict(unknown_attribute, unknown_element))]
-pub struct BaseUnit {
-    /// Exponent of kg.
-    #[xml(attr = "kg")]
-    pub kg: Option<i32>,
-    /// Exponent of m.
-    #[xml(attr = "m")]
-    pub m: Option<i32>,
-    /// Exponent of s.
-    #[xml(attr = "s")]
-    pub s: Option<i32>,
-    /// Exponent of A (ampere).
-    #[xml(attr = "A")]
-    pub ampere: Option<i32>,
-    /// Exponent of K (kelvin).
-    #[xml(attr = "K")]
-    pub kelvin: Option<i32>,
-    /// Exponent of mol.
-    #[xml(attr = "mol")]
-    pub mol: Option<i32>,
-    /// Exponent of cd.
-    #[xml(attr = "cd")]
-    pub cd: Option<i32>,
-    /// Exponent of rad.
-    #[xml(attr = "rad")]
-    pub rad: Option<i32>,
-    /// Factor (default 1).
-    #[xml(attr = "factor")]
-    pub factor: Option<f64>,
-    /// Offset (default 0).
-    #[xml(attr = "offset")]
-    pub offset: Option<f64>,
-}
-
-/// `ModelVariables` of FMI 3.0, with the variable kinds this toolkit uses.
-#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
-#[xml(tag = "ModelVariables", strict(unknown_attribute, unknown_element))]
-pub struct ModelVariables {
-    /// The variables, in order.
-    #[xml(
-        child = "Float64",
-        child = "Int32",
-        child = "Boolean",
-        child = "String",
-        child = "Enumeration"
-    )]
-    pub variables: Vec<Variable>,
-}
-
-/// One variable.
-#[derive(Debug, PartialEq, XmlRead, XmlWrite)]
-pub enum Variable {
-    /// `Float64`.
-    #[xml(tag = "Float64")]
-    Float64(schema::FmiFloat64),
-    /// `Int32`.
-    #[xml(tag = "Int32")]
-    Int32(schema::FmiInt32),
-    /// `Boolean`.
-    #[xml(tag = "Boolean")]
-    Boolean(schema::FmiBoolean),
-    /// `String`.
-    #[xml(tag = "String")]
-    String(schema::FmiString),
-    /// `Enumeration` (accessed with fmi3GetInt64/fmi3SetInt64).
-    #[xml(tag = "Enumeration")]
-    Enumeration(Enumeration),
-}
-
-/// `Enumeration`: a variable whose values are the items of its declared `EnumerationType`.
-#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
-#[xml(tag = "Enumeration", strict(unknown_attribute, unknown_element))]
-pub struct Enumeration {
-    /// The full, unique name of the variable.
-    #[xml(attr = "name")]
-    pub name: String,
-    /// Its value reference.
-    #[xml(attr = "valueReference")]
-    pub value_reference: u32,
-    /// What it is.
-    #[xml(attr = "description")]
-    pub description: Option<String>,
-    /// Causality (default local).
-    #[xml(attr = "causality")]
-    pub causality: Option<schema::Causality>,
-    /// Variability (default discrete).
-    #[xml(attr = "variability")]
-    pub variability: Option<schema::Variability>,
-    /// The `EnumerationType` with the items.
-    #[xml(attr = "declaredType")]
-    pub declared_type: String,
-    /// Initial.
-    #[xml(attr = "initial")]
-    pub initial: Option<schema::Initial>,
-    /// Smallest item value allowed.
-    #[xml(attr = "min")]
-    pub min: Option<i64>,
-    /// Largest item value allowed.
-    #[xml(attr = "max")]
-    pub max: Option<i64>,
-    /// Start value(s).
-    #[xml(attr = "start")]
-    pub start: Option<AttrList<i64>>,
-}
+mod types;
+pub use types::*;
 
 impl Variable {
     /// The variable's name.
@@ -398,13 +212,6 @@ fn indent(xml: &str) -> String {
     out
 }
 
-/// Options of the FMI 3.0 interface that FMI 2.0 does not have.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Fmi3Options {
-    /// `hasEventMode` of CoSimulation (this toolkit: false).
-    pub has_event_mode: bool,
-}
-
 /// The FMI 3.0 description of the same interface as the FMI 2.0 `md`, with its instantiation token.
 pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDescription {
     let mut types = FloatTypes::default();
@@ -420,28 +227,7 @@ pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDesc
         variables.push(variable(v, i as u32 + 1, &mut types));
     }
     let mut type_definitions = types.definitions;
-    for t in &md.type_definitions {
-        if let SimpleTypeKind::Enumeration(e) = &t.kind {
-            type_definitions.push(schema::TypeDefinition::Enumeration(
-                schema::EnumerationType {
-                    name: t.name.clone(),
-                    description: t.description.clone(),
-                    annotations: None,
-                    quantity: e.quantity.clone(),
-                    items: e
-                        .items
-                        .iter()
-                        .map(|item| schema::EnumerationItem {
-                            name: item.name.clone(),
-                            value: i64::from(item.value),
-                            description: item.description.clone(),
-                            annotations: None,
-                        })
-                        .collect(),
-                },
-            ));
-        }
-    }
+    type_definitions.extend(enumeration_types(md));
     let mut fmi3 = Fmi3ModelDescription {
         fmi_version: "3.0".into(),
         model_name: md.model_name.clone(),
@@ -455,19 +241,7 @@ pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDesc
         co_simulation: md
             .co_simulation
             .as_ref()
-            .map(|cs| schema::Fmi3CoSimulation {
-                model_identifier: model_identifier.into(),
-                can_handle_variable_communication_step_size: Some(
-                    cs.can_handle_variable_communication_step_size,
-                ),
-                can_get_and_set_fmu_state: Some(cs.can_get_and_set_fmu_state),
-                can_serialize_fmu_state: Some(cs.can_serialize_fmu_state),
-                provides_intermediate_update: Some(false),
-                might_return_early_from_do_step: Some(false),
-                can_return_early_after_intermediate_update: Some(false),
-                has_event_mode: Some(false),
-                ..Default::default()
-            }),
+            .map(|cs| co_simulation(cs, model_identifier)),
         unit_definitions: (!md.unit_definitions.is_empty()).then(|| UnitDefinitions {
             units: md.unit_definitions.iter().map(unit).collect(),
         }),
@@ -499,6 +273,51 @@ pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDesc
     };
     fmi3.instantiation_token = instantiation_token(model_identifier, &fmi3);
     fmi3
+}
+
+/// The Enumeration types of the FMI 2.0 description as FMI 3.0 `EnumerationType`s.
+fn enumeration_types(md: &ModelDescription) -> Vec<schema::TypeDefinition> {
+    let mut definitions = Vec::new();
+    for t in &md.type_definitions {
+        if let SimpleTypeKind::Enumeration(e) = &t.kind {
+            definitions.push(schema::TypeDefinition::Enumeration(
+                schema::EnumerationType {
+                    name: t.name.clone(),
+                    description: t.description.clone(),
+                    annotations: None,
+                    quantity: e.quantity.clone(),
+                    items: e
+                        .items
+                        .iter()
+                        .map(|item| schema::EnumerationItem {
+                            name: item.name.clone(),
+                            value: i64::from(item.value),
+                            description: item.description.clone(),
+                            annotations: None,
+                        })
+                        .collect(),
+                },
+            ));
+        }
+    }
+    definitions
+}
+
+/// CoSimulation without Event Mode, early return or intermediate update.
+fn co_simulation(cs: &crate::CoSimulation, model_identifier: &str) -> schema::Fmi3CoSimulation {
+    schema::Fmi3CoSimulation {
+        model_identifier: model_identifier.into(),
+        can_handle_variable_communication_step_size: Some(
+            cs.can_handle_variable_communication_step_size,
+        ),
+        can_get_and_set_fmu_state: Some(cs.can_get_and_set_fmu_state),
+        can_serialize_fmu_state: Some(cs.can_serialize_fmu_state),
+        provides_intermediate_update: Some(false),
+        might_return_early_from_do_step: Some(false),
+        can_return_early_after_intermediate_update: Some(false),
+        has_event_mode: Some(false),
+        ..Default::default()
+    }
 }
 
 /// The instantiation token: the FMI 2.0 GUID scheme (SHA-256 of the model identifier and the
@@ -589,8 +408,8 @@ fn initial(i: Option<Initial>) -> Option<schema::Initial> {
 fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTypes) -> Variable {
     let name = v.name.clone();
     let description = v.description.clone();
-    let c = Some(causality(v.causality));
-    let var = Some(variability(v.variability));
+    let (cause, vary) = (causality(v.causality), variability(v.variability));
+    let (c, var) = (Some(cause), Some(vary));
     let init = initial(v.initial);
     match &v.value {
         VariableType::Real(r) => Variable::Float64(schema::FmiFloat64 {
@@ -632,22 +451,14 @@ fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTy
         }),
         VariableType::Boolean(b) => Variable::Boolean(schema::FmiBoolean {
             start: b.start.map(|s| AttrList(vec![s])),
-            ..schema::FmiBoolean::new(
-                name,
-                value_reference,
-                description,
-                c.unwrap(),
-                var.unwrap(),
-                None,
-                init,
-            )
+            ..schema::FmiBoolean::new(name, value_reference, description, cause, vary, None, init)
         }),
         VariableType::String(s) => Variable::String(schema::FmiString::new(
             name,
             value_reference,
             description,
-            c.unwrap(),
-            var.unwrap(),
+            cause,
+            vary,
             s.start.clone().map(|s| vec![s]),
             init,
         )),
