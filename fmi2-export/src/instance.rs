@@ -214,7 +214,7 @@ impl<M: CoSimModel> Instance<M> {
         let max_step = M::max_communication_step();
         if h > max_step {
             return Err(Refusal::error(format!(
-                "communicationStepSize {} s is longer than this FMU's maximum communication step of {} s per fmi2DoStep; take several shorter steps",
+                "communicationStepSize {} s is longer than this FMU's maximum communication step of {} s per doStep call; take several shorter steps",
                 readable(h),
                 readable(max_step)
             )));
@@ -240,7 +240,7 @@ impl<M: CoSimModel> Instance<M> {
             && next.time() > stop + clock.tolerance(stop)
         {
             return Err(Refusal::error(format!(
-                "a step of {} from {} ends at {} past the stopTime {} given to fmi2SetupExperiment",
+                "a step of {} from {} ends at {} past the stopTime {} of the experiment (fmi2SetupExperiment, fmi3EnterInitializationMode)",
                 readable(h),
                 readable(now),
                 readable(next.time()),
