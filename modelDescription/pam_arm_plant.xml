@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{7d17682f-f848-6393-16fb-c2ac2a9a56f3}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{81995754-0e9c-8302-afa1-2a71cb220d25}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="20">
+  <ModelExchange modelIdentifier="pam_arm_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <CoSimulation modelIdentifier="pam_arm_plant" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -71,6 +72,17 @@
     <Unit name="Pa.s/kg">
       <BaseUnit m="-1" s="-1"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+      <DisplayUnit name="bar/s" factor="0.00001"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, steps and other events of the instance"/>
@@ -107,16 +119,16 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].velocity" valueReference="8" description="angular velocity of joint 1" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="5"/>
     </ScalarVariable>
     <ScalarVariable name="joint[2].velocity" valueReference="9" description="angular velocity of joint 2" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="6"/>
     </ScalarVariable>
     <ScalarVariable name="joint[3].velocity" valueReference="10" description="angular velocity of joint 3" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="7"/>
     </ScalarVariable>
     <ScalarVariable name="joint[4].velocity" valueReference="11" description="angular velocity of joint 4" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="8"/>
     </ScalarVariable>
     <ScalarVariable name="muscle[1].a.pressure" valueReference="12" description="absolute pressure in muscle a of axis 1 (pulls toward +angle)" causality="output" variability="continuous">
       <Real unit="Pa" displayUnit="bar"/>
@@ -481,48 +493,175 @@
     <ScalarVariable name="axis[4].valve_dead_band_scale" valueReference="128" description="[E; fittable] scale of axis 4's valve dead band: its half-width is this times valve.dead_band" causality="parameter" variability="tunable">
       <Real unit="1" min="0" max="10" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="valve[1].spool" valueReference="129" description="spool position of valve 1 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve[2].spool" valueReference="130" description="spool position of valve 2 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve[3].spool" valueReference="131" description="spool position of valve 3 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="valve[4].spool" valueReference="132" description="spool position of valve 4 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[1].a.hysteresis" valueReference="133" description="Bouc-Wen state of muscle a of axis 1 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[2].a.hysteresis" valueReference="134" description="Bouc-Wen state of muscle a of axis 2 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[3].a.hysteresis" valueReference="135" description="Bouc-Wen state of muscle a of axis 3 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[4].a.hysteresis" valueReference="136" description="Bouc-Wen state of muscle a of axis 4 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[2].b.hysteresis" valueReference="137" description="Bouc-Wen state of muscle b of axis 2 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[3].b.hysteresis" valueReference="138" description="Bouc-Wen state of muscle b of axis 3 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="muscle[4].b.hysteresis" valueReference="139" description="Bouc-Wen state of muscle b of axis 4 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(joint[1].velocity)" valueReference="140" description="time derivative of joint[1].velocity" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(joint[2].velocity)" valueReference="141" description="time derivative of joint[2].velocity" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(joint[3].velocity)" valueReference="142" description="time derivative of joint[3].velocity" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(joint[4].velocity)" valueReference="143" description="time derivative of joint[4].velocity" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[1].a.pressure)" valueReference="144" description="time derivative of muscle[1].a.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[2].a.pressure)" valueReference="145" description="time derivative of muscle[2].a.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[3].a.pressure)" valueReference="146" description="time derivative of muscle[3].a.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[4].a.pressure)" valueReference="147" description="time derivative of muscle[4].a.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[2].b.pressure)" valueReference="148" description="time derivative of muscle[2].b.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="17"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[3].b.pressure)" valueReference="149" description="time derivative of muscle[3].b.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[4].b.pressure)" valueReference="150" description="time derivative of muscle[4].b.pressure" causality="local" variability="continuous">
+      <Real unit="Pa/s" derivative="19"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(valve[1].spool)" valueReference="151" description="time derivative of valve[1].spool" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="134"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(valve[2].spool)" valueReference="152" description="time derivative of valve[2].spool" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="135"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(valve[3].spool)" valueReference="153" description="time derivative of valve[3].spool" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="136"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(valve[4].spool)" valueReference="154" description="time derivative of valve[4].spool" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="137"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[1].a.hysteresis)" valueReference="155" description="time derivative of muscle[1].a.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="138"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[2].a.hysteresis)" valueReference="156" description="time derivative of muscle[2].a.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="139"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[3].a.hysteresis)" valueReference="157" description="time derivative of muscle[3].a.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="140"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[4].a.hysteresis)" valueReference="158" description="time derivative of muscle[4].a.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="141"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[2].b.hysteresis)" valueReference="159" description="time derivative of muscle[2].b.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="142"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[3].b.hysteresis)" valueReference="160" description="time derivative of muscle[3].b.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="143"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(muscle[4].b.hysteresis)" valueReference="161" description="time derivative of muscle[4].b.hysteresis" causality="local" variability="continuous">
+      <Real unit="1/s" derivative="144"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
+      <Unknown index="5" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="6" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="7" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="8" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="9" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="10" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="11" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="12" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="13" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="14" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="15" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="16" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="17" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="18" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="19" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="20" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="21" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="22" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="23" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="24" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="25" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="26" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="27" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="28" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="29" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="30" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="31" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="32" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="33" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="5" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="6" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="8" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-      <Unknown index="9" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-      <Unknown index="10" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-      <Unknown index="11" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-      <Unknown index="12" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="9" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="10" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="11" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="12" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="13" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="14" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="15" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
@@ -544,6 +683,39 @@
       <Unknown index="31" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="32" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
       <Unknown index="33" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="134" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="135" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="136" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="137" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="138" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="139" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="140" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="141" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="142" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="143" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="144" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="145" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="146" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="147" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="148" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="149" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="150" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="151" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="152" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="153" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="154" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="155" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="156" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="157" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="158" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="159" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="160" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="161" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="162" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="163" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="164" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="165" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+      <Unknown index="166" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -21,7 +21,7 @@ use crate::sys::*;
 pub struct Component<M> {
     callbacks: fmi2CallbackFunctions,
     instance_name: CString,
-    inner: Instance<M>,
+    pub(crate) inner: Instance<M>,
     states: Vec<*mut crate::instance::Snapshot<M>>,
 }
 
@@ -156,7 +156,7 @@ impl<M: CoSimModel> Component<M> {
         warned
     }
 
-    fn log_event(&self, message: impl FnOnce() -> String) {
+    pub(crate) fn log_event(&self, message: impl FnOnce() -> String) {
         if self.inner.logs("logEvents") {
             self.log(OK, "logEvents", &message());
         }
@@ -177,7 +177,7 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 ///
 /// # Safety
 /// `c` is NULL or a pointer returned by [`instantiate`] for the same model type and not yet freed.
-unsafe fn with_instance<M: CoSimModel>(
+pub(crate) unsafe fn with_instance<M: CoSimModel>(
     c: fmi2Component,
     function: Function,
     body: impl FnOnce(&mut Component<M>) -> Result<fmi2Status, Refusal>,
@@ -217,7 +217,11 @@ unsafe fn with_instance<M: CoSimModel>(
 ///
 /// # Safety
 /// When `n > 0` and `ptr` is not NULL, `ptr` points to `n` readable elements.
-unsafe fn input_slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], Refusal> {
+pub(crate) unsafe fn input_slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    what: &str,
+) -> Result<&'a [T], Refusal> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -232,7 +236,11 @@ unsafe fn input_slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a 
 ///
 /// # Safety
 /// When `n > 0` and `ptr` is not NULL, `ptr` points to `n` writable elements.
-unsafe fn output_slice<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Refusal> {
+pub(crate) unsafe fn output_slice<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], Refusal> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -312,8 +320,35 @@ pub unsafe fn instantiate<M: CoSimModel>(
     guid: fmi2String,
     resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: forwarded contract.
+    unsafe {
+        instantiate_as::<M>(
+            (instance_name, fmu_type, guid, resource_location),
+            functions,
+            visible,
+            logging_on,
+            None,
+        )
+    }
+}
+
+/// The arguments of fmi2Instantiate that are strings or the type: name, type, GUID, resources.
+pub(crate) type InstantiateArguments = (fmi2String, fmi2Type, fmi2String, fmi2String);
+
+/// `fmi2Instantiate` of an FMU that offers Co-Simulation and, when `refresh` is given, Model
+/// Exchange: an instance of either type.
+///
+/// # Safety
+/// As [`instantiate`].
+pub(crate) unsafe fn instantiate_as<M: CoSimModel>(
+    (instance_name, fmu_type, guid, resource_location): InstantiateArguments,
+    functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
+    refresh: Option<crate::instance::Refresh<M>>,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| -> fmi2Component {
         if functions.is_null() {
@@ -342,11 +377,20 @@ pub unsafe fn instantiate<M: CoSimModel>(
         if name.is_empty() {
             return refuse("instanceName is NULL or empty".into());
         }
-        if fmu_type != fmi2Type_fmi2CoSimulation {
-            return refuse(format!(
-                "fmuType {fmu_type} is not fmi2CoSimulation ({fmi2Type_fmi2CoSimulation}); this FMU supports Co-Simulation only"
-            ));
-        }
+        let refresh = match (fmu_type, refresh) {
+            (t, _) if t == fmi2Type_fmi2CoSimulation => None,
+            (t, Some(refresh)) if t == fmi2Type_fmi2ModelExchange => Some(refresh),
+            (_, Some(_)) => {
+                return refuse(format!(
+                    "fmuType {fmu_type} is neither fmi2ModelExchange ({fmi2Type_fmi2ModelExchange}) nor fmi2CoSimulation ({fmi2Type_fmi2CoSimulation})"
+                ));
+            }
+            (_, None) => {
+                return refuse(format!(
+                    "fmuType {fmu_type} is not fmi2CoSimulation ({fmi2Type_fmi2CoSimulation}); this FMU supports Co-Simulation only"
+                ));
+            }
+        };
         let expected = M::interface().guid();
         // SAFETY: NULL or NUL-terminated by the contract.
         match unsafe { text(guid, "fmuGUID") } {
@@ -386,10 +430,12 @@ pub unsafe fn instantiate<M: CoSimModel>(
             resource_dir,
             ..Default::default()
         };
+        let mut inner = Instance::new(context, logging_on != 0);
+        inner.refresh = refresh;
         let component = Component::<M> {
             callbacks,
             instance_name: name_c,
-            inner: Instance::new(context, logging_on != 0),
+            inner,
             states: Vec::new(),
         };
         component.log_event(|| {
@@ -787,6 +833,7 @@ pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate
         with_instance::<M>(c, Function::SetFmuState, |comp| {
             refuse_without_state_capability::<M>("fmi2SetFMUstate")?;
             comp.inner.snapshot = comp.own_state(state)?.clone();
+            comp.inner.stale = comp.inner.model_exchange();
             Ok(OK)
         })
     }

@@ -62,6 +62,10 @@ impl Clock {
     }
 }
 
+/// How a Model Exchange instance brings its outputs up to date (the model's
+/// [`crate::ModelExchange::outputs`]); None for a Co-Simulation instance.
+pub(crate) type Refresh<M> = fn(&mut M, &mut Values) -> Result<(), ModelError>;
+
 /// An instance of model `M`.
 pub(crate) struct Instance<M> {
     pub context: Context,
@@ -69,6 +73,10 @@ pub(crate) struct Instance<M> {
     pub enabled_categories: HashSet<String>,
     /// Strings returned by fmi2GetString, valid until the next call.
     pub string_buffer: Vec<CString>,
+    /// Model Exchange: how the outputs are computed; None for Co-Simulation.
+    pub refresh: Option<Refresh<M>>,
+    /// Model Exchange: time, states or inputs changed since the outputs were last computed.
+    pub stale: bool,
 }
 
 /// A refusal: the function's status and the message to log.
@@ -126,7 +134,23 @@ impl<M: CoSimModel> Instance<M> {
             },
             enabled_categories,
             string_buffer: Vec::new(),
+            refresh: None,
+            stale: false,
         }
+    }
+
+    /// Whether this is a Model Exchange instance.
+    pub fn model_exchange(&self) -> bool {
+        self.refresh.is_some()
+    }
+
+    /// Model Exchange: the outputs are computed again before they are read.
+    pub fn refresh_outputs(&mut self) -> Result<(), Refusal> {
+        if let (Some(refresh), Some(model)) = (self.refresh, self.snapshot.model.as_mut()) {
+            refresh(model, &mut self.snapshot.values)?;
+        }
+        self.stale = false;
+        Ok(())
     }
 
     pub fn state(&self) -> State {
@@ -200,7 +224,11 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn exit_initialization(&mut self) -> Result<(), Refusal> {
         self.ensure_model()?;
-        self.snapshot.state = State::StepComplete;
+        self.snapshot.state = if self.model_exchange() {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
         Ok(())
     }
 
@@ -276,10 +304,15 @@ impl<M: CoSimModel> Instance<M> {
                 variable.variability != Variability::Constant
                     && (initial() == Some(Initial::Exact) || variable.causality == Causality::Input)
             }
-            State::StepComplete => {
+            State::StepComplete | State::EventMode => {
                 variable.causality == Causality::Input
                     || (variable.causality == Causality::Parameter
                         && variable.variability == Variability::Tunable)
+            }
+            // Model Exchange between events: the continuous inputs only (FMI 2.0 section 3.2.3).
+            State::ContinuousTimeMode => {
+                variable.causality == Causality::Input
+                    && variable.variability == Variability::Continuous
             }
             _ => false,
         };
@@ -300,9 +333,12 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     /// Reading in initialization mode computes what is calculated from the current parameters.
+    /// A Model Exchange instance computes its outputs at the time and state last set.
     fn prepare_read(&mut self) -> Result<(), Refusal> {
         if self.snapshot.state == State::InitializationMode {
             self.ensure_model()?;
+        } else if self.stale {
+            self.refresh_outputs()?;
         }
         Ok(())
     }
@@ -407,7 +443,7 @@ impl<M: CoSimModel> Instance<M> {
             tunable |= variable.causality == Causality::Parameter;
         }
         let accepted = vrs[..count].iter().zip(inline.into_iter().chain(spilled));
-        if self.snapshot.state == State::StepComplete && tunable {
+        if matches!(self.snapshot.state, State::StepComplete | State::EventMode) && tunable {
             // The model may refuse the new tunables: change a copy, keep it only if accepted.
             let mut values = self.snapshot.values.clone();
             for (vr, value) in accepted {
@@ -434,6 +470,7 @@ impl<M: CoSimModel> Instance<M> {
         ) {
             self.snapshot.dirty = true;
         }
+        self.stale |= self.model_exchange();
         Ok(())
     }
 }

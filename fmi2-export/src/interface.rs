@@ -10,6 +10,8 @@ use model_description::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::CoSimModel;
+
 /// Handle of a Real variable: its value reference.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct RealVar(pub u32);
@@ -284,6 +286,9 @@ pub struct Interface {
     start: Values,
     /// Why FMU states are not offered (when `canGetAndSetFMUstate` is false).
     state_refusal_reason: Option<String>,
+    /// The value references of the continuous states and of their derivatives, in the order of the
+    /// state vector (empty without Model Exchange).
+    states: Vec<(RealVar, RealVar)>,
 }
 
 fn base_slot(base: BaseType) -> usize {
@@ -310,6 +315,29 @@ impl Interface {
             .co_simulation
             .as_ref()
             .is_some_and(|c| c.can_get_and_set_fmu_state)
+    }
+    /// Whether the FMU offers Model Exchange (its description has a `<ModelExchange>` element).
+    pub fn model_exchange(&self) -> bool {
+        self.description.model_exchange.is_some()
+    }
+    /// Whether fmi2GetDirectionalDerivative is declared (`providesDirectionalDerivative`).
+    pub fn provides_directional_derivative(&self) -> bool {
+        self.description
+            .model_exchange
+            .as_ref()
+            .is_some_and(|m| m.provides_directional_derivative)
+    }
+    /// The number of continuous states (the length of the state vector).
+    pub fn continuous_state_count(&self) -> usize {
+        self.states.len()
+    }
+    /// The number of event indicators.
+    pub fn event_indicator_count(&self) -> usize {
+        self.description.number_of_event_indicators.unwrap_or(0) as usize
+    }
+    /// The continuous states and their derivatives, in the order of the state vector.
+    pub fn states(&self) -> &[(RealVar, RealVar)] {
+        &self.states
     }
     /// The reason given to [`InterfaceBuilder::capabilities`] for not offering FMU states.
     pub fn state_refusal_reason(&self) -> &str {
@@ -363,6 +391,7 @@ pub struct InterfaceBuilder {
     start: Values,
     state_refusal_reason: Option<String>,
     dependencies: OutputDependencies,
+    states: Vec<(RealVar, RealVar)>,
 }
 
 /// The log categories every FMU of this glue declares (the names FMI tools expect).
@@ -404,6 +433,7 @@ impl InterfaceBuilder {
                 generation_tool: Some(concat!("fmi2-export ", env!("CARGO_PKG_VERSION")).into()),
                 variable_naming_convention: Some("structured".into()),
                 number_of_event_indicators: Some(0),
+                model_exchange: None,
                 co_simulation: Some(CoSimulation {
                     model_identifier: model_identifier.into(),
                     can_handle_variable_communication_step_size: true,
@@ -422,6 +452,7 @@ impl InterfaceBuilder {
             units: Vec::new(),
             state_refusal_reason: None,
             dependencies: OutputDependencies::Undeclared,
+            states: Vec::new(),
             counts: [0; 4],
             start: Values {
                 reals: vec![],
@@ -460,7 +491,71 @@ impl InterfaceBuilder {
             cs.can_get_and_set_fmu_state = can_get_and_set_fmu_state;
             cs.can_serialize_fmu_state = can_serialize_fmu_state;
         }
+        if let Some(me) = self.description.model_exchange.as_mut() {
+            me.can_get_and_set_fmu_state = can_get_and_set_fmu_state;
+            me.can_serialize_fmu_state = can_serialize_fmu_state;
+        }
         self.state_refusal_reason = (!can_get_and_set_fmu_state).then(|| reason.to_owned());
+        self
+    }
+
+    /// Offers Model Exchange beside Co-Simulation (one binary carries both interfaces, as the
+    /// Modelica Association's Reference FMUs do): a `<ModelExchange>` element with the same
+    /// identifier and FMU-state flags as `<CoSimulation>`, and `event_indicators` event indicators.
+    /// The model implements [`crate::ModelExchange`]; its continuous states are declared with
+    /// [`InterfaceBuilder::derivative`]. Call before [`InterfaceBuilder::capabilities`] or after,
+    /// either order gives the same flags.
+    pub fn model_exchange(&mut self, event_indicators: u32) -> &mut Self {
+        let (can_get_and_set, can_serialize) = self
+            .description
+            .co_simulation
+            .as_ref()
+            .map_or((true, true), |cs| {
+                (cs.can_get_and_set_fmu_state, cs.can_serialize_fmu_state)
+            });
+        self.description.model_exchange = Some(model_description::ModelExchange {
+            model_identifier: self.model_identifier.into(),
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: can_get_and_set,
+            can_serialize_fmu_state: can_serialize,
+            ..Default::default()
+        });
+        self.description.number_of_event_indicators = Some(event_indicators);
+        self
+    }
+
+    /// Declares `providesDirectionalDerivative="true"` for Model Exchange (after
+    /// [`InterfaceBuilder::model_exchange`]): the model answers
+    /// [`crate::ModelExchange::directional_derivative`]. (Co-Simulation instances keep refusing it.)
+    pub fn provides_directional_derivative(&mut self) -> &mut Self {
+        if let Some(me) = self.description.model_exchange.as_mut() {
+            me.provides_directional_derivative = true;
+        }
+        self
+    }
+
+    /// Declares `derivative` (a Real declared before) as the time derivative of the continuous
+    /// state `state`: its `derivative` attribute names `state`. The order of these calls is the order
+    /// of the state vector (fmi2GetContinuousStates, fmi2GetDerivatives, `<Derivatives>`), so the
+    /// derivatives must be declared in the table in that order too.
+    pub fn derivative(&mut self, derivative: RealVar, state: RealVar) -> &mut Self {
+        let index_of = |vars: &[ScalarVariable], v: RealVar| {
+            vars.iter()
+                .position(|s| s.value.base_type() == BaseType::Real && s.value_reference == v.0)
+                .expect("a Real declared in this table")
+        };
+        let vars = &self.description.model_variables;
+        let (d, x) = (index_of(vars, derivative), index_of(vars, state));
+        if let Some(&(_, last)) = self.states.last() {
+            assert!(
+                index_of(vars, last) < d,
+                "derivatives are declared in the table in the order of the state vector"
+            );
+        }
+        if let VariableType::Real(r) = &mut self.description.model_variables[d].value {
+            r.derivative = Some(x as u32 + 1);
+        }
+        self.states.push((state, derivative));
         self
     }
 
@@ -747,6 +842,7 @@ impl InterfaceBuilder {
             index,
             start: self.start,
             state_refusal_reason: self.state_refusal_reason,
+            states: self.states,
         }
     }
 }
@@ -781,6 +877,14 @@ const UNIT_CATALOGUE: &[UnitEntry] = {
         ("kg.m2", [1, 2, 0, 0, 0, 0], None, &[]),
         ("rad", [0, 0, 0, 0, 0, 1], None, &[("deg", DEG, None)]),
         ("rad/s", [0, 0, -1, 0, 0, 1], None, &[("deg/s", DEG, None)]),
+        (
+            "rad/s2",
+            [0, 0, -2, 0, 0, 1],
+            None,
+            &[("deg/s2", DEG, None)],
+        ),
+        ("1/s", [0, 0, -1, 0, 0, 0], None, &[]),
+        ("Pa/s", [1, -1, -3, 0, 0, 0], None, &[("bar/s", 1e-5, None)]),
         (
             "Pa",
             [1, -1, -2, 0, 0, 0],
@@ -839,4 +943,104 @@ pub fn si_unit(name: &str) -> Option<Unit> {
         base_unit: Some(base_unit),
         display_units,
     })
+}
+
+/// What a discrete update (an event) of a [`ModelExchange`] model found: the fields of FMI 2.0's
+/// `fmi2EventInfo` (FMI 3.0's `fmi3UpdateDiscreteStates` returns the same facts as out-arguments).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    /// The update must be repeated at the same time (an event iteration): a discrete state changed
+    /// that other discrete equations read.
+    pub discrete_states_need_update: bool,
+    /// The model asks to end the simulation.
+    pub terminate_simulation: bool,
+    /// The nominal values of the continuous states changed.
+    pub nominals_of_continuous_states_changed: bool,
+    /// The values of the continuous states changed (a re-initialization): the importer must read them
+    /// again and restart its integrator.
+    pub values_of_continuous_states_changed: bool,
+    /// The time of the next time event, if one is scheduled (a sample instant).
+    pub next_event_time: Option<f64>,
+}
+
+/// A model as a system of ordinary differential equations with events, for an importer that
+/// integrates it with its own solver: what FMI calls Model Exchange (FMI 2.0 chapter 3; FMI 3.0
+/// chapter 3). The trait does not know which standard wraps it: the FMI 2.0 glue
+/// ([`crate::export_fmu!`] with `model_exchange`) calls it, and an FMI 3.0 glue can call the same
+/// methods for fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives, fmi3GetEventIndicators,
+/// fmi3UpdateDiscreteStates and so on.
+///
+/// The model's part beside Co-Simulation: [`CoSimModel::initialize`] builds it at the start time,
+/// [`CoSimModel::interface`] declares the continuous states and their derivatives
+/// ([`InterfaceBuilder::derivative`], in the order of the state vector) and the number of event
+/// indicators ([`InterfaceBuilder::model_exchange`]); `CoSimModel::do_step` is not called for a
+/// Model Exchange instance. The lengths of the slices are those of the interface
+/// ([`Interface::continuous_state_count`], [`Interface::event_indicator_count`]); the glue checks them.
+///
+/// Time and state are set by the importer ([`ModelExchange::set_time`],
+/// [`ModelExchange::set_continuous_states`]), inputs through the variable values; the model
+/// computes from whatever is set last (it may cache, but must not assume an order of the calls).
+pub trait ModelExchange: CoSimModel {
+    /// Sets the independent variable, s (fmi2SetTime / fmi3SetTime).
+    fn set_time(&mut self, time: f64);
+
+    /// Writes the continuous states x into `x` (fmi2GetContinuousStates).
+    fn continuous_states(&self, x: &mut [f64]);
+
+    /// Sets the continuous states (fmi2SetContinuousStates). A value the model cannot take (not
+    /// finite) is refused with nothing changed.
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError>;
+
+    /// The nominal value of each continuous state, for the importer's absolute tolerances
+    /// (fmi2GetNominalsOfContinuousStates). Default 1.
+    fn nominals(&self, nominal: &mut [f64]) {
+        nominal.fill(1.0);
+    }
+
+    /// The state derivatives ẋ at the current time, state and inputs (fmi2GetDerivatives).
+    fn derivatives(&mut self, values: &Values, dx: &mut [f64]) -> Result<(), ModelError>;
+
+    /// The event indicators z at the current time, state and inputs (fmi2GetEventIndicators): an
+    /// event happens where one changes sign. Default: none.
+    fn event_indicators(&mut self, _values: &Values, _z: &mut [f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Writes the continuous-time outputs (and the locals the table shows) at the current time,
+    /// state and inputs into `values`; the glue calls it before variables are read after the time,
+    /// the states or the inputs changed.
+    fn outputs(&mut self, values: &mut Values) -> Result<(), ModelError>;
+
+    /// The discrete update at an event (fmi2NewDiscreteStates / fmi3UpdateDiscreteStates): time
+    /// events at the sample instants the model scheduled, state events where an indicator changed
+    /// sign, step events and the first event after initialization. Returns what changed and the
+    /// next time event.
+    fn update_discrete_states(
+        &mut self,
+        values: &mut Values,
+        context: &Context,
+    ) -> Result<EventUpdate, ModelError>;
+
+    /// The importer accepted an integrator step (fmi2CompletedIntegratorStep). Returns whether the
+    /// model asks for an event (a step event). Default: no.
+    fn completed_integrator_step(&mut self, _values: &Values) -> Result<bool, ModelError> {
+        Ok(false)
+    }
+
+    /// The directional derivative Σ_j (∂unknown_i/∂known_j) seed_j into `sensitivity`
+    /// (fmi2GetDirectionalDerivative), unknowns and knowns by value reference: only called when the
+    /// interface declares `providesDirectionalDerivative`
+    /// ([`InterfaceBuilder::provides_directional_derivative`]). Default: refused.
+    fn directional_derivative(
+        &mut self,
+        _values: &Values,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _sensitivity: &mut [f64],
+    ) -> Result<(), ModelError> {
+        Err(ModelError::new(
+            "directional derivatives are not provided by this model",
+        ))
+    }
 }

@@ -1,4 +1,5 @@
-//! The FMU side of the FMI 2.0 Co-Simulation C ABI, written once for every model of the project.
+//! The FMU side of the FMI 2.0 C ABI, Co-Simulation and Model Exchange, written once for every model
+//! of the project.
 //!
 //! A model implements the safe [`CoSimModel`] trait over a variable table ([`Interface`]) and one line,
 //! [`export_fmu!`], emits every `fmi2*` function of `fmi2Functions.h` that a Co-Simulation FMU provides.
@@ -13,9 +14,13 @@
 //! * the logger is always called with the format `"%s"` and the message as its argument;
 //! * bad input (unknown value reference, NaN, out of range, not settable now) is refused with a message
 //!   naming the variable and the value, and no variable of the instance changes;
-//! * FMU state save/restore is exact, serialized bytes carry a format version, the GUID and a checksum.
+//! * FMU state save/restore is exact, serialized bytes carry a format version, the GUID and a checksum;
+//! * a model that also implements [`ModelExchange`] is exported with both interfaces in one binary
+//!   ([`export_fmu!`] with `model_exchange`, functions in [`glue_me`]); the instance's type is chosen
+//!   by fmi2Instantiate and each function checks it.
 
 pub mod glue;
+pub mod glue_me;
 mod instance;
 mod interface;
 mod snapshot;
@@ -23,8 +28,8 @@ pub mod state;
 
 pub use fmi_sys::fmi2 as sys;
 pub use interface::{
-    BoolVar, Context, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError, ModelStatus,
-    RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
+    BoolVar, Context, EventUpdate, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError,
+    ModelExchange, ModelStatus, RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
 };
 pub use model_description;
 
@@ -92,20 +97,151 @@ pub trait CoSimModel:
     }
 }
 
-/// Emits every `fmi2*` function of a Co-Simulation FMU for the model type, as `#[no_mangle]` C symbols.
+/// Emits every `fmi2*` function of a Co-Simulation FMU for the model type, as `#[no_mangle]` C symbols;
+/// with `model_exchange`, those of Model Exchange too (the model implements [`ModelExchange`] and
+/// its interface declares [`InterfaceBuilder::model_exchange`]): one binary, both interfaces.
 ///
-/// Use once per shared library: `fmi2_export::export_fmu!(PlantModel);`
+/// Use once per shared library: `fmi2_export::export_fmu!(PlantModel);` or
+/// `fmi2_export::export_fmu!(PlantModel, model_exchange);`
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        $crate::__export_fmu_functions!($model);
+        $crate::__export_fmu_functions!($model, glue);
+        const _: () = {
+            use $crate::sys::*;
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                unknown: *const fmi2ValueReference,
+                n_unknown: usize,
+                known: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                let _ = (unknown, n_unknown, known, n_known, dv_known, dv_unknown);
+                unsafe {
+                    $crate::glue::unsupported::<$model>(
+                        c,
+                        $crate::glue::Function::GetDirectionalDerivative,
+                    )
+                }
+            }
+        };
+    };
+    ($model:ty, model_exchange) => {
+        $crate::__export_fmu_functions!($model, glue_me);
+        $crate::__export_model_exchange_functions!($model);
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_model_exchange_functions {
+    ($model:ty) => {
+        const _: () = {
+            use $crate::glue_me;
+            use $crate::sys::*;
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                unknown: *const fmi2ValueReference,
+                n_unknown: usize,
+                known: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    glue_me::get_directional_derivative::<$model>(
+                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { glue_me::enter_event_mode::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                event_info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                unsafe { glue_me::new_discrete_states::<$model>(c, event_info) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { glue_me::enter_continuous_time_mode::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                no_set_fmu_state_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate_simulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    glue_me::completed_integrator_step::<$model>(
+                        c,
+                        no_set_fmu_state_prior,
+                        enter_event_mode,
+                        terminate_simulation,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                unsafe { glue_me::set_time::<$model>(c, time) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::set_continuous_states::<$model>(c, x, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_derivatives::<$model>(c, dx, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_event_indicators::<$model>(c, z, ni) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_continuous_states::<$model>(c, x, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_nominals_of_continuous_states::<$model>(c, x, nx) }
+            }
+        };
     };
 }
 
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_fmu_functions {
-    ($model:ty) => {
+    ($model:ty, $instantiate:ident) => {
         const _: () = {
             use ::std::os::raw::c_char;
             use $crate::glue;
@@ -139,7 +275,7 @@ macro_rules! __export_fmu_functions {
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 unsafe {
-                    glue::instantiate::<$model>(
+                    $crate::$instantiate::instantiate::<$model>(
                         instance_name,
                         fmu_type,
                         guid,
@@ -308,19 +444,6 @@ macro_rules! __export_fmu_functions {
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
                 unsafe { glue::deserialize_fmu_state::<$model>(c, bytes, size, state) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                unknown: *const fmi2ValueReference,
-                n_unknown: usize,
-                known: *const fmi2ValueReference,
-                n_known: usize,
-                dv_known: *const fmi2Real,
-                dv_unknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                let _ = (unknown, n_unknown, known, n_known, dv_known, dv_unknown);
-                unsafe { glue::unsupported::<$model>(c, glue::Function::GetDirectionalDerivative) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

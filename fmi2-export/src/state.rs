@@ -1,8 +1,12 @@
-//! The FMI 2.0 Co-Simulation state machine (standard section 4.2.4) as one table.
+//! The FMI 2.0 state machines of Co-Simulation (standard section 4.2.4) and Model Exchange
+//! (section 3.2.3) as one table.
 //!
 //! Each function has a mask of the states in which it may be called; one guard checks it at the top of
-//! every exported function. The masks follow the standard's table of allowed calling sequences (also
-//! used by the Modelica Association's Reference FMUs).
+//! every exported function. The masks follow the standard's tables of allowed calling sequences (also
+//! used by the Modelica Association's Reference FMUs). A Co-Simulation instance never enters
+//! `EventMode` or `ContinuousTimeMode`, a Model Exchange instance never `StepComplete`, so the two
+//! machines share the states they have in common (Instantiated, InitializationMode, Terminated,
+//! Error, Fatal) and nothing else.
 
 /// A state of a Co-Simulation slave.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -26,6 +30,10 @@ pub enum State {
     Error = 1 << 7,
     /// A function returned fmi2Fatal: only fmi2FreeInstance is accepted.
     Fatal = 1 << 8,
+    /// Model Exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode (discrete updates).
+    EventMode = 1 << 9,
+    /// Model Exchange: after fmi2EnterContinuousTimeMode (the importer integrates).
+    ContinuousTimeMode = 1 << 10,
 }
 
 /// Every function of the Co-Simulation API that the guard checks.
@@ -58,6 +66,16 @@ pub enum Function {
     DoStep,
     CancelStep,
     GetStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 const INSTANTIATED: u16 = State::Instantiated as u16;
@@ -69,11 +87,14 @@ const CANCELED: u16 = State::StepCanceled as u16;
 const TERMINATED: u16 = State::Terminated as u16;
 const ERROR: u16 = State::Error as u16;
 const FATAL: u16 = State::Fatal as u16;
+const EVENT: u16 = State::EventMode as u16;
+const CONTINUOUS: u16 = State::ContinuousTimeMode as u16;
 
 /// Where an instance may be freed, reset, or have its FMU state read or written.
-const SETTLED: u16 = INSTANTIATED | INIT | COMPLETE | FAILED | CANCELED | TERMINATED | ERROR;
+const SETTLED: u16 =
+    INSTANTIATED | INIT | COMPLETE | FAILED | CANCELED | TERMINATED | ERROR | EVENT | CONTINUOUS;
 /// Where variables may be read.
-const READABLE: u16 = INIT | COMPLETE | FAILED | CANCELED | TERMINATED | ERROR;
+const READABLE: u16 = INIT | COMPLETE | FAILED | CANCELED | TERMINATED | ERROR | EVENT | CONTINUOUS;
 
 impl Function {
     /// The C name, for log messages.
@@ -106,6 +127,16 @@ impl Function {
             Function::DoStep => "fmi2DoStep",
             Function::CancelStep => "fmi2CancelStep",
             Function::GetStatus => "fmi2GetStatus",
+            Function::EnterEventMode => "fmi2EnterEventMode",
+            Function::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Function::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Function::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Function::SetTime => "fmi2SetTime",
+            Function::SetContinuousStates => "fmi2SetContinuousStates",
+            Function::GetDerivatives => "fmi2GetDerivatives",
+            Function::GetEventIndicators => "fmi2GetEventIndicators",
+            Function::GetContinuousStates => "fmi2GetContinuousStates",
+            Function::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 
@@ -117,7 +148,7 @@ impl Function {
             Function::FreeInstance => SETTLED | FATAL,
             Function::SetupExperiment | Function::EnterInitializationMode => INSTANTIATED,
             Function::ExitInitializationMode => INIT,
-            Function::Terminate => COMPLETE | FAILED,
+            Function::Terminate => COMPLETE | FAILED | EVENT | CONTINUOUS,
             Function::Reset => SETTLED,
             Function::GetReal
             | Function::GetInteger
@@ -126,7 +157,7 @@ impl Function {
             Function::SetReal
             | Function::SetInteger
             | Function::SetBoolean
-            | Function::SetString => INSTANTIATED | INIT | COMPLETE,
+            | Function::SetString => INSTANTIATED | INIT | COMPLETE | EVENT | CONTINUOUS,
             Function::GetFmuState
             | Function::SetFmuState
             | Function::FreeFmuState
@@ -139,6 +170,16 @@ impl Function {
             Function::DoStep => COMPLETE,
             Function::CancelStep => IN_PROGRESS,
             Function::GetStatus => COMPLETE | IN_PROGRESS | FAILED | TERMINATED,
+            Function::EnterEventMode => EVENT | CONTINUOUS,
+            Function::NewDiscreteStates | Function::EnterContinuousTimeMode => EVENT,
+            Function::CompletedIntegratorStep | Function::SetContinuousStates => CONTINUOUS,
+            Function::SetTime => EVENT | CONTINUOUS,
+            Function::GetDerivatives
+            | Function::GetEventIndicators
+            | Function::GetContinuousStates
+            | Function::GetNominalsOfContinuousStates => {
+                INIT | EVENT | CONTINUOUS | TERMINATED | ERROR
+            }
         }
     }
 
@@ -181,7 +222,20 @@ mod tests {
         assert_eq!(fatal, vec!["fmi2FreeInstance"]);
     }
 
-    const ALL: [Function; 27] = [
+    #[test]
+    fn model_exchange_modes() {
+        assert!(Function::NewDiscreteStates.allowed_in(State::EventMode));
+        assert!(!Function::NewDiscreteStates.allowed_in(State::ContinuousTimeMode));
+        assert!(Function::SetContinuousStates.allowed_in(State::ContinuousTimeMode));
+        assert!(!Function::SetContinuousStates.allowed_in(State::EventMode));
+        assert!(!Function::DoStep.allowed_in(State::EventMode));
+        assert!(!Function::DoStep.allowed_in(State::ContinuousTimeMode));
+        assert!(!Function::GetDerivatives.allowed_in(State::Instantiated));
+        assert!(!Function::SetTime.allowed_in(State::StepComplete));
+        assert!(Function::Terminate.allowed_in(State::ContinuousTimeMode));
+    }
+
+    const ALL: [Function; 37] = [
         Function::SetDebugLogging,
         Function::FreeInstance,
         Function::SetupExperiment,
@@ -209,5 +263,15 @@ mod tests {
         Function::DoStep,
         Function::CancelStep,
         Function::GetStatus,
+        Function::EnterEventMode,
+        Function::NewDiscreteStates,
+        Function::EnterContinuousTimeMode,
+        Function::CompletedIntegratorStep,
+        Function::SetTime,
+        Function::SetContinuousStates,
+        Function::GetDerivatives,
+        Function::GetEventIndicators,
+        Function::GetContinuousStates,
+        Function::GetNominalsOfContinuousStates,
     ];
 }

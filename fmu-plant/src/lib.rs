@@ -3,7 +3,7 @@
 
 use fmi2_export::CoSimModel;
 
-fmi2_export::export_fmu!(pam_arm_fmi::PlantModel);
+fmi2_export::export_fmu!(pam_arm_fmi::PlantModel, model_exchange);
 
 /// The generated modelDescription.xml of this FMU.
 pub fn model_description_xml() -> String {

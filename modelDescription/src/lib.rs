@@ -2,8 +2,8 @@
 //!
 //! The types follow the FMI 2.0 standard (section 2.2, "FMI Description Schema"); the doc comments quote
 //! or paraphrase it. One set of serde types serves both directions: [`ModelDescription::to_xml`] writes,
-//! [`ModelDescription::from_xml`] reads, and unknown elements (vendor annotations, ModelExchange) are
-//! ignored on reading.
+//! [`ModelDescription::from_xml`] reads, and unknown elements (vendor annotations) are ignored on
+//! reading.
 //!
 //! [`ModelStructure::from_variables`] computes `<Outputs>` and `<InitialUnknowns>` by the standard's rules,
 //! and [`guid_for`] hashes the interface, so that the GUID changes whenever the interface changes.
@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 pub use structure::{OutputDependencies, default_initial};
+
 pub use validate::Problem;
 
 /// Errors of reading a modelDescription.
@@ -160,6 +161,13 @@ pub struct ModelDescription {
         skip_serializing_if = "Option::is_none"
     )]
     pub number_of_event_indicators: Option<u32>,
+    /// Present if the FMU supports Model Exchange.
+    #[serde(
+        rename = "ModelExchange",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub model_exchange: Option<ModelExchange>,
     /// Present if the FMU supports Co-Simulation.
     #[serde(
         rename = "CoSimulation",
@@ -204,6 +212,55 @@ pub struct ModelDescription {
     /// Structure of the model: outputs, derivatives and initial unknowns with their dependencies.
     #[serde(rename = "ModelStructure", default)]
     pub model_structure: ModelStructure,
+}
+
+/// `ModelExchange`: the capability flags of a Model Exchange FMU (FMI 2.0, section 3.3.1).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelExchange {
+    /// Short class name according to C syntax; the name of the shared library (without `lib`).
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    /// The FMU needs an external tool to run.
+    #[serde(
+        rename = "@needsExecutionTool",
+        default,
+        skip_serializing_if = "is_false"
+    )]
+    pub needs_execution_tool: bool,
+    /// fmi2CompletedIntegratorStep need not be called (the FMU does nothing in it).
+    #[serde(
+        rename = "@completedIntegratorStepNotNeeded",
+        default,
+        skip_serializing_if = "is_false"
+    )]
+    pub completed_integrator_step_not_needed: bool,
+    /// The FMU can be instantiated only once per process.
+    #[serde(
+        rename = "@canBeInstantiatedOnlyOncePerProcess",
+        default,
+        skip_serializing_if = "is_false"
+    )]
+    pub can_be_instantiated_only_once_per_process: bool,
+    /// The FMU uses its own functions for memory allocation and freeing only.
+    #[serde(
+        rename = "@canNotUseMemoryManagementFunctions",
+        default,
+        skip_serializing_if = "is_false"
+    )]
+    pub can_not_use_memory_management_functions: bool,
+    /// fmi2GetFMUstate, fmi2SetFMUstate and fmi2FreeFMUstate are supported.
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub can_get_and_set_fmu_state: bool,
+    /// fmi2SerializedFMUstateSize, fmi2SerializeFMUstate and fmi2DeSerializeFMUstate are supported.
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub can_serialize_fmu_state: bool,
+    /// fmi2GetDirectionalDerivative is supported.
+    #[serde(
+        rename = "@providesDirectionalDerivative",
+        default,
+        skip_serializing_if = "is_false"
+    )]
+    pub provides_directional_derivative: bool,
 }
 
 /// `CoSimulation`: the capability flags of a Co-Simulation FMU.

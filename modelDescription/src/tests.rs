@@ -102,6 +102,7 @@ fn sample() -> ModelDescription {
         generation_tool: Some("model-description tests".into()),
         variable_naming_convention: Some("structured".into()),
         number_of_event_indicators: Some(0),
+        model_exchange: None,
         co_simulation: Some(CoSimulation {
             model_identifier: "sample".into(),
             can_handle_variable_communication_step_size: true,

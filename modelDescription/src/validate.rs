@@ -58,6 +58,17 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
         ),
         Some(_) => {}
     }
+    if let Some(me) = &md.model_exchange
+        && !is_c_identifier(&me.model_identifier)
+    {
+        problem(
+            "ModelExchange".into(),
+            format!(
+                "modelIdentifier \"{}\" is not a valid C identifier",
+                me.model_identifier
+            ),
+        );
+    }
 
     let units: HashSet<&str> = md
         .unit_definitions
@@ -217,8 +228,26 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
         }
     }
 
-    let expected = ModelStructure::from_variables(&md.model_variables);
     let listed = |u: &[crate::Unknown]| u.iter().map(|x| x.index).collect::<Vec<_>>();
+    let model_exchange = md.model_exchange.is_some();
+    let expected = ModelStructure::from_variables_for(&md.model_variables, model_exchange);
+    // Any order is allowed (it is the order of the state vector); the set is fixed.
+    let sorted = |u: &[crate::Unknown]| {
+        let mut l = listed(u);
+        l.sort_unstable();
+        l
+    };
+    if sorted(&md.model_structure.derivatives) != listed(&expected.derivatives) {
+        problem(
+            "ModelStructure/Derivatives".into(),
+            format!(
+                "lists {:?}, but the variables with a derivative attribute are {:?}",
+                listed(&md.model_structure.derivatives),
+                listed(&expected.derivatives)
+            ),
+        );
+    }
+    let states = crate::structure::state_indices(&md.model_variables);
     if listed(&md.model_structure.outputs) != listed(&expected.outputs) {
         problem(
             "ModelStructure/Outputs".into(),
@@ -241,7 +270,8 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
     }
     let count = md.model_variables.len() as u32;
     // Dependencies name knowns (FMI 2.0, section 2.2.8): of an output at a communication
-    // point, the inputs; of an initial unknown, the inputs, the parameters and the variables
+    // point, the inputs (with Model Exchange also the continuous states, an output that is a
+    // state included); of an initial unknown, the inputs, the parameters and the variables
     // with initial "exact" or "approx".
     let outputs = md.model_structure.outputs.iter().map(|u| (u, "Outputs"));
     let initial = (md.model_structure.initial_unknowns.iter()).map(|u| (u, "InitialUnknowns"));
@@ -255,8 +285,9 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
                 continue;
             }
             let known = &md.model_variables[*d as usize - 1];
+            let state = model_exchange && states.contains(d);
             let allowed = match list {
-                "Outputs" => known.causality == Causality::Input,
+                "Outputs" => known.causality == Causality::Input || state,
                 _ => {
                     matches!(
                         known.causality,
@@ -267,7 +298,7 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
                     )
                 }
             };
-            if !allowed || *d == unknown.index {
+            if !allowed || (*d == unknown.index && !(state && list == "Outputs")) {
                 problem(
                     format!("ModelStructure/{list}"),
                     format!(

@@ -1,7 +1,9 @@
 //! ModelStructure dependencies (issue 10): the committed modelDescriptions of the three FMUs say
 //! that no output depends on the current inputs (FMI 2.0: an output without `dependencies`
 //! depends on every input, so tools saw algebraic loops between plant and controller), and the
-//! validator refuses dependencies on variables that are not knowns.
+//! validator refuses dependencies on variables that are not knowns. With Model Exchange (the
+//! plant, issue 17) the continuous states are knowns too: its outputs depend on states, never on
+//! inputs, and its state derivatives may read the inputs.
 
 use model_description::{Causality, ModelDescription, ModelStructure, OutputDependencies};
 
@@ -16,20 +18,38 @@ fn every_output_of_the_three_fmus_depends_on_the_state_only() {
     for name in ["pam_arm_plant", "pam_arm_controller", "pam_arm_rig"] {
         let md = golden(name);
         let causality = |i: u32| md.model_variables[i as usize - 1].causality;
+        let derivatives: Vec<u32> = md
+            .model_structure
+            .derivatives
+            .iter()
+            .map(|u| u.index)
+            .collect();
+        let is_state = |i: u32| {
+            md.model_structure.derivatives.iter().any(|u| {
+                match &md.model_variables[u.index as usize - 1].value {
+                    model_description::VariableType::Real(r) => r.derivative == Some(i),
+                    _ => false,
+                }
+            })
+        };
         assert!(!md.model_structure.outputs.is_empty(), "{name}");
         for output in &md.model_structure.outputs {
-            assert_eq!(
-                output.dependencies,
-                Some(vec![]),
-                "{name}: output {}",
+            let on = output.dependencies.as_ref().expect("declared");
+            assert!(
+                on.iter()
+                    .all(|&d| causality(d) != Causality::Input && is_state(d)),
+                "{name}: output {} depends on {on:?}",
                 md.model_variables[output.index as usize - 1].name
             );
+            assert_eq!(on.is_empty(), md.model_exchange.is_none(), "{name}");
         }
         assert!(!md.model_structure.initial_unknowns.is_empty(), "{name}");
         for unknown in &md.model_structure.initial_unknowns {
             let on = unknown.dependencies.as_ref().expect("declared");
+            let derivative = derivatives.contains(&unknown.index);
             assert!(
-                on.iter().all(|&d| causality(d) == Causality::Parameter),
+                on.iter().all(|&d| causality(d) == Causality::Parameter
+                    || (derivative && causality(d) == Causality::Input)),
                 "{name}: initial unknown {} depends on a non-parameter: {on:?}",
                 unknown.index
             );
@@ -47,7 +67,8 @@ fn a_declared_feedthrough_is_listed_and_a_dependency_on_a_non_known_is_refused()
             vec!["valve[2].u".into(), "valve[1].u".into()],
         )],
     };
-    md.model_structure = ModelStructure::from_variables_with(&md.model_variables, &declared);
+    md.model_structure =
+        ModelStructure::for_variables(&md.model_variables, &declared, md.model_exchange.is_some());
     let index = |name: &str| {
         md.model_variables
             .iter()
@@ -61,10 +82,11 @@ fn a_declared_feedthrough_is_listed_and_a_dependency_on_a_non_known_is_refused()
         .iter()
         .find(|u| u.index == index("tip.x"))
         .unwrap();
-    assert_eq!(
-        tip.dependencies,
-        Some(vec![index("valve[1].u"), index("valve[2].u")])
-    );
+    let inputs: Vec<u32> = (tip.dependencies.as_ref().unwrap().iter())
+        .copied()
+        .filter(|&d| md.model_variables[d as usize - 1].causality == Causality::Input)
+        .collect();
+    assert_eq!(inputs, vec![index("valve[1].u"), index("valve[2].u")]);
     assert_eq!(md.validate(), vec![]);
     // An output that "depends" on another output: not a known.
     md.model_structure.outputs[0].dependencies = Some(vec![index("tip.z")]);

@@ -12,8 +12,11 @@
 //! `fmu-rig` and `rig-emulator` both read.
 #![forbid(unsafe_code)]
 
+mod exchange;
 pub mod rig;
 pub mod table;
+
+pub use exchange::StateVariables;
 
 use std::sync::OnceLock;
 
@@ -223,9 +226,16 @@ pub fn valve_commands(values: &Values, vars: &PlantVariables) -> [f64; AXES] {
 /// Model identifier of the simulated plant.
 pub const PLANT_IDENTIFIER: &str = "pam_arm_plant";
 
-static PLANT: OnceLock<(Interface, PlantVariables)> = OnceLock::new();
+/// The plant's interface: the table, its variables and (Model Exchange) its state variables.
+pub(crate) struct PlantInterface {
+    pub interface: Interface,
+    pub vars: PlantVariables,
+    pub states: StateVariables,
+}
 
-fn plant_interface() -> &'static (Interface, PlantVariables) {
+static PLANT: OnceLock<PlantInterface> = OnceLock::new();
+
+pub(crate) fn plant_interface() -> &'static PlantInterface {
     PLANT.get_or_init(|| {
         let mut b = InterfaceBuilder::new(
             PLANT_IDENTIFIER,
@@ -237,28 +247,40 @@ fn plant_interface() -> &'static (Interface, PlantVariables) {
         b.default_experiment(0.0, 30.0, 0.01);
         // Outputs after a step are the integrated state: no direct feed-through (issue 10).
         b.outputs_depend_on_state_only();
+        // Model Exchange beside Co-Simulation, one binary (issue 17); the rig stays CS only.
+        b.model_exchange(pam_arm::EVENT_INDICATORS as u32);
         let vars = declare_plant_variables(&mut b);
-        (b.build(), vars)
+        let states = exchange::declare_state_variables(&mut b, &vars);
+        PlantInterface {
+            interface: b.build(),
+            vars,
+            states,
+        }
     })
 }
 
-/// The simulated plant as an FMU model.
+/// The simulated plant as an FMU model (Co-Simulation, and Model Exchange in `exchange`).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct PlantModel {
     plant: Plant,
+    /// Model Exchange: the sample instants taken so far.
+    samples: u64,
 }
 
 impl CoSimModel for PlantModel {
     fn interface() -> &'static Interface {
-        &plant_interface().0
+        &plant_interface().interface
     }
 
-    fn initialize(values: &mut Values, _context: &Context) -> Result<Self, ModelError> {
-        let vars = &plant_interface().1;
+    fn initialize(values: &mut Values, context: &Context) -> Result<Self, ModelError> {
+        let vars = &plant_interface().vars;
         let plant = Plant::new(parameters_from(values, vars)?)
             .map_err(|e| ModelError::new(e.to_string()))?;
         write_outputs(values, vars, &plant.outputs());
-        Ok(PlantModel { plant })
+        let _ = context;
+        let mut model = PlantModel { plant, samples: 0 };
+        exchange::write_states(&mut model, values);
+        Ok(model)
     }
 
     fn do_step(
@@ -268,7 +290,7 @@ impl CoSimModel for PlantModel {
         step: f64,
         _context: &Context,
     ) -> Result<(), ModelError> {
-        let vars = &plant_interface().1;
+        let vars = &plant_interface().vars;
         self.plant
             .advance(valve_commands(values, vars), step)
             .map_err(|e| ModelError::new(e.to_string()))?;
@@ -277,7 +299,7 @@ impl CoSimModel for PlantModel {
     }
 
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
-        let vars = &plant_interface().1;
+        let vars = &plant_interface().vars;
         for (name, var) in &vars.parameters {
             let Some(value) = numeric_value(values, *var) else {
                 continue;

@@ -68,8 +68,9 @@ impl Levels {
     }
 }
 
-/// What the disturbances hold over one `advance` call.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// What the disturbances hold over one `advance` call (or, in Model Exchange, over one sample
+/// period).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Held {
     /// The valve commands the spools follow, V (the commands themselves when the valve disturbances are
     /// off).
@@ -271,6 +272,17 @@ impl Disturbances {
             held.interaction_torque_n_m = self.wearer_torque_n_m;
         }
         held
+    }
+
+    /// Whether any disturbance is on (all off: [`Disturbances::step`] returns the inputs unchanged).
+    pub fn any_on(p: &PlantParameters) -> bool {
+        let levels = Levels::of(p);
+        levels.valve() || levels.supply() || levels.drift() || levels.wearer_std_n_m > 0.0
+    }
+
+    /// Whether the valve disturbances (dead band, play) shape the commands the spools follow.
+    pub fn shapes_valve(p: &PlantParameters) -> bool {
+        Levels::of(p).valve()
     }
 
     /// Records the supply mass flow at the end of a step (the droop of the next step), kg/s.

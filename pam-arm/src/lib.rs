@@ -29,9 +29,9 @@ pub mod sensors;
 pub use parameter_table::{ParameterSpec, ParameterTable, Source, Variability};
 pub use parameters::PlantParameters;
 pub use plant::{
-    Integrator, IntegratorStats, Plant, PlantOutputs, RK4_STABLE_RADIUS, SolverSettings,
-    StepControl, StiffnessBound, end_stop_torque, friction_torque, gauge_pressure_for_force,
-    return_spring_force,
+    CONTINUOUS_STATES, EVENT_INDICATORS, Integrator, IntegratorStats, Plant, PlantOutputs,
+    RK4_STABLE_RADIUS, SAMPLE_PERIOD_S, STATE_NAMES, SolverSettings, StepControl, StiffnessBound,
+    end_stop_torque, friction_torque, gauge_pressure_for_force, return_spring_force,
 };
 
 /// Number of axes (joints) of the arm.
@@ -105,6 +105,13 @@ pub enum PlantError {
     /// An external joint torque is NaN or infinite.
     #[error("external torque on axis {axis} = {value} N·m is not finite")]
     NonFiniteTorque { axis: usize, value: f64 },
+    /// A continuous state given by a Model Exchange importer is NaN or infinite.
+    #[error("continuous state {index} ({name}) = {value} is not finite")]
+    NonFiniteState {
+        index: usize,
+        name: &'static str,
+        value: f64,
+    },
     /// A solver setting outside its range.
     #[error("solver setting `{name}` = {value} {limit}")]
     InvalidSolverSetting {

@@ -1,10 +1,11 @@
 //! The plant: state, equations of motion of the whole arm, integrator, outputs.
 
+mod exchange;
 mod integrator;
 mod model;
 mod rosenbrock;
 
-use crate::disturbances::{Disturbances, supply_mass_flow};
+use crate::disturbances::{Disturbances, Held, supply_mass_flow};
 use crate::dynamics::{kinetic_energy, potential_energy};
 use crate::muscle::{
     MAX_STRETCH, MuscleConstants, chamber_volume, pneumatic_force, rest_volume_m3,
@@ -14,6 +15,7 @@ use crate::pneumatics::{
 };
 use crate::sensors::{SplitMix64, encoder_reading};
 use crate::{AXES, ParameterError, PlantError, PlantParameters};
+pub use exchange::{CONTINUOUS_STATES, EVENT_INDICATORS, SAMPLE_PERIOD_S, STATE_NAMES};
 use integrator::{
     HeldInputs, STIFF_MIN_STEP_S, SpoolLag, advance_adaptive, advance_fixed_rk4, advance_stiff,
 };
@@ -287,6 +289,9 @@ pub struct Plant {
     external_torque_n_m: [f64; AXES],
     /// The non-repeatable disturbances (`crate::disturbances`), saved with the state.
     disturbances: Disturbances,
+    /// Model Exchange: what the disturbances hold since the last sample (`exchange`); None before
+    /// the first sample and in Co-Simulation, where `advance` draws them per call.
+    sampled: Option<Held>,
     /// The constants of the equations, derived from `params` (not saved). Whatever changes `params` must
     /// call [`parameters_changed`](Self::parameters_changed), or this and `end_rate` go stale.
     #[serde(skip)]
@@ -392,6 +397,7 @@ impl Plant {
             stiff: None,
             external_torque_n_m: [0.0; AXES],
             disturbances,
+            sampled: None,
             model: Some(m),
             stats: IntegratorStats::default(),
             end_rate: None,
