@@ -11,6 +11,12 @@
 //! Timing: each fmi2DoStep(t, h) is one control period. It reads `joint[i].angle` as measured at t and
 //! sets the outputs to the commands computed from it, which the plant uses from t + h on (one
 //! communication step of computation delay, as on the real-time target).
+//!
+//! Model Exchange (issue 17): the same binary is a discrete-time Model Exchange FMU: no continuous
+//! states, no event indicators, a time event at every sample instant t₀ + k·`sample_period`; at
+//! each, fmi2NewDiscreteStates does what one fmi2DoStep does (reads the measured angles at that
+//! instant, sets the commands held until the next one). An importer then integrates plant and
+//! controller together, the controller sampling the plant as the real-time target does.
 #![forbid(unsafe_code)]
 
 use std::path::PathBuf;
@@ -18,8 +24,8 @@ use std::sync::OnceLock;
 
 use fmi2_export::model_description::{Causality, Variability};
 use fmi2_export::{
-    CoSimModel, Context, IntVar, Interface, InterfaceBuilder, ModelError, RealAttributes, RealVar,
-    Values,
+    CoSimModel, Context, EventUpdate, IntVar, Interface, InterfaceBuilder, ModelError,
+    ModelExchange, RealAttributes, RealVar, Values,
 };
 use pam_arm_fmi::table::{ParameterVar, declare_table, numeric_value, text_value};
 use pam_control::{
@@ -183,6 +189,8 @@ fn interface() -> &'static (Interface, Variables) {
         // Outputs are computed in fmi2DoStep from the inputs of that step: none reads the
         // current inputs at a communication point (issue 10).
         b.outputs_depend_on_state_only();
+        // Discrete-time Model Exchange beside Co-Simulation: no states, no event indicators.
+        b.model_exchange(0);
         let vars = declare(&mut b);
         (b.build(), vars)
     })
@@ -220,6 +228,10 @@ fn config_from(values: &Values, context: &Context) -> Result<ControllerConfig, M
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ControllerModel {
     controller: ArmController,
+    /// Model Exchange: the time last set, s.
+    time: f64,
+    /// Model Exchange: the sample instants taken so far.
+    samples: u64,
 }
 
 impl ControllerModel {
@@ -259,7 +271,11 @@ impl CoSimModel for ControllerModel {
         let config = config_from(values, context)?;
         let centre = config.valve_centre_v;
         let controller = ArmController::new(config).map_err(|e| ModelError::new(e.to_string()))?;
-        let model = ControllerModel { controller };
+        let model = ControllerModel {
+            controller,
+            time: context.start_time,
+            samples: 0,
+        };
         let reference = model.controller.path().at(0);
         let initial = ControlOutput {
             valve_u: [centre; JOINTS],
@@ -277,6 +293,30 @@ impl CoSimModel for ControllerModel {
         _step: f64,
         context: &Context,
     ) -> Result<(), ModelError> {
+        self.sample(values, context);
+        Ok(())
+    }
+
+    fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
+        let vars = &interface().1;
+        for (name, var) in &vars.parameters {
+            let Some(value) = numeric_value(values, *var) else {
+                continue;
+            };
+            if self.controller.config().get(name) != Some(value) {
+                self.controller
+                    .set_tunable(name, value)
+                    .map_err(|e| ModelError::new(e.to_string()))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl ControllerModel {
+    /// One control period: reads the measured (and external reference) angles, warns about unusable
+    /// ones, computes and writes the commands (a Co-Simulation step, a Model Exchange sample).
+    fn sample(&mut self, values: &mut Values, context: &Context) {
         let vars = &interface().1;
         let measured = vars.measured.map(|v| values.real(v));
         let external = vars.external_reference.map(|v| values.real(v));
@@ -309,26 +349,53 @@ impl CoSimModel for ControllerModel {
         }
         let out = self.controller.step(measured, external);
         self.write(values, &out);
-        Ok(())
-    }
-
-    fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
-        let vars = &interface().1;
-        for (name, var) in &vars.parameters {
-            let Some(value) = numeric_value(values, *var) else {
-                continue;
-            };
-            if self.controller.config().get(name) != Some(value) {
-                self.controller
-                    .set_tunable(name, value)
-                    .map_err(|e| ModelError::new(e.to_string()))?;
-            }
-        }
-        Ok(())
     }
 }
 
-fmi2_export::export_fmu!(ControllerModel);
+impl ModelExchange for ControllerModel {
+    fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    fn derivatives(&mut self, _values: &Values, _dx: &mut [f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// The outputs are discrete: they change only in [`ModelExchange::update_discrete_states`].
+    fn outputs(&mut self, _values: &mut Values) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Takes the sample instants t₀ + k·T reached by now (normally the one the importer stopped at),
+    /// in order; the next is the next time event.
+    fn update_discrete_states(
+        &mut self,
+        values: &mut Values,
+        context: &Context,
+    ) -> Result<EventUpdate, ModelError> {
+        let period = self.controller.config().sample_period_s;
+        let start = context.start_time;
+        let instant = |k: u64| start + k as f64 * period;
+        let now = self.time.max(start);
+        let tolerance = 1e-9 * now.abs().max(1.0);
+        while instant(self.samples) <= now + tolerance {
+            self.sample(values, context);
+            self.samples += 1;
+        }
+        Ok(EventUpdate {
+            next_event_time: Some(instant(self.samples)),
+            ..EventUpdate::default()
+        })
+    }
+}
+
+fmi2_export::export_fmu!(ControllerModel, model_exchange);
 
 /// The generated modelDescription.xml of this FMU.
 pub fn model_description_xml() -> String {

@@ -23,6 +23,15 @@ unsafe extern "C" {
         x: *mut fmi2Real,
         nx: usize,
     ) -> fmi2Status;
+    fn fmi2GetDirectionalDerivative(
+        c: fmi2Component,
+        unknown: *const fmi2ValueReference,
+        n_unknown: usize,
+        known: *const fmi2ValueReference,
+        n_known: usize,
+        dv_known: *const fmi2Real,
+        dv_unknown: *mut fmi2Real,
+    ) -> fmi2Status;
     fn fmi2CompletedIntegratorStep(
         c: fmi2Component,
         no_prior: fmi2Boolean,
@@ -207,4 +216,54 @@ fn at_the_initial_equilibrium_the_derivatives_vanish_and_the_stops_are_not_touch
     }
     assert!(z[..16].iter().all(|z| *z < 0.0), "{z:?}");
     assert_eq!((event, terminate), (0, 0));
+}
+
+#[test]
+fn directional_derivatives_of_the_state_derivatives() {
+    let me = Me::initialized();
+    let interface = pam_arm_fmi::PlantModel::interface();
+    let states = interface.states();
+    let md = interface.model_description();
+    let tau = pam_arm::PlantParameters::default().valve_time_constant_s;
+    let der = |k: usize| states[k].1.0;
+    let state = |k: usize| states[k].0.0;
+    let valve = md.variable("valve[2].u").unwrap().value_reference;
+    let ddx = |unknowns: &[u32], knowns: &[u32]| {
+        let seed = vec![1.0; knowns.len()];
+        let mut out = vec![0.0; unknowns.len()];
+        // SAFETY: live instance, arrays of the stated lengths.
+        let status = unsafe {
+            fmi2GetDirectionalDerivative(
+                me.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, OK, "{}", me.recorder.text());
+        out
+    };
+    // der(q1) = q̇1; der(x2) = (x_cmd(u2) − x2)/τ with x_cmd = (u − 5 V)/5 V.
+    let d = ddx(&[der(0), der(16), der(4)], &[state(4)]);
+    assert!((d[0] - 1.0).abs() < 1e-9, "{d:?}");
+    assert!(d[1].abs() < 1e-9, "{d:?}");
+    let d = ddx(&[der(16)], &[state(16)]);
+    assert!(
+        (d[0] + 1.0 / tau).abs() < 1e-6 / tau,
+        "{d:?} vs {}",
+        -1.0 / tau
+    );
+    let d = ddx(&[der(16), der(15)], &[valve]);
+    assert!((d[0] - 0.2 / tau).abs() < 1e-6 / tau, "{d:?}");
+    assert_eq!(d[1], 0.0);
+    // An unknown that is no state derivative is refused.
+    let tip = md.variable("tip.x").unwrap().value_reference;
+    let (mut out, seed) = ([0.0], [1.0]);
+    let status = unsafe {
+        fmi2GetDirectionalDerivative(me.c, &tip, 1, &valve, 1, seed.as_ptr(), out.as_mut_ptr())
+    };
+    me.assert_refused(status, "is not a state derivative");
 }

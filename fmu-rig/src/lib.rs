@@ -15,6 +15,10 @@
 //!   again before sending; a measured angle beyond Table 1's limits plus [`ANGLE_MARGIN_DEG`] stops the
 //!   rig (STC_stop: the slave centres its valves) and is fmi2Error.
 //! * FMU state: `canGetAndSetFMUstate="false"`: the real arm cannot be rewound.
+//! * Co-Simulation only (issue 17), unlike the plant and the controller: Model Exchange would have the
+//!   importer's integrator set states and ask for derivatives of the real arm at times of its
+//!   choosing, backwards too; the arm has no state to set and no derivative to give, only
+//!   measurements taken on its own real-time clock, which a communication step exchanges.
 //! * fmi2Terminate stops and deregisters the slave; fmi2FreeInstance/fmi2Reset do it too if needed.
 //!
 //! The plant parameters are in the table so that the two FMUs are interchangeable; the rig does not

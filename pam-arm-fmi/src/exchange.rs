@@ -211,4 +211,71 @@ impl ModelExchange for PlantModel {
             ..EventUpdate::default()
         })
     }
+
+    /// ∂ẋ/∂(x, u) · seed by a central difference of the right-hand side (two evaluations, as the
+    /// Rosenbrock-W path of `advance` builds its Jacobian): unknowns are state derivatives, knowns
+    /// continuous states or valve commands. The step is 10⁻⁶ of the nominal of the most perturbed
+    /// known (1 V for a command), so the result has about 6 significant digits where the
+    /// right-hand side is smooth (not across a kink such as a spool at the centre).
+    fn directional_derivative(
+        &mut self,
+        values: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let states = <PlantModel as fmi2_export::CoSimModel>::interface().states();
+        let vars = interface().vars;
+        let nominal = Plant::state_nominals();
+        let (mut dx, mut du) = ([0.0; CONTINUOUS_STATES], [0.0; AXES]);
+        for (&vr, &s) in knowns.iter().zip(seed) {
+            if let Some(k) = states.iter().position(|(x, _)| x.0 == vr) {
+                dx[k] += s;
+            } else if let Some(i) = vars.valve_u.iter().position(|v| v.0 == vr) {
+                du[i] += s;
+            } else {
+                return Err(ModelError::new(format!(
+                    "known value reference {vr} is neither a continuous state nor a valve command"
+                )));
+            }
+        }
+        let rows = unknowns
+            .iter()
+            .map(|&vr| {
+                states.iter().position(|(_, d)| d.0 == vr).ok_or_else(|| {
+                    ModelError::new(format!(
+                        "unknown value reference {vr} is not a state derivative"
+                    ))
+                })
+            })
+            .collect::<Result<Vec<usize>, ModelError>>()?;
+        let size = (0..CONTINUOUS_STATES)
+            .map(|k| dx[k].abs() / nominal[k])
+            .chain(du.iter().map(|u| u.abs()))
+            .fold(0.0, f64::max);
+        if size == 0.0 {
+            sensitivity.fill(0.0);
+            return Ok(());
+        }
+        let h = 1e-6 / size;
+        let x = self.plant.continuous_states();
+        let u = valve_commands(values, vars);
+        let mut at = |sign: f64| -> Result<[f64; CONTINUOUS_STATES], ModelError> {
+            let shifted: [f64; CONTINUOUS_STATES] =
+                std::array::from_fn(|k| x[k] + sign * h * dx[k]);
+            self.plant
+                .set_continuous_states(&shifted)
+                .map_err(plant_error)?;
+            Ok(self
+                .plant
+                .state_derivatives(std::array::from_fn(|i| u[i] + sign * h * du[i])))
+        };
+        let (plus, minus) = (at(1.0)?, at(-1.0)?);
+        self.plant.set_continuous_states(&x).map_err(plant_error)?;
+        for (out, k) in sensitivity.iter_mut().zip(rows) {
+            *out = (plus[k] - minus[k]) / (2.0 * h);
+        }
+        Ok(())
+    }
 }

@@ -249,6 +249,7 @@ pub(crate) fn plant_interface() -> &'static PlantInterface {
         b.outputs_depend_on_state_only();
         // Model Exchange beside Co-Simulation, one binary (issue 17); the rig stays CS only.
         b.model_exchange(pam_arm::EVENT_INDICATORS as u32);
+        b.provides_directional_derivative();
         let vars = declare_plant_variables(&mut b);
         let states = exchange::declare_state_variables(&mut b, &vars);
         PlantInterface {

@@ -81,3 +81,20 @@ def test_model_exchange_is_deterministic(plant_fmu):
                      input=signal, output=ANGLES, relative_tolerance=1e-6)
     for name in ANGLES:
         assert np.array_equal(a[name], b[name])
+
+
+def test_controller_is_a_discrete_time_model_exchange_fmu(controller_fmu):
+    """No continuous states, a time event every sample: the command that Co-Simulation reports
+    after the step from t_k (at t_k+1) is the one Model Exchange sets at the event at t_k."""
+    assert validate_fmu(controller_fmu) == []
+    md = read_model_description(controller_fmu)
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.numberOfContinuousStates == 0 and md.numberOfEventIndicators == 0
+    outputs = [f"valve[{i}].u" for i in range(1, 5)] + ["error[2]", "reference[3].angle"]
+    common = dict(stop_time=2.0, output_interval=0.01, output=outputs)
+    cs = simulate_fmu(controller_fmu, fmi_type="CoSimulation", **common)
+    me = simulate_fmu(controller_fmu, fmi_type="ModelExchange", **common)
+    me = at_output_points(me, cs["time"])
+    for name in outputs:
+        assert np.array_equal(me[name][:-1], cs[name][1:]), name
+    assert np.ptp(cs["valve[1].u"]) > 0.1

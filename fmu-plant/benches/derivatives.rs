@@ -1,0 +1,98 @@
+//! Issue 17, speed: one right-hand side of the plant through the Model Exchange C ABI, as an
+//! importer's integrator calls it.
+//!
+//! * `fmi2GetDerivatives`: the derivatives at the state last set (the arm in motion: valves stepped
+//!   from the holding inputs, 0.2 s into the transient);
+//! * `fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives`: what one CVode right-hand-side
+//!   callback of FMPy does.
+//!
+//! Run: `cargo bench -p fmu-plant --bench derivatives`.
+use criterion::{Criterion, criterion_group, criterion_main};
+use fmi2_export::CoSimModel;
+use fmi2_export::sys::*;
+use fmi2_testkit::Recorder;
+use fmi2_testkit::exports::*;
+use fmu_plant as _;
+use std::hint::black_box;
+
+unsafe extern "C" {
+    fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status;
+    fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status;
+    fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status;
+    fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status;
+    fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status;
+}
+
+const NX: usize = 26;
+
+fn bench(c: &mut Criterion) {
+    let recorder = Recorder::new();
+    let callbacks = Box::new(recorder.callbacks());
+    let interface = pam_arm_fmi::PlantModel::interface();
+    let guid = std::ffi::CString::new(interface.guid()).unwrap();
+    let md = interface.model_description();
+    // The state of a moving arm: the plant advanced 0.2 s after a valve step.
+    let mut plant = pam_arm::Plant::new(pam_arm::PlantParameters::default()).unwrap();
+    plant.advance([7.0, 6.0, 4.0, 6.5], 0.2).unwrap();
+    let x = plant.continuous_states();
+    let mut dx = [0.0; NX];
+    // SAFETY: valid strings and callbacks that outlive the instance; buffers of the stated lengths.
+    unsafe {
+        let inst = fmi2Instantiate(
+            c"bench".as_ptr(),
+            fmi2Type_fmi2ModelExchange,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &*callbacks,
+            0,
+            0,
+        );
+        assert!(!inst.is_null());
+        assert_eq!(
+            fmi2SetupExperiment(inst, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status_fmi2OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(inst), fmi2Status_fmi2OK);
+        for (i, u) in [7.0, 6.0, 4.0, 6.5].iter().enumerate() {
+            let vr = md
+                .variable(&format!("valve[{}].u", i + 1))
+                .unwrap()
+                .value_reference;
+            assert_eq!(fmi2SetReal(inst, &vr, 1, u), fmi2Status_fmi2OK);
+        }
+        assert_eq!(fmi2ExitInitializationMode(inst), fmi2Status_fmi2OK);
+        let mut info = std::mem::MaybeUninit::<fmi2EventInfo>::zeroed();
+        assert_eq!(
+            fmi2NewDiscreteStates(inst, info.as_mut_ptr()),
+            fmi2Status_fmi2OK
+        );
+        assert_eq!(fmi2EnterContinuousTimeMode(inst), fmi2Status_fmi2OK);
+        assert_eq!(
+            fmi2SetContinuousStates(inst, x.as_ptr(), NX),
+            fmi2Status_fmi2OK
+        );
+        c.bench_function("fmi2GetDerivatives", |b| {
+            b.iter(|| {
+                fmi2GetDerivatives(black_box(inst), dx.as_mut_ptr(), NX);
+                black_box(dx[5])
+            })
+        });
+        let mut t = 0.2;
+        c.bench_function(
+            "fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives",
+            |b| {
+                b.iter(|| {
+                    t += 1e-6;
+                    fmi2SetTime(inst, t);
+                    fmi2SetContinuousStates(inst, black_box(x.as_ptr()), NX);
+                    fmi2GetDerivatives(inst, dx.as_mut_ptr(), NX);
+                    black_box(dx[5])
+                })
+            },
+        );
+        fmi2FreeInstance(inst);
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
