@@ -57,10 +57,11 @@ class Fmu:
 
 
 def event_iteration(fmu):
-    """fmi2NewDiscreteStates until no further update is needed; returns the event info."""
+    """fmi2NewDiscreteStates until no further update is needed; returns FMPy's tuple (needed,
+    terminate, nominals changed, values changed, next time defined, next time)."""
     while True:
         info = fmu.newDiscreteStates()
-        if not info.newDiscreteStatesNeeded:
+        if not info[0]:
             return info
 
 
