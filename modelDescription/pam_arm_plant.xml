@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{4d66e8ac-745f-b2c4-0273-8b1c81f2d99b}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="20">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{d43ac5dd-7aab-f817-731b-ac9ed8d6f066}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="20">
   <ModelExchange modelIdentifier="pam_arm_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="pam_arm_plant" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
@@ -172,16 +172,16 @@
     <ScalarVariable name="muscle[4].b.force" valueReference="25" description="tension of muscle b of axis 4" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[1].angle" valueReference="26" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[1].angle" valueReference="26" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[2].angle" valueReference="27" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[2].angle" valueReference="27" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[3].angle" valueReference="28" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[3].angle" valueReference="28" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[4].angle" valueReference="29" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[4].angle" valueReference="29" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="tip.x" valueReference="30" description="x of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous">

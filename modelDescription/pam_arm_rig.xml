@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{fbaffa84-b3e7-c67f-b1de-25498bcc8d76}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" guid="{e187b45f-b472-39ed-4e04-7861c9ffcdd8}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm's real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pam_arm_rig" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -174,16 +174,16 @@
     <ScalarVariable name="muscle[4].b.force" valueReference="25" description="tension of muscle b of axis 4" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[1].angle" valueReference="26" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[1].angle" valueReference="26" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[2].angle" valueReference="27" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[2].angle" valueReference="27" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[3].angle" valueReference="28" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[3].angle" valueReference="28" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="sensor[4].angle" valueReference="29" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="discrete">
+    <ScalarVariable name="sensor[4].angle" valueReference="29" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="tip.x" valueReference="30" description="x of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous">

@@ -10,6 +10,12 @@ use fmi2_testkit::exports::*;
 use fmu_plant as _;
 
 unsafe extern "C" {
+    fn fmi2SetBoolean(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: usize,
+        value: *const fmi2Boolean,
+    ) -> fmi2Status;
     fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status;
     fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status;
     fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status;
@@ -151,9 +157,8 @@ fn lengths_and_non_finite_states_are_refused() {
     // SAFETY: live instance, buffers of the stated lengths.
     unsafe {
         assert_eq!(fmi2NewDiscreteStates(me.c, info.as_mut_ptr()), OK);
-        let info = info.assume_init();
-        assert_eq!(info.nextEventTimeDefined, 1);
-        assert_eq!(info.nextEventTime, 0.01);
+        // Datasheet set: no noise, no disturbance, nothing sampled, no time event.
+        assert_eq!(info.assume_init().nextEventTimeDefined, 0);
         assert_eq!(fmi2EnterContinuousTimeMode(me.c), OK);
         assert_eq!(fmi2GetContinuousStates(me.c, x.as_mut_ptr(), NX), OK);
     }
@@ -266,4 +271,27 @@ fn directional_derivatives_of_the_state_derivatives() {
         fmi2GetDirectionalDerivative(me.c, &tip, 1, &valve, 1, seed.as_ptr(), out.as_mut_ptr())
     };
     me.assert_refused(status, "is not a state derivative");
+}
+
+#[test]
+fn with_sensor_noise_the_sensors_are_sampled_every_10_ms() {
+    let me = Me::new(fmi2Type_fmi2ModelExchange);
+    let md = pam_arm_fmi::PlantModel::interface().model_description();
+    let noise = md.variable("sensor_noise").unwrap().value_reference;
+    let mut info = std::mem::MaybeUninit::<fmi2EventInfo>::zeroed();
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(me.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2SetBoolean(me.c, &noise, 1, &1), OK);
+        assert_eq!(fmi2EnterInitializationMode(me.c), OK);
+        assert_eq!(fmi2ExitInitializationMode(me.c), OK);
+        assert_eq!(fmi2NewDiscreteStates(me.c, info.as_mut_ptr()), OK);
+        let first = info.assume_init();
+        assert_eq!((first.nextEventTimeDefined, first.nextEventTime), (1, 0.01));
+        assert_eq!(fmi2EnterContinuousTimeMode(me.c), OK);
+        assert_eq!(fmi2SetTime(me.c, 0.01), OK);
+        assert_eq!(fmi2EnterEventMode(me.c), OK);
+        assert_eq!(fmi2NewDiscreteStates(me.c, info.as_mut_ptr()), OK);
+        assert_eq!(info.assume_init().nextEventTime, 0.02);
+    }
 }

@@ -25,12 +25,23 @@ fn every_plant_variable_is_identical_in_the_rig() {
     use fmi2_export::CoSimModel;
     let plant = pam_arm_fmi::PlantModel::interface().model_description();
     let rig = fmu_rig::RigModel::interface().model_description();
+    use fmi2_export::model_description::{Causality, VariableType};
     for v in &plant.model_variables {
+        // The plant's Model Exchange locals (spools, Bouc-Wen states, der(...)) come after every
+        // variable of the shared table; the rig is Co-Simulation only (issue 17) and has none.
+        if v.causality == Causality::Local && rig.variable(&v.name).is_none() {
+            continue;
+        }
         let r = rig
             .variable(&v.name)
             .unwrap_or_else(|| panic!("pam_arm_rig lacks {}", v.name));
+        // ... and the `derivative` attribute (joint[i].velocity = der(joint[i].angle)) is ME's.
+        let mut v = v.clone();
+        if let VariableType::Real(real) = &mut v.value {
+            real.derivative = None;
+        }
         assert_eq!(
-            r, v,
+            r, &v,
             "{} differs between pam_arm_plant and pam_arm_rig",
             v.name
         );
@@ -42,12 +53,16 @@ fn every_plant_variable_is_identical_in_the_rig() {
         .map(|v| v.name.as_str())
         .collect();
     assert!(extra.iter().all(|n| n.starts_with("rig.")), "{extra:?}");
+    // Every unit of the shared variables (the plant's derivatives add rad/s2, Pa/s and 1/s).
+    let derivative_units = ["rad/s2", "Pa/s", "1/s"];
     assert!(
         plant
             .unit_definitions
             .iter()
+            .filter(|u| !derivative_units.contains(&u.name.as_str()))
             .all(|u| rig.unit_definitions.contains(u))
     );
+    assert!(rig.model_exchange.is_none(), "the rig is Co-Simulation only");
     let cs = rig.co_simulation.unwrap();
     assert!(!cs.can_get_and_set_fmu_state && !cs.can_serialize_fmu_state);
 }

@@ -184,13 +184,17 @@ impl ModelExchange for PlantModel {
     }
 
     fn outputs(&mut self, values: &mut Values) -> Result<(), ModelError> {
+        if !self.plant.needs_sampling() {
+            self.plant.read_sensors();
+        }
         write_outputs(values, interface().vars, &self.plant.outputs());
         write_states(self, values);
         Ok(())
     }
 
-    /// The sample instants t₀ + k·10 ms reached by now (normally the one the importer stopped at)
-    /// are taken in order; the next one is the next time event.
+    /// While sampling is needed ([`Plant::needs_sampling`]: a disturbance or the sensor noise on), the
+    /// sample instants t₀ + k·10 ms reached by now (normally the one the importer stopped at) are
+    /// taken in order and the next one is the next time event; otherwise there is no time event.
     fn update_discrete_states(
         &mut self,
         values: &mut Values,
@@ -200,6 +204,13 @@ impl ModelExchange for PlantModel {
         let instant = |k: u64| start + k as f64 * SAMPLE_PERIOD_S;
         let now = self.plant.time().max(start);
         let tolerance = 1e-9 * now.abs().max(1.0);
+        if !self.plant.needs_sampling() {
+            // The instants already passed are not taken if sampling starts later (a tunable change).
+            while instant(self.samples) <= now + tolerance {
+                self.samples += 1;
+            }
+            return Ok(EventUpdate::default());
+        }
         let u = valve_commands(values, interface().vars);
         while instant(self.samples) <= now + tolerance {
             let t = instant(self.samples);

@@ -60,7 +60,7 @@ fn axes<T>(f: impl FnMut(usize) -> T) -> [T; AXES] {
 /// Declares the plant's variables in `b`, in a fixed order (the value references follow from it).
 pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
     use Causality::{Input, Output};
-    use Variability::{Continuous, Discrete};
+    use Variability::Continuous;
     let valve_u = axes(|i| {
         b.real(
             &format!("valve[{}].u", i + 1),
@@ -149,7 +149,9 @@ pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
                 i + 1
             ),
             Output,
-            Discrete,
+            // Continuous: in Model Exchange without noise it is the quantization of the state at any
+            // time (FMI 2.0: a continuous Real may change without restriction in ME).
+            Continuous,
             None,
             RealAttributes::unit("rad").display("deg"),
         )

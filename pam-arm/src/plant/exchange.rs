@@ -26,10 +26,11 @@
 //! reaches (κ stays in (0, κ_max) over the range plus the end-stop penetration, see
 //! `StiffnessBound::of`).
 //!
-//! **Sampled parts**: the sensor readings (encoder, pressure-sensor noise) and the non-repeatable
-//! disturbances (`crate::disturbances`) change only at the sample instants t₀ + k·T
-//! ([`SAMPLE_PERIOD_S`]), as time events, and are held in between: [`Plant::sample`]. With the
-//! disturbances off (the datasheet set) the sample changes nothing the derivatives read.
+//! **Sampled parts**: while a disturbance (`crate::disturbances`) or the sensor noise is on, the
+//! sensor readings (encoder, pressure-sensor noise) and the disturbances change only at the sample
+//! instants t₀ + k·T ([`SAMPLE_PERIOD_S`]), as time events, and are held in between:
+//! [`Plant::sample`]. With all of them off (the datasheet set) there are no time events: the
+//! readings are the encoder's quantization of the current angle ([`Plant::read_sensors`]).
 use super::model::{HYSTERESIS_A, HYSTERESIS_B, PRESSURE_A, PRESSURE_B, VELOCITY};
 use super::{END_STOP_DAMPING_RAMP_RAD, Plant};
 use crate::disturbances::{Disturbances, supply_mass_flow};
@@ -179,6 +180,20 @@ impl Plant {
             z[16 + i] = self.state.spool[i];
         }
         z
+    }
+
+    /// Whether Model Exchange needs the sample instants: a disturbance or the sensor noise is on. With
+    /// neither (the datasheet set) nothing is sampled: the readings are the encoder's quantization of
+    /// the angle at the current state ([`Plant::read_sensors`]) and there are no time events.
+    pub fn needs_sampling(&self) -> bool {
+        Disturbances::any_on(&self.params) || self.params.sensor_noise
+    }
+
+    /// The sensor readings of the current state, when nothing is sampled (noise off: no draw).
+    pub fn read_sensors(&mut self) {
+        if !self.params.sensor_noise {
+            self.sample_sensors();
+        }
     }
 
     /// The sample at instant `time_s` (a time event of Model Exchange): first the sensor readings of
