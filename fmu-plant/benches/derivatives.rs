@@ -6,7 +6,11 @@
 //! * `fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives`: what one CVode right-hand-side
 //!   callback of FMPy does.
 //!
+//! The measurement is this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, crate `cpu-time`), as in
+//! `pam-arm/benches/plant.rs`: on the shared machine a wall clock also counts other processes.
+//!
 //! Run: `cargo bench -p fmu-plant --bench derivatives`.
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::*;
@@ -25,7 +29,42 @@ unsafe extern "C" {
 
 const NX: usize = 26;
 
-fn bench(c: &mut Criterion) {
+/// CPU time of the benchmarking thread, ns.
+struct ThreadCpuTime;
+
+static WALL: WallTime = WallTime;
+
+impl Measurement for ThreadCpuTime {
+    type Intermediate = cpu_time::ThreadTime;
+    type Value = f64;
+
+    fn start(&self) -> Self::Intermediate {
+        cpu_time::ThreadTime::now()
+    }
+
+    fn end(&self, start: Self::Intermediate) -> f64 {
+        start.elapsed().as_nanos() as f64
+    }
+
+    fn add(&self, a: &f64, b: &f64) -> f64 {
+        a + b
+    }
+
+    fn zero(&self) -> f64 {
+        0.0
+    }
+
+    fn to_f64(&self, value: &f64) -> f64 {
+        *value
+    }
+
+    fn formatter(&self) -> &dyn ValueFormatter {
+        // Nanoseconds, as the wall clock's values: its formatter prints them.
+        WALL.formatter()
+    }
+}
+
+fn bench(c: &mut Criterion<ThreadCpuTime>) {
     let recorder = Recorder::new();
     let callbacks = Box::new(recorder.callbacks());
     let interface = pam_arm_fmi::PlantModel::interface();
@@ -94,5 +133,9 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(ThreadCpuTime);
+    targets = bench
+}
 criterion_main!(benches);
