@@ -12,9 +12,9 @@ use crate::sys::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 
-/// The model Exchange instance's model, its values and context; refused for a Co-Simulation
-/// instance (the same binary exports both interfaces) and before the model is built. In
-/// initialization mode the model is built from the values set so far.
+/// The Model Exchange instance's model, its values and context; refused for a Co-Simulation
+/// instance (the same binary exports both interfaces). Before initialization ends the model is
+/// built from the values set so far.
 fn model_of<M: ModelExchange>(
     comp: &mut Component<M>,
     function: Function,
@@ -25,7 +25,11 @@ fn model_of<M: ModelExchange>(
             function.name()
         )));
     }
-    if comp.inner.state() == State::InitializationMode {
+    if matches!(
+        comp.inner.state(),
+        State::Instantiated | State::InitializationMode
+    ) {
+        // Built from the values set so far (rebuilt when more are set: the model is then dirty).
         comp.inner.ensure_model()?;
     }
     let inner = &mut comp.inner;

@@ -207,6 +207,8 @@ impl<M: CoSimModel> Instance<M> {
         }
         self.snapshot.clock = Clock::new(start_time, stop_time);
         self.context.start_time = start_time;
+        // A model built before (fmi2GetNominalsOfContinuousStates may build it) is rebuilt.
+        self.snapshot.dirty = true;
         Ok(())
     }
 

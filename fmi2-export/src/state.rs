@@ -174,11 +174,12 @@ impl Function {
             Function::NewDiscreteStates | Function::EnterContinuousTimeMode => EVENT,
             Function::CompletedIntegratorStep | Function::SetContinuousStates => CONTINUOUS,
             Function::SetTime => EVENT | CONTINUOUS,
-            Function::GetDerivatives
-            | Function::GetEventIndicators
-            | Function::GetContinuousStates
-            | Function::GetNominalsOfContinuousStates => {
+            Function::GetEventIndicators | Function::GetContinuousStates => {
                 INIT | EVENT | CONTINUOUS | TERMINATED | ERROR
+            }
+            Function::GetDerivatives => EVENT | CONTINUOUS | TERMINATED | ERROR,
+            Function::GetNominalsOfContinuousStates => {
+                INSTANTIATED | EVENT | CONTINUOUS | TERMINATED | ERROR
             }
         }
     }
@@ -233,6 +234,9 @@ mod tests {
         assert!(!Function::GetDerivatives.allowed_in(State::Instantiated));
         assert!(!Function::SetTime.allowed_in(State::StepComplete));
         assert!(Function::Terminate.allowed_in(State::ContinuousTimeMode));
+        assert!(!Function::GetDerivatives.allowed_in(State::InitializationMode));
+        assert!(Function::GetEventIndicators.allowed_in(State::InitializationMode));
+        assert!(Function::GetNominalsOfContinuousStates.allowed_in(State::Instantiated));
     }
 
     const ALL: [Function; 37] = [

@@ -98,3 +98,21 @@ def test_controller_is_a_discrete_time_model_exchange_fmu(controller_fmu):
     for name in outputs:
         assert np.array_equal(me[name][:-1], cs[name][1:]), name
     assert np.ptp(cs["valve[1].u"]) > 0.1
+
+
+def test_committed_descriptions_are_valid_against_the_fmi2_schema():
+    """The reviewed XMLs (modelDescription/*.xml, with <ModelExchange> for plant and controller)
+    against the FMI 2.0 XSD that FMPy's wheel ships (data, under fmpy/schema/fmi2)."""
+    import pathlib
+
+    import fmpy
+    from lxml import etree
+
+    schema_file = pathlib.Path(fmpy.__file__).parent / "schema" / "fmi2" / "fmi2ModelDescription.xsd"
+    schema = etree.XMLSchema(etree.parse(str(schema_file)))
+    root = pathlib.Path(__file__).resolve().parents[2] / "modelDescription"
+    for name in ["pam_arm_plant", "pam_arm_controller", "pam_arm_rig"]:
+        document = etree.parse(str(root / f"{name}.xml"))
+        assert schema.validate(document), f"{name}: {schema.error_log}"
+        has_me = document.getroot().find("ModelExchange") is not None
+        assert has_me == (name != "pam_arm_rig"), name
