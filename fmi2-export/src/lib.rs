@@ -7,7 +7,7 @@
 //! generated `modelDescription.xml` and its GUID.
 //!
 //! What the glue guarantees, for any model:
-//! * the FMI 2.0 state machine (standard section 4.2.4) as one table of allowed states checked by one guard
+//! * the FMI 2.0 state machines (standard sections 4.2.4 and 3.2.3) as one table of allowed states checked by one guard
 //!   at the top of every function ([`state`]); an illegal call returns `fmi2Error` and logs the function
 //!   and the state; after an Error only the calls the standard still allows are accepted;
 //! * every exported body runs under `catch_unwind`: a panic becomes `fmi2Fatal` with a log line;

@@ -13,8 +13,10 @@ use crate::state::{Function, State};
 const MAGIC: &[u8; 8] = b"PAMFMUST";
 /// Version of the byte layout, the envelope's and the models' payloads alike (the GUID changes only
 /// with the interface, not with a model's internal state); bump when either changes. 2: the plant's
-/// state carries the Rosenbrock-W Jacobian kept while a joint rests in an end stop.
-pub(crate) const FORMAT_VERSION: u32 = 2;
+/// state carries the Rosenbrock-W Jacobian kept while a joint rests in an end stop. 3: Model Exchange
+/// (the states EventMode and ContinuousTimeMode; the plant's sampled disturbances and the models'
+/// count of sample instants).
+pub(crate) const FORMAT_VERSION: u32 = 3;
 const CHECKSUM_LEN: usize = 16;
 
 pub(crate) fn serialize<M: CoSimModel>(snapshot: &Snapshot<M>) -> Result<Vec<u8>, String> {

@@ -143,8 +143,9 @@ fn calls_out_of_order_are_logged_errors() {
         assert_eq!(fmi2SetupExperiment(cs.c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(cs.c), OK);
     }
+    let mut z = [0.0; NZ];
     cs.assert_refused(
-        unsafe { fmi2GetDerivatives(cs.c, x.as_mut_ptr(), NX) },
+        unsafe { fmi2GetEventIndicators(cs.c, z.as_mut_ptr(), NZ) },
         "instantiated for Co-Simulation",
     );
 }

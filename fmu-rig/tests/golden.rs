@@ -62,7 +62,10 @@ fn every_plant_variable_is_identical_in_the_rig() {
             .filter(|u| !derivative_units.contains(&u.name.as_str()))
             .all(|u| rig.unit_definitions.contains(u))
     );
-    assert!(rig.model_exchange.is_none(), "the rig is Co-Simulation only");
+    assert!(
+        rig.model_exchange.is_none(),
+        "the rig is Co-Simulation only"
+    );
     let cs = rig.co_simulation.unwrap();
     assert!(!cs.can_get_and_set_fmu_state && !cs.can_serialize_fmu_state);
 }
