@@ -2,8 +2,8 @@
 //!
 //! The types follow the FMI 2.0 standard (section 2.2, "FMI Description Schema"); the doc comments quote
 //! or paraphrase it. One set of serde types serves both directions: [`ModelDescription::to_xml`] writes,
-//! [`ModelDescription::from_xml`] reads, and unknown elements (vendor annotations) are ignored on
-//! reading.
+//! [`ModelDescription::from_xml`] reads, and unknown elements (vendor annotations, ModelExchange) are
+//! ignored on reading.
 //!
 //! [`ModelStructure::from_variables`] computes `<Outputs>` and `<InitialUnknowns>` by the standard's rules,
 //! and [`guid_for`] hashes the interface, so that the GUID changes whenever the interface changes.
@@ -15,8 +15,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-pub use structure::{OutputDependencies, default_initial};
-
+pub use structure::{OutputDependencies, default_initial, initial_unknown_indices};
 pub use validate::Problem;
 
 /// Errors of reading a modelDescription.
@@ -220,7 +219,7 @@ pub struct ModelExchange {
     /// Short class name according to C syntax; the name of the shared library (without `lib`).
     #[serde(rename = "@modelIdentifier")]
     pub model_identifier: String,
-    /// The FMU needs an external tool to run.
+    /// The model needs an external tool to run.
     #[serde(
         rename = "@needsExecutionTool",
         default,

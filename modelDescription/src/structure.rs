@@ -2,6 +2,7 @@
 
 use crate::{
     Causality, Initial, ModelDescription, ModelStructure, ScalarVariable, Unknown, Variability,
+    VariableType,
 };
 
 /// The default of `initial` for a causality/variability pair (FMI 2.0, table in section 2.2.7).
@@ -52,8 +53,7 @@ impl OutputDependencies {
 }
 
 impl ModelStructure {
-    /// [`ModelStructure::from_variables`], with the `dependencies` the model declares
-    /// (Co-Simulation only; see [`ModelStructure::for_variables`]).
+    /// [`ModelStructure::from_variables`], with the `dependencies` the model declares.
     ///
     /// Panics when a feed-through names an output or input that is not in `variables` (a
     /// mistake in the model's own table).
@@ -61,32 +61,7 @@ impl ModelStructure {
         variables: &[ScalarVariable],
         declared: &OutputDependencies,
     ) -> ModelStructure {
-        ModelStructure::for_variables(variables, declared, false)
-    }
-
-    /// The ModelStructure of an FMU whose variables are `variables`, with the `dependencies` the
-    /// model declares, for a Co-Simulation FMU (`model_exchange` false) or one that also (or only)
-    /// offers Model Exchange (FMI 2.0, section 2.2.8):
-    /// * Outputs: every output, in table order. With declared dependencies they list the inputs
-    ///   they read directly; with Model Exchange, where the continuous states are knowns too, they
-    ///   also list every continuous state (the variables that a `derivative` attribute names).
-    /// * Derivatives: every Real with a `derivative` attribute, in table order: the order of the
-    ///   state vector of fmi2GetContinuousStates and fmi2GetDerivatives.
-    /// * InitialUnknowns: the outputs with initial "approx" or "calculated", the calculated
-    ///   parameters and, with Model Exchange, the continuous states and state derivatives with
-    ///   initial "approx" or "calculated", sorted by index. With declared dependencies an initial
-    ///   unknown depends on every parameter and its feed-through inputs; a state derivative on
-    ///   every parameter and every input (a derivative may read the inputs: a valve command sets
-    ///   the spool's rate).
-    ///
-    /// Panics when a feed-through names an output or input that is not in `variables` (a
-    /// mistake in the model's own table).
-    pub fn for_variables(
-        variables: &[ScalarVariable],
-        declared: &OutputDependencies,
-        model_exchange: bool,
-    ) -> ModelStructure {
-        let mut structure = ModelStructure::from_variables_for(variables, model_exchange);
+        let mut structure = ModelStructure::from_variables(variables);
         let OutputDependencies::StateOnly { feedthrough } = declared else {
             return structure;
         };
@@ -111,100 +86,102 @@ impl ModelStructure {
         for (output, _) in feedthrough {
             index_of(output, Causality::Output);
         }
-        let states = if model_exchange {
-            state_indices(variables)
-        } else {
-            Vec::new()
-        };
         for unknown in &mut structure.outputs {
-            let mut on: Vec<u32> = direct(unknown)
-                .into_iter()
-                .chain(states.iter().copied())
-                .collect();
-            on.sort_unstable();
-            on.dedup();
-            unknown.dependencies = Some(on);
+            unknown.dependencies = Some(direct(unknown));
         }
         // In Initialization Mode the knowns are the parameters and the inputs: an initial
         // unknown depends on the parameters (all of them, as far as this table knows) and on
-        // its feed-through inputs, never on the other inputs; a state derivative on all inputs.
-        let parameters: Vec<u32> = indices(variables, |v| v.causality == Causality::Parameter);
-        let inputs: Vec<u32> = indices(variables, |v| v.causality == Causality::Input);
-        let derivatives: Vec<u32> = structure.derivatives.iter().map(|u| u.index).collect();
+        // its feed-through inputs, never on the other inputs.
+        let parameters: Vec<u32> = variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Parameter)
+            .map(|(i, _)| i as u32 + 1)
+            .collect();
         for unknown in &mut structure.initial_unknowns {
-            let all_inputs = if derivatives.contains(&unknown.index) {
-                inputs.clone()
-            } else {
-                Vec::new()
-            };
             let mut on: Vec<u32> = parameters
                 .iter()
                 .copied()
                 .filter(|&p| p != unknown.index)
                 .chain(direct(unknown))
-                .chain(all_inputs)
                 .collect();
             on.sort_unstable();
-            on.dedup();
             unknown.dependencies = Some(on);
         }
         structure
     }
 
-    /// Computes Outputs and InitialUnknowns from the variables, for a Co-Simulation FMU.
-    ///
-    /// Outputs: every variable with causality "output", in the order of ModelVariables.
-    /// InitialUnknowns (Co-Simulation): the outputs with initial "approx" or "calculated", and
-    /// every calculated parameter, sorted by index. Dependencies are left absent, which the
-    /// standard reads as "may depend on all knowns" (inputs included); a model that knows better
-    /// declares it with [`ModelStructure::from_variables_with`].
-    pub fn from_variables(variables: &[ScalarVariable]) -> ModelStructure {
-        ModelStructure::from_variables_for(variables, false)
-    }
-
-    /// [`ModelStructure::from_variables`] for an FMU with Model Exchange (`model_exchange`) or
-    /// without: with it the continuous states and state derivatives with initial "approx" or
-    /// "calculated" are InitialUnknowns too (FMI 2.0, section 2.2.8). Derivatives list every Real
-    /// with a `derivative` attribute, in table order, either way.
-    pub fn from_variables_for(
+    /// [`ModelStructure::from_variables_with`] for an FMU that offers Model Exchange too
+    /// (`model_exchange`), where the continuous states are knowns (FMI 2.0 section 2.2.8): with
+    /// declared dependencies, each output also lists every continuous state (the variables a
+    /// `derivative` attribute names; never an input it does not read), and each state derivative
+    /// among the InitialUnknowns also lists every input (a derivative may read the inputs: a valve
+    /// command sets the spool's rate). Without Model Exchange, or without declared dependencies,
+    /// it is `from_variables_with`.
+    pub fn for_variables(
         variables: &[ScalarVariable],
+        declared: &OutputDependencies,
         model_exchange: bool,
     ) -> ModelStructure {
-        let index = |i: usize| u32::try_from(i + 1).expect("fewer than 2^32 variables");
-        let unknown = |i: usize| Unknown {
-            index: index(i),
+        let mut structure = ModelStructure::from_variables_with(variables, declared);
+        if !model_exchange || *declared == OutputDependencies::Undeclared {
+            return structure;
+        }
+        let mut states: Vec<u32> = (variables.iter())
+            .filter_map(|v| match &v.value {
+                VariableType::Real(r) => r.derivative,
+                _ => None,
+            })
+            .collect();
+        states.sort_unstable();
+        states.dedup();
+        let inputs: Vec<u32> = (variables.iter().enumerate())
+            .filter(|(_, v)| v.causality == Causality::Input)
+            .map(|(i, _)| one_based(i))
+            .collect();
+        let derivatives: Vec<u32> = structure.derivatives.iter().map(|u| u.index).collect();
+        let extend = |unknown: &mut Unknown, more: &[u32]| {
+            let on = unknown.dependencies.get_or_insert_with(Vec::new);
+            on.extend_from_slice(more);
+            on.sort_unstable();
+            on.dedup();
+        };
+        for unknown in &mut structure.outputs {
+            extend(unknown, &states);
+        }
+        for unknown in &mut structure.initial_unknowns {
+            if derivatives.contains(&unknown.index) {
+                extend(unknown, &inputs);
+            }
+        }
+        structure
+    }
+
+    /// Computes Outputs, Derivatives and InitialUnknowns from the variables.
+    ///
+    /// Outputs: every variable with causality "output", in the order of ModelVariables.
+    /// Derivatives: every Real variable with a `derivative` attribute (a state derivative), in
+    /// the order of ModelVariables; empty for a Co-Simulation model that declares none.
+    /// InitialUnknowns: by the rule of FMI 2.0 section 2.2.8 (see [`initial_unknown_indices`]).
+    /// Dependencies are left absent, which the standard reads as "may depend on all knowns"
+    /// (inputs included); a model that knows better declares it with
+    /// [`ModelStructure::from_variables_with`].
+    pub fn from_variables(variables: &[ScalarVariable]) -> ModelStructure {
+        let unknown = |index: u32| Unknown {
+            index,
             dependencies: None,
         };
-        let outputs = variables
-            .iter()
-            .enumerate()
+        let outputs = (variables.iter().enumerate())
             .filter(|(_, v)| v.causality == Causality::Output)
-            .map(|(i, _)| unknown(i))
+            .map(|(i, _)| unknown(one_based(i)))
             .collect();
-        let derivatives: Vec<Unknown> = variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| derivative_of(v).is_some())
-            .map(|(i, _)| unknown(i))
+        let derivatives: Vec<Unknown> = (variables.iter().enumerate())
+            .filter(|(_, v)| matches!(&v.value, VariableType::Real(r) if r.derivative.is_some()))
+            .map(|(i, _)| unknown(one_based(i)))
             .collect();
-        let states = state_indices(variables);
-        let not_exact = |v: &ScalarVariable| {
-            matches!(
-                effective_initial(v),
-                Some(Initial::Approx | Initial::Calculated)
-            )
-        };
-        let initial_unknowns = variables
-            .iter()
-            .enumerate()
-            .filter(|&(i, v)| {
-                (v.causality == Causality::Output && not_exact(v))
-                    || v.causality == Causality::CalculatedParameter
-                    || (model_exchange
-                        && not_exact(v)
-                        && (derivative_of(v).is_some() || states.contains(&index(i))))
-            })
-            .map(|(i, _)| unknown(i))
+        let initial_unknowns = initial_unknown_indices(variables, &derivatives)
+            .into_iter()
+            .map(unknown)
             .collect();
         ModelStructure {
             outputs,
@@ -214,44 +191,69 @@ impl ModelStructure {
     }
 }
 
-/// The 1-based index of the state whose derivative `v` is (its `derivative` attribute).
-fn derivative_of(v: &ScalarVariable) -> Option<u32> {
-    match &v.value {
-        crate::VariableType::Real(r) => r.derivative,
-        _ => None,
+fn one_based(i: usize) -> u32 {
+    u32::try_from(i + 1).expect("fewer than 2^32 variables")
+}
+
+/// The indices (1-based, ascending, no duplicates) that InitialUnknowns must list, by the rule of
+/// FMI 2.0 section 2.2.8, given the `<Derivatives>` the description declares:
+///
+/// 1. the variables with causality "output" and initial "approx" or "calculated",
+/// 2. the variables with causality "calculatedParameter",
+/// 3. the continuous-time states and the state derivatives (those of `<Derivatives>` and the
+///    variables their `derivative` attribute names) with initial "approx" or "calculated".
+///
+/// (3) applies whenever `<Derivatives>` is present: always for a Model Exchange FMU, which must
+/// list every state derivative there; a Co-Simulation FMU without `<Derivatives>` has none.
+/// Indices of `derivatives` outside the variables, and `derivative` attributes out of range, are
+/// skipped here (the validator reports them).
+pub fn initial_unknown_indices(variables: &[ScalarVariable], derivatives: &[Unknown]) -> Vec<u32> {
+    let calculated = |v: &ScalarVariable| {
+        matches!(
+            effective_initial(v),
+            Some(Initial::Approx | Initial::Calculated)
+        )
+    };
+    let variable = |index: u32| {
+        (index as usize)
+            .checked_sub(1)
+            .and_then(|i| variables.get(i))
+    };
+    let mut indices: Vec<u32> = (variables.iter().enumerate())
+        .filter(|(_, v)| {
+            (v.causality == Causality::Output && calculated(v))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|(i, _)| one_based(i))
+        .collect();
+    for d in derivatives {
+        let Some(derivative) = variable(d.index) else {
+            continue;
+        };
+        if calculated(derivative) {
+            indices.push(d.index);
+        }
+        if let VariableType::Real(r) = &derivative.value
+            && let Some(state) = r.derivative
+            && variable(state).is_some_and(calculated)
+        {
+            indices.push(state);
+        }
     }
-}
-
-/// The 1-based indices of the continuous states: the variables that a `derivative` attribute names,
-/// sorted.
-pub(crate) fn state_indices(variables: &[ScalarVariable]) -> Vec<u32> {
-    let mut states: Vec<u32> = variables.iter().filter_map(derivative_of).collect();
-    states.sort_unstable();
-    states.dedup();
-    states
-}
-
-/// The 1-based indices of the variables that satisfy `keep`.
-fn indices(variables: &[ScalarVariable], keep: impl Fn(&ScalarVariable) -> bool) -> Vec<u32> {
-    variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| keep(v))
-        .map(|(i, _)| i as u32 + 1)
-        .collect()
+    indices.sort_unstable();
+    indices.dedup();
+    indices
 }
 
 impl ModelDescription {
     /// Recomputes the ModelStructure from the variables (see [`ModelStructure::from_variables`]).
     pub fn compute_model_structure(&mut self) {
-        self.model_structure = ModelStructure::from_variables_for(
-            &self.model_variables,
-            self.model_exchange.is_some(),
-        );
+        self.model_structure = ModelStructure::from_variables(&self.model_variables);
     }
 
     /// Recomputes the ModelStructure with declared dependencies (see
     /// [`ModelStructure::from_variables_with`]).
+    /// With `<ModelExchange>` the states are knowns too ([`ModelStructure::for_variables`]).
     pub fn compute_model_structure_with(&mut self, declared: &OutputDependencies) {
         self.model_structure = ModelStructure::for_variables(
             &self.model_variables,

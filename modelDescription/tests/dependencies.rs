@@ -41,7 +41,10 @@ fn every_output_of_the_three_fmus_depends_on_the_state_only() {
                 "{name}: output {} depends on {on:?}",
                 md.model_variables[output.index as usize - 1].name
             );
-            assert_eq!(on.is_empty(), md.model_exchange.is_none(), "{name}");
+            // Model Exchange with continuous states (the plant): every output lists them; the
+            // controller (ME without states) and the rig (CS only): none.
+            let with_states = md.model_exchange.is_some() && !derivatives.is_empty();
+            assert_eq!(!on.is_empty(), with_states, "{name}");
         }
         assert!(!md.model_structure.initial_unknowns.is_empty(), "{name}");
         for unknown in &md.model_structure.initial_unknowns {
