@@ -111,6 +111,52 @@ impl ModelStructure {
         structure
     }
 
+    /// [`ModelStructure::from_variables_with`] for an FMU that offers Model Exchange too
+    /// (`model_exchange`), where the continuous states are knowns (FMI 2.0 section 2.2.8): with
+    /// declared dependencies, each output also lists every continuous state (the variables a
+    /// `derivative` attribute names; never an input it does not read), and each state derivative
+    /// among the InitialUnknowns also lists every input (a derivative may read the inputs: a valve
+    /// command sets the spool's rate). Without Model Exchange, or without declared dependencies,
+    /// it is `from_variables_with`.
+    pub fn for_variables(
+        variables: &[ScalarVariable],
+        declared: &OutputDependencies,
+        model_exchange: bool,
+    ) -> ModelStructure {
+        let mut structure = ModelStructure::from_variables_with(variables, declared);
+        if !model_exchange || *declared == OutputDependencies::Undeclared {
+            return structure;
+        }
+        let mut states: Vec<u32> = (variables.iter())
+            .filter_map(|v| match &v.value {
+                VariableType::Real(r) => r.derivative,
+                _ => None,
+            })
+            .collect();
+        states.sort_unstable();
+        states.dedup();
+        let inputs: Vec<u32> = (variables.iter().enumerate())
+            .filter(|(_, v)| v.causality == Causality::Input)
+            .map(|(i, _)| one_based(i))
+            .collect();
+        let derivatives: Vec<u32> = structure.derivatives.iter().map(|u| u.index).collect();
+        let extend = |unknown: &mut Unknown, more: &[u32]| {
+            let on = unknown.dependencies.get_or_insert_with(Vec::new);
+            on.extend_from_slice(more);
+            on.sort_unstable();
+            on.dedup();
+        };
+        for unknown in &mut structure.outputs {
+            extend(unknown, &states);
+        }
+        for unknown in &mut structure.initial_unknowns {
+            if derivatives.contains(&unknown.index) {
+                extend(unknown, &inputs);
+            }
+        }
+        structure
+    }
+
     /// Computes Outputs, Derivatives and InitialUnknowns from the variables.
     ///
     /// Outputs: every variable with causality "output", in the order of ModelVariables.
@@ -207,7 +253,12 @@ impl ModelDescription {
 
     /// Recomputes the ModelStructure with declared dependencies (see
     /// [`ModelStructure::from_variables_with`]).
+    /// With `<ModelExchange>` the states are knowns too ([`ModelStructure::for_variables`]).
     pub fn compute_model_structure_with(&mut self, declared: &OutputDependencies) {
-        self.model_structure = ModelStructure::from_variables_with(&self.model_variables, declared);
+        self.model_structure = ModelStructure::for_variables(
+            &self.model_variables,
+            declared,
+            self.model_exchange.is_some(),
+        );
     }
 }
