@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" instantiationToken="{3a995387-3a2f-7dc8-ea8b-00e6b444aa67}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" instantiationToken="{d736ad32-e556-279e-2e70-7656df5776cb}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="pam_arm_plant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -71,6 +71,17 @@
     <Unit name="Pa.s/kg">
       <BaseUnit m="-1" s="-1"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+      <DisplayUnit name="bar/s" factor="0.00001"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="V" unit="V"/>
@@ -95,6 +106,9 @@
     <Float64Type name="N.m" unit="N.m"/>
     <Float64Type name="Hz" unit="Hz"/>
     <Float64Type name="Pa.s/kg" unit="Pa.s/kg"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="Pa/s" unit="Pa/s"/>
+    <Float64Type name="1/s" unit="1/s"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialization, steps and other events of the instance"/>
@@ -133,10 +147,10 @@
     <Float64 name="muscle[2].b.force" valueReference="24" description="tension of muscle b of axis 2" causality="output" variability="continuous" declaredType="N"/>
     <Float64 name="muscle[3].b.force" valueReference="25" description="tension of muscle b of axis 3" causality="output" variability="continuous" declaredType="N"/>
     <Float64 name="muscle[4].b.force" valueReference="26" description="tension of muscle b of axis 4" causality="output" variability="continuous" declaredType="N"/>
-    <Float64 name="sensor[1].angle" valueReference="27" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
-    <Float64 name="sensor[2].angle" valueReference="28" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
-    <Float64 name="sensor[3].angle" valueReference="29" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
-    <Float64 name="sensor[4].angle" valueReference="30" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
+    <Float64 name="sensor[1].angle" valueReference="27" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
+    <Float64 name="sensor[2].angle" valueReference="28" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
+    <Float64 name="sensor[3].angle" valueReference="29" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
+    <Float64 name="sensor[4].angle" valueReference="30" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
     <Float64 name="tip.x" valueReference="31" description="x of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="tip.y" valueReference="32" description="y of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="tip.z" valueReference="33" description="z of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous" declaredType="m"/>
@@ -240,45 +254,104 @@
     <Float64 name="axis[2].valve_dead_band_scale" valueReference="131" description="[E; fittable] scale of axis 2&apos;s valve dead band: its half-width is this times valve.dead_band" causality="parameter" variability="tunable" declaredType="1" start="1" min="0" max="10"/>
     <Float64 name="axis[3].valve_dead_band_scale" valueReference="132" description="[E; fittable] scale of axis 3&apos;s valve dead band: its half-width is this times valve.dead_band" causality="parameter" variability="tunable" declaredType="1" start="1" min="0" max="10"/>
     <Float64 name="axis[4].valve_dead_band_scale" valueReference="133" description="[E; fittable] scale of axis 4&apos;s valve dead band: its half-width is this times valve.dead_band" causality="parameter" variability="tunable" declaredType="1" start="1" min="0" max="10"/>
+    <Float64 name="valve[1].spool" valueReference="134" description="spool position of valve 1 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="valve[2].spool" valueReference="135" description="spool position of valve 2 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="valve[3].spool" valueReference="136" description="spool position of valve 3 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="valve[4].spool" valueReference="137" description="spool position of valve 4 (-1..1; +1 fills muscle a): first-order lag of the command" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[1].a.hysteresis" valueReference="138" description="Bouc-Wen state of muscle a of axis 1 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[2].a.hysteresis" valueReference="139" description="Bouc-Wen state of muscle a of axis 2 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[3].a.hysteresis" valueReference="140" description="Bouc-Wen state of muscle a of axis 3 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[4].a.hysteresis" valueReference="141" description="Bouc-Wen state of muscle a of axis 4 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[2].b.hysteresis" valueReference="142" description="Bouc-Wen state of muscle b of axis 2 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[3].b.hysteresis" valueReference="143" description="Bouc-Wen state of muscle b of axis 3 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="muscle[4].b.hysteresis" valueReference="144" description="Bouc-Wen state of muscle b of axis 4 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
+    <Float64 name="der(joint[1].velocity)" valueReference="145" description="time derivative of joint[1].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
+    <Float64 name="der(joint[2].velocity)" valueReference="146" description="time derivative of joint[2].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
+    <Float64 name="der(joint[3].velocity)" valueReference="147" description="time derivative of joint[3].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
+    <Float64 name="der(joint[4].velocity)" valueReference="148" description="time derivative of joint[4].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
+    <Float64 name="der(muscle[1].a.pressure)" valueReference="149" description="time derivative of muscle[1].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(muscle[2].a.pressure)" valueReference="150" description="time derivative of muscle[2].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(muscle[3].a.pressure)" valueReference="151" description="time derivative of muscle[3].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(muscle[4].a.pressure)" valueReference="152" description="time derivative of muscle[4].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(muscle[2].b.pressure)" valueReference="153" description="time derivative of muscle[2].b.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(muscle[3].b.pressure)" valueReference="154" description="time derivative of muscle[3].b.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(muscle[4].b.pressure)" valueReference="155" description="time derivative of muscle[4].b.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
+    <Float64 name="der(valve[1].spool)" valueReference="156" description="time derivative of valve[1].spool" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(valve[2].spool)" valueReference="157" description="time derivative of valve[2].spool" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(valve[3].spool)" valueReference="158" description="time derivative of valve[3].spool" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(valve[4].spool)" valueReference="159" description="time derivative of valve[4].spool" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[1].a.hysteresis)" valueReference="160" description="time derivative of muscle[1].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[2].a.hysteresis)" valueReference="161" description="time derivative of muscle[2].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[3].a.hysteresis)" valueReference="162" description="time derivative of muscle[3].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[4].a.hysteresis)" valueReference="163" description="time derivative of muscle[4].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[2].b.hysteresis)" valueReference="164" description="time derivative of muscle[2].b.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[3].b.hysteresis)" valueReference="165" description="time derivative of muscle[3].b.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(muscle[4].b.hysteresis)" valueReference="166" description="time derivative of muscle[4].b.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="5" dependencies=""/>
-    <Output valueReference="6" dependencies=""/>
-    <Output valueReference="7" dependencies=""/>
-    <Output valueReference="8" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies=""/>
-    <Output valueReference="23" dependencies=""/>
-    <Output valueReference="24" dependencies=""/>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies=""/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="31" dependencies=""/>
-    <Output valueReference="32" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="5" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="6" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="7" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="8" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="9" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="10" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="11" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="12" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="13" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="14" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="15" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="16" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="17" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="18" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="19" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="20" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="21" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="22" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="23" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="24" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="25" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="26" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="27" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="28" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="29" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="30" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="31" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="32" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <Output valueReference="33" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <ContinuousStateDerivative valueReference="9"/>
+    <ContinuousStateDerivative valueReference="10"/>
+    <ContinuousStateDerivative valueReference="11"/>
+    <ContinuousStateDerivative valueReference="12"/>
+    <ContinuousStateDerivative valueReference="145"/>
+    <ContinuousStateDerivative valueReference="146"/>
+    <ContinuousStateDerivative valueReference="147"/>
+    <ContinuousStateDerivative valueReference="148"/>
+    <ContinuousStateDerivative valueReference="149"/>
+    <ContinuousStateDerivative valueReference="150"/>
+    <ContinuousStateDerivative valueReference="151"/>
+    <ContinuousStateDerivative valueReference="152"/>
+    <ContinuousStateDerivative valueReference="153"/>
+    <ContinuousStateDerivative valueReference="154"/>
+    <ContinuousStateDerivative valueReference="155"/>
+    <ContinuousStateDerivative valueReference="156"/>
+    <ContinuousStateDerivative valueReference="157"/>
+    <ContinuousStateDerivative valueReference="158"/>
+    <ContinuousStateDerivative valueReference="159"/>
+    <ContinuousStateDerivative valueReference="160"/>
+    <ContinuousStateDerivative valueReference="161"/>
+    <ContinuousStateDerivative valueReference="162"/>
+    <ContinuousStateDerivative valueReference="163"/>
+    <ContinuousStateDerivative valueReference="164"/>
+    <ContinuousStateDerivative valueReference="165"/>
+    <ContinuousStateDerivative valueReference="166"/>
     <InitialUnknown valueReference="5" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="6" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="8" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <InitialUnknown valueReference="9" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <InitialUnknown valueReference="10" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <InitialUnknown valueReference="11" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
-    <InitialUnknown valueReference="12" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="11" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="12" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="13" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="14" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="15" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
@@ -300,5 +373,38 @@
     <InitialUnknown valueReference="31" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="32" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="33" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="134" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="135" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="136" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="137" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="138" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="139" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="140" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="141" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="142" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="143" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="144" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="145" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="146" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="147" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="148" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="149" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="150" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="151" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="152" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="153" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="154" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="155" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="156" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="157" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="158" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="159" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="160" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="161" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="162" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="163" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="164" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="165" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="166" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
   </ModelStructure>
 </fmiModelDescription>

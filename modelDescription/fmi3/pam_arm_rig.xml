@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" instantiationToken="{941157f3-55c5-8d76-61a9-790a582c9875}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm&apos;s real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm, hardware-connected over DCP (Chu, Lin &amp; Chen 2022)" instantiationToken="{01aff965-4431-ad61-a82d-804aba47fca3}" description="The variables of pam_arm_plant; every step is exchanged over DCP 1.0 (UDP) with the arm&apos;s real-time target or the rig emulator `pamsim rig`. Swap pam_arm_plant.fmu for this file to run a co-simulation against the real arm." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="pam_arm_rig" canGetAndSetFMUState="false" canSerializeFMUState="false" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -141,10 +141,10 @@
     <Float64 name="muscle[2].b.force" valueReference="24" description="tension of muscle b of axis 2" causality="output" variability="continuous" declaredType="N"/>
     <Float64 name="muscle[3].b.force" valueReference="25" description="tension of muscle b of axis 3" causality="output" variability="continuous" declaredType="N"/>
     <Float64 name="muscle[4].b.force" valueReference="26" description="tension of muscle b of axis 4" causality="output" variability="continuous" declaredType="N"/>
-    <Float64 name="sensor[1].angle" valueReference="27" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
-    <Float64 name="sensor[2].angle" valueReference="28" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
-    <Float64 name="sensor[3].angle" valueReference="29" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
-    <Float64 name="sensor[4].angle" valueReference="30" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="discrete" declaredType="rad in deg"/>
+    <Float64 name="sensor[1].angle" valueReference="27" description="encoder reading of joint 1 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
+    <Float64 name="sensor[2].angle" valueReference="28" description="encoder reading of joint 2 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
+    <Float64 name="sensor[3].angle" valueReference="29" description="encoder reading of joint 3 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
+    <Float64 name="sensor[4].angle" valueReference="30" description="encoder reading of joint 4 (quantized, 10000 counts/rev)" causality="output" variability="continuous" declaredType="rad in deg"/>
     <Float64 name="tip.x" valueReference="31" description="x of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="tip.y" valueReference="32" description="y of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="tip.z" valueReference="33" description="z of the forearm tip, world frame (y forward, z up, origin at the shoulder; forward kinematics of Table 2)" causality="output" variability="continuous" declaredType="m"/>
