@@ -9,14 +9,16 @@
 //! and [`guid_for`] hashes the interface, so that the GUID changes whenever the interface changes.
 #![forbid(unsafe_code)]
 
+pub mod problem;
 mod structure;
+mod structure_checks;
 mod validate;
 
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+pub use problem::{Interface, Problem, Severity, Validation};
 pub use structure::{OutputDependencies, default_initial, initial_unknown_indices};
-pub use validate::Problem;
 
 /// Errors of reading a modelDescription.
 #[derive(Debug, thiserror::Error)]
@@ -24,9 +26,17 @@ pub enum Error {
     /// The XML does not parse into an FMI 2.0 model description.
     #[error("modelDescription.xml does not parse: {0}")]
     Parse(String),
-    /// The file declares an FMI version other than 2.0.
-    #[error("fmiVersion is \"{0}\", this reader supports \"2.0\" only")]
+    /// The file declares an FMI version this reader does not read (see [`Error::Fmi1`] and
+    /// [`Error::Fmi3`] for the two it recognises).
+    #[error("fmiVersion is \"{0}\", this reader supports \"2.0\" and \"3.0\"")]
     Version(String),
+    /// An FMI 1.0 description (`fmiVersion="1.0"`).
+    #[error("FMI 1.0 is not supported (fmiVersion=\"{0}\"): only FMI 2.0 and 3.0 are")]
+    Fmi1(String),
+    /// An FMI 3.0 description given to the FMI 2.0 reader [`ModelDescription::from_xml`]; read it
+    /// with [`read`].
+    #[error("this is an FMI 3.0 description (fmiVersion=\"{0}\"), not FMI 2.0")]
+    Fmi3(String),
     /// The file is larger than a reader limit allows (see [`MAX_MODEL_DESCRIPTION_BYTES`] and
     /// [`MAX_ATTRIBUTES_PER_ELEMENT`]).
     #[error("modelDescription.xml refused: {0}")]
@@ -45,8 +55,9 @@ pub const MAX_ATTRIBUTES_PER_ELEMENT: usize = 256;
 
 /// Refuses a document past the reader's limits, in one linear pass over the XML that does not check
 /// attributes for duplicates (the deserializer does that afterwards, on at most
-/// [`MAX_ATTRIBUTES_PER_ELEMENT`] per element).
-fn check_reader_limits(xml: &str) -> Result<(), Error> {
+/// [`MAX_ATTRIBUTES_PER_ELEMENT`] per element). Returns the `fmiVersion` attribute of the root
+/// element, if it has one.
+pub(crate) fn check_reader_limits(xml: &str) -> Result<Option<String>, Error> {
     if xml.len() > MAX_MODEL_DESCRIPTION_BYTES {
         return Err(Error::Limit(format!(
             "{} bytes, more than the limit of {MAX_MODEL_DESCRIPTION_BYTES} bytes",
@@ -54,6 +65,8 @@ fn check_reader_limits(xml: &str) -> Result<(), Error> {
         )));
     }
     let mut reader = quick_xml::Reader::from_str(xml);
+    let mut version = None;
+    let mut root = true;
     loop {
         match reader.read_event() {
             Ok(quick_xml::events::Event::Start(element))
@@ -67,12 +80,28 @@ fn check_reader_limits(xml: &str) -> Result<(), Error> {
                         reader.buffer_position()
                     )));
                 }
+                if std::mem::take(&mut root) {
+                    version = (element.attributes().with_checks(false).flatten())
+                        .find(|a| a.key.as_ref() == b"fmiVersion")
+                        .map(|a| String::from_utf8_lossy(&a.value).into_owned());
+                }
             }
-            Ok(quick_xml::events::Event::Eof) => return Ok(()),
+            Ok(quick_xml::events::Event::Eof) => return Ok(version),
             Ok(_) => {}
             // Malformed XML is reported by the deserializer, with its own message.
-            Err(_) => return Ok(()),
+            Err(_) => return Ok(version),
         }
+    }
+}
+
+/// The standard a `fmiVersion` names: Ok for "2.0" and FMI 3.0 ("3.0", "3.0.1", ...), the
+/// error that names it otherwise.
+pub(crate) fn standard_of(version: &str) -> Result<u8, Error> {
+    match version.trim() {
+        "2.0" => Ok(2),
+        v if v.starts_with("1.") => Err(Error::Fmi1(v.into())),
+        v if v == "3.0" || v.starts_with("3.0.") || v.starts_with("3.0-") => Ok(3),
+        v => Err(Error::Version(v.into())),
     }
 }
 
@@ -866,7 +895,13 @@ impl ModelDescription {
     /// Refused with [`Error::Limit`]: a document larger than [`MAX_MODEL_DESCRIPTION_BYTES`] or an
     /// element with more than [`MAX_ATTRIBUTES_PER_ELEMENT`] attributes.
     pub fn from_xml(xml: &str) -> Result<ModelDescription, Error> {
-        check_reader_limits(xml)?;
+        // The version first: an FMI 1.0 or 3.0 file fails the FMI 2.0 types with a message
+        // about a missing field, not about its version.
+        if let Some(version) = check_reader_limits(xml)?
+            && standard_of(&version)? == 3
+        {
+            return Err(Error::Fmi3(version));
+        }
         let md: ModelDescription =
             quick_xml::de::from_str(xml).map_err(|e| Error::Parse(e.to_string()))?;
         if md.fmi_version != "2.0" {
@@ -901,9 +936,24 @@ impl ModelDescription {
             .find(|v| v.value.base_type() == base && v.value_reference == value_reference)
     }
 
-    /// Every problem the standard's rules find in this description (empty: valid).
+    /// Every problem the standard's rules find in this description, errors and warnings (empty:
+    /// valid). For an importer that refuses on every problem (the exporter's own check, `fmu-pack`,
+    /// `--strict`); an importer that runs with warnings uses [`ModelDescription::validation`].
     pub fn validate(&self) -> Vec<Problem> {
-        validate::validate(self)
+        validate::validate(self, None)
+    }
+
+    /// The problems for an importer that means to use `mode` (None: whichever interface the
+    /// description offers), split into errors and warnings (see [`Validation::refuses`]).
+    ///
+    /// With a mode, its missing interface element is an error, and a `<Derivatives>` that cannot
+    /// be mapped onto the continuous states is an error for Model Exchange and a warning for
+    /// Co-Simulation. The GUID against the binary, and the binary for the platform, are the
+    /// importer's to check.
+    pub fn validation(&self, mode: Option<Interface>) -> Validation {
+        Validation {
+            problems: validate::validate(self, mode),
+        }
     }
 }
 

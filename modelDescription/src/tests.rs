@@ -301,7 +301,18 @@ fn refuses_other_fmi_versions_and_broken_xml() {
     let xml = sample()
         .to_xml()
         .replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
-    assert!(matches!(ModelDescription::from_xml(&xml), Err(Error::Version(v)) if v == "3.0"));
+    assert!(matches!(ModelDescription::from_xml(&xml), Err(Error::Fmi3(v)) if v == "3.0"));
+    let fmi1 = sample()
+        .to_xml()
+        .replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
+    let error = ModelDescription::from_xml(&fmi1).unwrap_err();
+    assert!(matches!(&error, Error::Fmi1(v) if v == "1.0"));
+    assert!(
+        error.to_string().starts_with("FMI 1.0 is not supported"),
+        "{error}"
+    );
+    let other = xml.replace("fmiVersion=\"3.0\"", "fmiVersion=\"4.0\"");
+    assert!(matches!(ModelDescription::from_xml(&other), Err(Error::Version(v)) if v == "4.0"));
     assert!(matches!(
         ModelDescription::from_xml("<fmiModelDescription"),
         Err(Error::Parse(_))

@@ -1,209 +1,291 @@
-//! The checks of a modelDescription against the rules of the FMI 2.0 standard that a schema cannot
-//! express. Every check adds a [`Problem`]; none stops at the first.
+//! The checks of an FMI 2.0 modelDescription against the rules of the standard that a schema
+//! cannot express. Every check adds a [`Problem`]; none stops at the first. Which rule is an
+//! error and which a warning: see [`crate::problem`]; each check says why where it is not plain.
 
 use std::collections::{HashMap, HashSet};
 
-use crate::structure::{effective_initial, initial_unknown_indices};
+use crate::problem::{Findings, Interface, Problem, Severity};
+use crate::structure::effective_initial;
 use crate::{
     BaseType, Causality, Initial, ModelDescription, SimpleTypeKind, Variability, VariableType,
 };
 
-/// One violation of the standard, with the variable or element it concerns.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Problem {
-    /// The element or variable, e.g. `variable "joint[1].angle"`.
-    pub location: String,
-    /// What is wrong.
-    pub message: String,
-}
+pub(crate) const S221: &str = "FMI 2.0 section 2.2.1";
+const S222: &str = "FMI 2.0 section 2.2.2";
+const S223: &str = "FMI 2.0 section 2.2.3";
+const S224: &str = "FMI 2.0 section 2.2.4";
+const S225: &str = "FMI 2.0 section 2.2.5";
+pub(crate) const S227: &str = "FMI 2.0 section 2.2.7";
+const S331: &str = "FMI 2.0 section 3.3.1";
+const S431: &str = "FMI 2.0 section 4.3.1";
 
-impl std::fmt::Display for Problem {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.location, self.message)
-    }
-}
-
-fn is_c_identifier(s: &str) -> bool {
+pub(crate) fn is_c_identifier(s: &str) -> bool {
     let mut chars = s.chars();
     matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
-pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
-    let mut problems = Vec::new();
-    let mut problem =
-        |location: String, message: String| problems.push(Problem { location, message });
+/// Whether a model identifier can name a file in `binaries/<platform>/`: not empty, no path
+/// separator, no `..`, no NUL. Anything else loads, C identifier or not.
+pub(crate) fn names_a_file(s: &str) -> bool {
+    !s.is_empty() && !s.contains(['/', '\\', '\0']) && s != "." && !s.contains("..")
+}
 
-    if md.fmi_version != "2.0" {
-        problem(
-            "fmiModelDescription".into(),
-            format!("fmiVersion is \"{}\", expected \"2.0\"", md.fmi_version),
-        );
-    }
-    if md.guid.is_empty() {
-        problem("fmiModelDescription".into(), "guid is empty".into());
-    }
+/// Every problem of `md`, for the interface `mode` (None: whichever the description offers).
+pub(crate) fn validate(md: &ModelDescription, mode: Option<Interface>) -> Vec<Problem> {
+    let mut f = Findings::new();
+    check_interfaces(md, mode, &mut f);
+    check_definitions(md, &mut f);
+    check_default_experiment(md, &mut f);
+    check_variables(md, &mut f);
+    check_value_references(md, &mut f);
+    // A broken Model Exchange structure makes an ME run impossible, and nothing else.
+    let me = match mode {
+        Some(Interface::ModelExchange) => Severity::Error,
+        Some(_) => Severity::Warning,
+        None if md.model_exchange.is_some() => Severity::Error,
+        None => Severity::Warning,
+    };
+    crate::structure_checks::check(md, me, &mut f);
+    f.problems
+}
+
+fn check_interfaces(md: &ModelDescription, mode: Option<Interface>, f: &mut Findings) {
+    let root = "fmiModelDescription";
     if md.model_exchange.is_none() && md.co_simulation.is_none() {
-        problem(
-            "fmiModelDescription".into(),
-            "neither ModelExchange nor CoSimulation: the FMU implements no interface".into(),
+        f.error(
+            S221,
+            root,
+            "neither ModelExchange nor CoSimulation: the FMU implements no interface",
         );
+    }
+    match mode {
+        Some(Interface::ModelExchange) if md.model_exchange.is_none() => f.error(
+            S221,
+            root,
+            "no ModelExchange element: the FMU does not implement Model Exchange",
+        ),
+        Some(Interface::CoSimulation) if md.co_simulation.is_none() => f.error(
+            S221,
+            root,
+            "no CoSimulation element: the FMU does not implement Co-Simulation",
+        ),
+        Some(Interface::ScheduledExecution) => f.error(
+            S221,
+            root,
+            "Scheduled Execution is an interface of FMI 3.0, not of FMI 2.0",
+        ),
+        _ => {}
+    }
+    if md.guid.trim().is_empty() {
+        // fmi2Instantiate receives it and the FMU compares; an empty one may still match.
+        f.warn(S221, root, "guid is empty");
     }
     let identifiers = [
         (
+            S331,
             "ModelExchange",
             md.model_exchange.as_ref().map(|m| &m.model_identifier),
         ),
         (
+            S431,
             "CoSimulation",
             md.co_simulation.as_ref().map(|c| &c.model_identifier),
         ),
     ];
-    for (element, identifier) in identifiers {
-        if let Some(identifier) = identifier
-            && !is_c_identifier(identifier)
-        {
-            problem(
-                element.into(),
+    for (section, element, identifier) in identifiers {
+        let Some(identifier) = identifier else {
+            continue;
+        };
+        if !names_a_file(identifier) {
+            f.error(
+                section,
+                element,
+                format!("modelIdentifier \"{identifier}\" cannot name the binary of the FMU"),
+            );
+        } else if !is_c_identifier(identifier) {
+            f.warn(
+                section,
+                element,
                 format!("modelIdentifier \"{identifier}\" is not a valid C identifier"),
             );
         }
     }
+    if let (Some(me), Some(cs)) = (&md.model_exchange, &md.co_simulation)
+        && me.needs_execution_tool != cs.needs_execution_tool
+    {
+        f.warn(
+            S221,
+            root,
+            "needsExecutionTool differs between ModelExchange and CoSimulation",
+        );
+    }
+}
 
+fn check_definitions(md: &ModelDescription, f: &mut Findings) {
     let units: HashSet<&str> = md
         .unit_definitions
         .iter()
         .map(|u| u.name.as_str())
         .collect();
-    let mut display_units: HashMap<&str, HashSet<&str>> = HashMap::new();
+    if units.len() != md.unit_definitions.len() {
+        f.warn(S222, "UnitDefinitions", "unit names are not unique");
+    }
     for u in &md.unit_definitions {
-        display_units.insert(
-            u.name.as_str(),
-            u.display_units.iter().map(|d| d.name.as_str()).collect(),
+        let names: HashSet<&str> = u.display_units.iter().map(|d| d.name.as_str()).collect();
+        if names.len() != u.display_units.len() {
+            f.warn(
+                S222,
+                format!("Unit \"{}\"", u.name),
+                "display unit names are not unique",
+            );
+        }
+    }
+    let types: HashSet<&str> = md
+        .type_definitions
+        .iter()
+        .map(|t| t.name.as_str())
+        .collect();
+    if types.len() != md.type_definitions.len() {
+        f.warn(S223, "TypeDefinitions", "type names are not unique");
+    }
+    for t in &md.type_definitions {
+        let at = format!("SimpleType \"{}\"", t.name);
+        match &t.kind {
+            SimpleTypeKind::Enumeration(e) => {
+                let values: HashSet<i32> = e.items.iter().map(|i| i.value).collect();
+                let names: HashSet<&str> = e.items.iter().map(|i| i.name.as_str()).collect();
+                if e.items.is_empty() {
+                    f.warn(S223, at, "an enumeration needs at least one item");
+                } else if values.len() != e.items.len() || names.len() != e.items.len() {
+                    f.warn(S223, at, "enumeration item names or values are not unique");
+                }
+            }
+            SimpleTypeKind::Real(r) => {
+                check_unit(md, r.unit.as_deref(), r.display_unit.as_deref(), &at, f);
+                check_range(r.min, r.max, None, &at, f);
+            }
+            SimpleTypeKind::Integer(i) => {
+                check_range(i.min.map(f64::from), i.max.map(f64::from), None, &at, f);
+            }
+            SimpleTypeKind::Boolean(_) | SimpleTypeKind::String(_) => {}
+        }
+    }
+    let categories: HashSet<&str> = md.log_categories.iter().map(|c| c.name.as_str()).collect();
+    if categories.len() != md.log_categories.len() {
+        f.warn(S224, "LogCategories", "category names are not unique");
+    }
+}
+
+fn check_default_experiment(md: &ModelDescription, f: &mut Findings) {
+    let Some(e) = &md.default_experiment else {
+        return;
+    };
+    let at = "DefaultExperiment";
+    if let (Some(start), Some(stop)) = (e.start_time, e.stop_time)
+        && (stop < start || stop.is_nan() || start.is_nan())
+    {
+        f.warn(
+            S225,
+            at,
+            format!("stopTime {stop} is before startTime {start}"),
         );
     }
-    if units.len() != md.unit_definitions.len() {
-        problem("UnitDefinitions".into(), "unit names are not unique".into());
+    if let Some(step) = e.step_size
+        && !(step > 0.0 && step.is_finite())
+    {
+        f.warn(
+            S225,
+            at,
+            format!("stepSize {step} is not a positive number"),
+        );
     }
+    if let Some(tolerance) = e.tolerance
+        && !(tolerance > 0.0 && tolerance.is_finite())
+    {
+        f.warn(
+            S225,
+            at,
+            format!("tolerance {tolerance} is not a positive number"),
+        );
+    }
+}
+
+fn check_unit(
+    md: &ModelDescription,
+    unit: Option<&str>,
+    display_unit: Option<&str>,
+    at: &str,
+    f: &mut Findings,
+) {
+    let Some(unit) = unit else {
+        if display_unit.is_some() {
+            f.warn(S227, at, "displayUnit without unit");
+        }
+        return;
+    };
+    let Some(definition) = md.unit_definitions.iter().find(|u| u.name == unit) else {
+        f.warn(
+            S222,
+            at,
+            format!("unit \"{unit}\" is not in UnitDefinitions"),
+        );
+        return;
+    };
+    if let Some(du) = display_unit
+        && !definition.display_units.iter().any(|d| d.name == du)
+    {
+        f.warn(
+            S222,
+            at,
+            format!("displayUnit \"{du}\" is not defined for unit \"{unit}\""),
+        );
+    }
+}
+
+fn check_variables(md: &ModelDescription, f: &mut Findings) {
     let types: HashMap<&str, &SimpleTypeKind> = md
         .type_definitions
         .iter()
         .map(|t| (t.name.as_str(), &t.kind))
         .collect();
-    if types.len() != md.type_definitions.len() {
-        problem("TypeDefinitions".into(), "type names are not unique".into());
-    }
-    for t in &md.type_definitions {
-        if let SimpleTypeKind::Enumeration(e) = &t.kind {
-            let values: HashSet<i32> = e.items.iter().map(|i| i.value).collect();
-            if e.items.is_empty() || values.len() != e.items.len() {
-                problem(
-                    format!("SimpleType \"{}\"", t.name),
-                    "enumeration items are empty or not unique".into(),
-                );
-            }
-        }
-    }
-    let categories: HashSet<&str> = md.log_categories.iter().map(|c| c.name.as_str()).collect();
-    if categories.len() != md.log_categories.len() {
-        problem(
-            "LogCategories".into(),
-            "category names are not unique".into(),
-        );
-    }
-
     let mut names = HashSet::new();
-    let mut references: HashSet<(BaseType, u32)> = HashSet::new();
+    let count = md.model_variables.len();
     for v in &md.model_variables {
         let at = format!("variable \"{}\"", v.name);
         if !names.insert(v.name.as_str()) {
-            problem(at.clone(), "name is not unique".into());
+            // The master finds variables by name; a duplicate hides the later ones.
+            f.warn(S227, &at, "name is not unique");
         }
-        if !references.insert((v.value.base_type(), v.value_reference)) {
-            problem(
-                at.clone(),
-                format!(
-                    "valueReference {} is used twice for this base type",
-                    v.value_reference
-                ),
-            );
-        }
-        check_combination(v.causality, v.variability, &v.value, &at, &mut problem);
-        let initial = effective_initial(v);
-        if v.initial.is_some() && matches!(v.causality, Causality::Input | Causality::Independent) {
-            problem(
-                at.clone(),
-                "initial is not allowed for inputs and the independent variable".into(),
-            );
-        }
-        if v.causality == Causality::Parameter && initial != Some(Initial::Exact) {
-            problem(at.clone(), "a parameter must have initial=\"exact\"".into());
-        }
-        let has_start = v.value.start_string().is_some();
-        let needs_start = matches!(initial, Some(Initial::Exact | Initial::Approx))
-            || v.causality == Causality::Input
-            || v.variability == Variability::Constant;
-        if needs_start && !has_start {
-            problem(
-                at.clone(),
-                "start value is required (initial exact/approx, input or constant)".into(),
-            );
-        }
-        if initial == Some(Initial::Calculated) && has_start {
-            problem(
-                at.clone(),
-                "start value is not allowed with initial=\"calculated\"".into(),
-            );
-        }
-        if let Some(declared) = v.value.declared_type() {
-            match types.get(declared) {
-                None => problem(
-                    at.clone(),
-                    format!("declaredType \"{declared}\" is not defined"),
-                ),
-                Some(kind) => {
-                    let fits = matches!(
-                        (kind, &v.value),
-                        (SimpleTypeKind::Real(_), VariableType::Real(_))
-                            | (SimpleTypeKind::Integer(_), VariableType::Integer(_))
-                            | (SimpleTypeKind::Boolean(_), VariableType::Boolean(_))
-                            | (SimpleTypeKind::String(_), VariableType::String(_))
-                            | (SimpleTypeKind::Enumeration(_), VariableType::Enumeration(_))
-                    );
-                    if !fits {
-                        problem(
-                            at.clone(),
-                            format!("declaredType \"{declared}\" is of another base type"),
-                        );
-                    }
-                }
+        check_combination(v.causality, v.variability, &v.value, &at, f);
+        check_initial_and_start(v, &at, f);
+        let declared = v.value.declared_type().map(|d| (d, types.get(d)));
+        match declared {
+            Some((name, None)) => {
+                f.warn(S223, &at, format!("declaredType \"{name}\" is not defined"))
             }
+            Some((name, Some(kind))) if !same_kind(kind, &v.value) => f.warn(
+                S223,
+                &at,
+                format!("declaredType \"{name}\" is of another base type"),
+            ),
+            _ => {}
         }
         match &v.value {
             VariableType::Real(r) => {
-                if let Some(unit) = &r.unit {
-                    if !units.contains(unit.as_str()) {
-                        problem(
-                            at.clone(),
-                            format!("unit \"{unit}\" is not in UnitDefinitions"),
-                        );
-                    }
-                    if let Some(du) = &r.display_unit
-                        && !display_units
-                            .get(unit.as_str())
-                            .is_some_and(|d| d.contains(du.as_str()))
-                    {
-                        problem(
-                            at.clone(),
-                            format!("displayUnit \"{du}\" is not defined for unit \"{unit}\""),
-                        );
-                    }
-                } else if r.display_unit.is_some() {
-                    problem(at.clone(), "displayUnit without unit".into());
-                }
-                check_range(r.min, r.max, r.start, &at, &mut problem);
+                check_unit(md, r.unit.as_deref(), r.display_unit.as_deref(), &at, f);
+                check_range(r.min, r.max, r.start, &at, f);
                 if r.start.is_some_and(|s| !s.is_finite()) {
-                    problem(at.clone(), "start is not finite".into());
+                    f.warn(S227, &at, "start is not finite");
+                }
+                if let Some(state) = r.derivative
+                    && (state == 0 || state as usize > count)
+                {
+                    f.error(
+                        S227,
+                        &at,
+                        format!("derivative {state} is outside 1..={count}"),
+                    );
                 }
             }
             VariableType::Integer(i) => check_range(
@@ -211,15 +293,23 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
                 i.max.map(f64::from),
                 i.start.map(f64::from),
                 &at,
-                &mut problem,
+                f,
             ),
             VariableType::Enumeration(e) => {
+                check_range(
+                    e.min.map(f64::from),
+                    e.max.map(f64::from),
+                    e.start.map(f64::from),
+                    &at,
+                    f,
+                );
                 if let (Some(start), Some(SimpleTypeKind::Enumeration(def))) =
                     (e.start, types.get(e.declared_type.as_str()))
                     && !def.items.iter().any(|item| item.value == start)
                 {
-                    problem(
-                        at.clone(),
+                    f.warn(
+                        S227,
+                        &at,
                         format!("start {start} is not an item of \"{}\"", e.declared_type),
                     );
                 }
@@ -227,9 +317,101 @@ pub(crate) fn validate(md: &ModelDescription) -> Vec<Problem> {
             VariableType::Boolean(_) | VariableType::String(_) => {}
         }
     }
+    let independent = (md.model_variables.iter())
+        .filter(|v| v.causality == Causality::Independent)
+        .count();
+    if independent > 1 {
+        f.warn(
+            S227,
+            "ModelVariables",
+            format!("{independent} variables have causality independent, at most one may"),
+        );
+    }
+}
 
-    check_model_structure(md, &mut problem);
-    problems
+fn same_kind(kind: &SimpleTypeKind, value: &VariableType) -> bool {
+    matches!(
+        (kind, value),
+        (SimpleTypeKind::Real(_), VariableType::Real(_))
+            | (SimpleTypeKind::Integer(_), VariableType::Integer(_))
+            | (SimpleTypeKind::Boolean(_), VariableType::Boolean(_))
+            | (SimpleTypeKind::String(_), VariableType::String(_))
+            | (SimpleTypeKind::Enumeration(_), VariableType::Enumeration(_))
+    )
+}
+
+/// `initial` and `start` by the table of section 2.2.7.
+fn check_initial_and_start(v: &crate::ScalarVariable, at: &str, f: &mut Findings) {
+    let initial = effective_initial(v);
+    if v.initial.is_some() && matches!(v.causality, Causality::Input | Causality::Independent) {
+        f.warn(
+            S227,
+            at,
+            "initial is not allowed for inputs and the independent variable",
+        );
+    }
+    if v.causality == Causality::Parameter && initial != Some(Initial::Exact) {
+        f.warn(S227, at, "a parameter must have initial=\"exact\"");
+    }
+    if v.causality == Causality::CalculatedParameter && initial == Some(Initial::Exact) {
+        f.warn(
+            S227,
+            at,
+            "a calculated parameter cannot have initial=\"exact\"",
+        );
+    }
+    let has_start = v.value.start_string().is_some();
+    let needs_start = matches!(initial, Some(Initial::Exact | Initial::Approx))
+        || v.causality == Causality::Input
+        || v.variability == Variability::Constant;
+    if needs_start && !has_start {
+        f.warn(
+            S227,
+            at,
+            "start value is required (initial exact/approx, input or constant)",
+        );
+    }
+    if initial == Some(Initial::Calculated) && has_start {
+        f.warn(
+            S227,
+            at,
+            "start value is not allowed with initial=\"calculated\"",
+        );
+    }
+    if v.causality == Causality::Independent && has_start {
+        f.warn(
+            S227,
+            at,
+            "the independent variable cannot have a start value",
+        );
+    }
+}
+
+/// FMI 2.0 section 2.2.7: value references are unique per base type, except for aliases
+/// (variables of the same base type and value reference, which share one value). A C function
+/// reads an alias through its base type, so aliases of one base type can always be run; an
+/// Integer aliased to an Enumeration reads the same fmi2Integer, and is a warning.
+fn check_value_references(md: &ModelDescription, f: &mut Findings) {
+    let mut first: HashMap<(BaseType, u32), &crate::ScalarVariable> = HashMap::new();
+    for v in &md.model_variables {
+        let key = (v.value.base_type(), v.value_reference);
+        let Some(alias) = first.get(&key) else {
+            first.insert(key, v);
+            continue;
+        };
+        let enumeration = |t: &VariableType| matches!(t, VariableType::Enumeration(_));
+        if enumeration(&alias.value) != enumeration(&v.value) {
+            f.warn(
+                S227,
+                format!("variable \"{}\"", v.name),
+                format!(
+                    "valueReference {} is also that of \"{}\", of another type (Integer and \
+                     Enumeration aliased)",
+                    v.value_reference, alias.name
+                ),
+            );
+        }
+    }
 }
 
 fn check_combination(
@@ -237,7 +419,7 @@ fn check_combination(
     variability: Variability,
     value: &VariableType,
     at: &str,
-    problem: &mut impl FnMut(String, String),
+    f: &mut Findings,
 ) {
     use Causality as C;
     use Variability as V;
@@ -253,189 +435,26 @@ fn check_combination(
         (C::Local, _) => true,
     };
     if !allowed {
-        problem(
-            at.to_string(),
+        f.warn(
+            S227,
+            at,
             format!("causality {causality:?} with variability {variability:?} is not allowed"),
         );
     }
     if variability == V::Continuous && !matches!(value, VariableType::Real(_)) {
-        problem(
-            at.to_string(),
-            "only Real variables can be continuous".into(),
-        );
+        f.warn(S227, at, "only Real variables can be continuous");
     }
 }
 
-fn check_range(
-    min: Option<f64>,
-    max: Option<f64>,
-    start: Option<f64>,
-    at: &str,
-    problem: &mut impl FnMut(String, String),
-) {
+fn check_range(min: Option<f64>, max: Option<f64>, start: Option<f64>, at: &str, f: &mut Findings) {
     if let (Some(lo), Some(hi)) = (min, max)
         && lo > hi
     {
-        problem(at.to_string(), format!("min {lo} is greater than max {hi}"));
+        f.warn(S227, at, format!("min {lo} is greater than max {hi}"));
     }
     if let Some(s) = start
         && (min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi))
     {
-        problem(
-            at.to_string(),
-            format!("start {s} is outside [{min:?}, {max:?}]"),
-        );
-    }
-}
-
-/// ModelStructure by FMI 2.0 section 2.2.8: the lists, their indices and their dependencies.
-fn check_model_structure(md: &ModelDescription, problem: &mut impl FnMut(String, String)) {
-    let structure = &md.model_structure;
-    let variables = &md.model_variables;
-    let count = variables.len() as u32;
-    let variable = |index: u32| {
-        (index as usize)
-            .checked_sub(1)
-            .and_then(|i| variables.get(i))
-    };
-    let lists = [
-        ("Outputs", &structure.outputs),
-        ("Derivatives", &structure.derivatives),
-        ("InitialUnknowns", &structure.initial_unknowns),
-    ];
-    for (list, unknowns) in lists {
-        for u in unknowns.iter().filter(|u| variable(u.index).is_none()) {
-            problem(
-                format!("ModelStructure/{list}"),
-                format!("index {} is outside 1..={count}", u.index),
-            );
-        }
-    }
-    // The states: the variables the `derivative` attributes of the listed derivatives name.
-    let mut states = HashSet::new();
-    for d in &structure.derivatives {
-        let Some(v) = variable(d.index) else { continue };
-        match &v.value {
-            VariableType::Real(r) => match r.derivative {
-                Some(state) if variable(state).is_some() => {
-                    states.insert(state);
-                }
-                Some(state) => problem(
-                    format!("variable \"{}\"", v.name),
-                    format!("derivative {state} is outside 1..={count}"),
-                ),
-                None => problem(
-                    "ModelStructure/Derivatives".into(),
-                    format!(
-                        "index {} (\"{}\") is no state derivative: it has no derivative attribute",
-                        d.index, v.name
-                    ),
-                ),
-            },
-            _ => problem(
-                "ModelStructure/Derivatives".into(),
-                format!("index {} (\"{}\") is not a Real variable", d.index, v.name),
-            ),
-        }
-    }
-    if md.model_exchange.is_some() {
-        let listed: HashSet<u32> = structure.derivatives.iter().map(|u| u.index).collect();
-        for (i, v) in variables.iter().enumerate() {
-            let index = i as u32 + 1;
-            if matches!(&v.value, VariableType::Real(r) if r.derivative.is_some())
-                && !listed.contains(&index)
-            {
-                problem(
-                    "ModelStructure/Derivatives".into(),
-                    format!(
-                        "misses {index} (\"{}\"): a Model Exchange FMU lists every state derivative",
-                        v.name
-                    ),
-                );
-            }
-        }
-    }
-
-    let listed = |u: &[crate::Unknown]| u.iter().map(|x| x.index).collect::<Vec<_>>();
-    let outputs: Vec<u32> = (variables.iter().enumerate())
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| i as u32 + 1)
-        .collect();
-    if listed(&structure.outputs) != outputs {
-        problem(
-            "ModelStructure/Outputs".into(),
-            format!(
-                "lists {:?}, FMI 2.0 section 2.2.8 expects {outputs:?} (the variables with causality output)",
-                listed(&structure.outputs)
-            ),
-        );
-    }
-    let expected = initial_unknown_indices(variables, &structure.derivatives);
-    if listed(&structure.initial_unknowns) != expected {
-        problem(
-            "ModelStructure/InitialUnknowns".into(),
-            format!(
-                "lists {:?}, FMI 2.0 section 2.2.8 expects {expected:?}",
-                listed(&structure.initial_unknowns)
-            ),
-        );
-    }
-    check_dependencies(md, &states, problem);
-}
-
-/// Dependencies name knowns (FMI 2.0, section 2.2.8): of an output or a derivative, the inputs,
-/// the continuous states and the independent variable; of an initial unknown, the inputs, the
-/// variables with initial "exact" and the independent variable.
-///
-/// Accepted beyond the letter of the standard: an output or a derivative that depends on a
-/// parameter. A parameter does not change in Continuous-Time Mode (a tunable one changes only
-/// where an input would), so the dependency misleads no importer about the structure, and the
-/// Modelica Association's own Reference FMUs declare one (BouncingBall: `der(v)` on `g`, with
-/// `dependenciesKind="constant"`); FMPy and the FMU Compliance Checker accept it too.
-fn check_dependencies(
-    md: &ModelDescription,
-    states: &HashSet<u32>,
-    problem: &mut impl FnMut(String, String),
-) {
-    let structure = &md.model_structure;
-    let count = md.model_variables.len() as u32;
-    let lists = [
-        ("Outputs", &structure.outputs),
-        ("Derivatives", &structure.derivatives),
-        ("InitialUnknowns", &structure.initial_unknowns),
-    ];
-    for (list, unknowns) in lists {
-        for unknown in unknowns {
-            for &d in unknown.dependencies.iter().flatten() {
-                if d == 0 || d > count {
-                    problem(
-                        format!("ModelStructure/{list}"),
-                        format!(
-                            "unknown {}: dependency index {d} is outside 1..={count}",
-                            unknown.index
-                        ),
-                    );
-                    continue;
-                }
-                let known = &md.model_variables[d as usize - 1];
-                let common = matches!(known.causality, Causality::Input | Causality::Independent);
-                let allowed = match list {
-                    "InitialUnknowns" => common || effective_initial(known) == Some(Initial::Exact),
-                    _ => common || states.contains(&d) || known.causality == Causality::Parameter,
-                };
-                // A state that is an output may name itself: the output is the state.
-                let itself =
-                    d == unknown.index && (list == "InitialUnknowns" || !states.contains(&d));
-                if !allowed || itself {
-                    problem(
-                        format!("ModelStructure/{list}"),
-                        format!(
-                            "unknown {} depends on {d} (\"{}\"), which is not a known it may depend on",
-                            unknown.index, known.name
-                        ),
-                    );
-                }
-            }
-        }
+        f.warn(S227, at, format!("start {s} is outside [{min:?}, {max:?}]"));
     }
 }

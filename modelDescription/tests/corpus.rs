@@ -91,6 +91,6 @@ fn initial_unknowns_without_the_state_derivatives_are_reported_with_the_section(
     let problems: Vec<String> = md.validate().iter().map(ToString::to_string).collect();
     assert_eq!(
         problems,
-        ["ModelStructure/InitialUnknowns: lists [], FMI 2.0 section 2.2.8 expects [3, 5]"]
+        ["ModelStructure/InitialUnknowns: lists [], expected [3, 5] (FMI 2.0 section 2.2.8)"]
     );
 }
