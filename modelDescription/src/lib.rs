@@ -9,6 +9,8 @@
 //! and [`guid_for`] hashes the interface, so that the GUID changes whenever the interface changes.
 #![forbid(unsafe_code)]
 
+mod any;
+pub mod fmi3_import;
 pub mod problem;
 mod structure;
 mod structure_checks;
@@ -17,6 +19,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+pub use any::{Description, read};
 pub use problem::{Interface, Problem, Severity, Validation};
 pub use structure::{OutputDependencies, default_initial, initial_unknown_indices};
 
