@@ -141,7 +141,8 @@ fn check_derivatives(md: &ModelDescription, me: Severity, f: &mut Findings) -> H
 /// parameter. A parameter does not change in Continuous-Time Mode (a tunable one changes only
 /// where an input would), so the dependency misleads no importer about the structure, and the
 /// Modelica Association's own Reference FMUs declare one (BouncingBall: `der(v)` on `g`, with
-/// `dependenciesKind="constant"`); FMPy and the FMU Compliance Checker accept it too.
+/// `dependenciesKind="constant"`); FMPy and the FMU Compliance Checker accept it too, and FMI
+/// 3.0 (section 2.4.8) names the parameters among the knowns of outputs and derivatives.
 fn check_dependencies(md: &ModelDescription, states: &HashSet<u32>, f: &mut Findings) {
     let structure = &md.model_structure;
     let count = md.model_variables.len() as u32;

@@ -273,7 +273,15 @@ fn check_variables(md: &ModelDescription, f: &mut Findings) {
         }
         match &v.value {
             VariableType::Real(r) => {
-                check_unit(md, r.unit.as_deref(), r.display_unit.as_deref(), &at, f);
+                // A variable without a unit has the unit of its declared type.
+                let inherited = (r.declared_type.as_deref())
+                    .and_then(|d| types.get(d))
+                    .and_then(|kind| match kind {
+                        SimpleTypeKind::Real(t) => t.unit.as_deref(),
+                        _ => None,
+                    });
+                let unit = r.unit.as_deref().or(inherited);
+                check_unit(md, unit, r.display_unit.as_deref(), &at, f);
                 check_range(r.min, r.max, r.start, &at, f);
                 if r.start.is_some_and(|s| !s.is_finite()) {
                     f.warn(S227, &at, "start is not finite");

@@ -34,6 +34,11 @@ fn models(version: &str) -> Vec<(String, String)> {
     models
 }
 
+/// One description breaks the letter of a rule, and is accepted on purpose: BouncingBall's
+/// `der(v)` lists the parameter `g` among its `<Derivatives>` dependencies, where FMI 2.0
+/// section 2.2.8 names only inputs, continuous states and time as knowns. FMI 3.0 (section
+/// 2.4.8) adds the parameters to those knowns; the validator accepts them for FMI 2.0 as well
+/// (see `structure_checks.rs`).
 #[test]
 fn every_fmi2_reference_fmu_validates_without_a_problem() {
     let models = models("fmi2");

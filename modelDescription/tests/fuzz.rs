@@ -126,3 +126,62 @@ proptest! {
         }
     }
 }
+
+/// The FMI 3.0 descriptions of the Reference FMUs (third-party data beside the repository, see
+/// `tests/fmi3_corpus.rs`): the seeds of the FMI 3.0 reader's target.
+fn fmi3_seeds() -> Vec<String> {
+    let folder = std::env::var_os("FMI_CORPUS")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus")
+        })
+        .join("reference-fmus-0.0.41/fmi3");
+    let mut paths: Vec<_> = std::fs::read_dir(&folder)
+        .unwrap_or_else(|e| panic!("{}: {e}", folder.display()))
+        .flatten()
+        .map(|e| e.path().join("modelDescription.xml"))
+        .collect();
+    paths.sort();
+    paths
+        .iter()
+        .map(|p| std::fs::read_to_string(p).unwrap())
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Fuzz target "FMI 3.0 modelDescription XML" (issue 16): mutations of the Reference FMUs'
+    /// FMI 3.0 descriptions never panic the version dispatch, the FMI 3.0 reader (fmi-schema's
+    /// types included) or its validation.
+    #[test]
+    fn fuzz_fmi3_model_description_xml(
+        seed in any::<prop::sample::Index>(),
+        mutations in proptest::collection::vec(mutation(), 1..5),
+    ) {
+        let seeds = fmi3_seeds();
+        let mut bytes = seeds[seed.index(seeds.len())].clone().into_bytes();
+        for m in &mutations {
+            bytes = apply(bytes, m);
+        }
+        let text = String::from_utf8_lossy(&bytes);
+        if let Ok(description) = model_description::read(&text) {
+            let _ = description.validation(None);
+            let _ = description.validation(Some(model_description::Interface::ModelExchange));
+        }
+    }
+}
+
+/// Every prefix of every FMI 3.0 seed (a file cut anywhere, as a truncated archive member would
+/// be) is refused or read without a panic: the element readers of fmi-schema unwrap the next
+/// XML token, which a cut file may not have.
+#[test]
+fn every_prefix_of_an_fmi3_description_reads_without_a_panic() {
+    for seed in fmi3_seeds() {
+        for cut in (0..seed.len()).filter(|&i| seed.is_char_boundary(i)) {
+            if let Ok(description) = model_description::read(&seed[..cut]) {
+                let _ = description.validation(None);
+            }
+        }
+    }
+}

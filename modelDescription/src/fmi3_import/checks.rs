@@ -525,15 +525,20 @@ fn check_causality(v: &Variable, at: &str, f: &mut Findings) {
 }
 
 fn check_type(md: &Fmi3Description, v: &Variable, at: &str, f: &mut Findings) {
+    let declared = v.declared_type();
+    let definition = declared.and_then(|d| type_definitions(md).iter().find(|t| type_name(t) == d));
+    // A variable without a unit has the unit of its declared type.
     let (unit, display_unit) = v.unit();
-    check_unit(md, unit, display_unit, at, f);
-    let Some(declared) = v.declared_type() else {
+    let inherited = match definition {
+        Some(TypeDefinition::Float64(t)) => t.unit.as_deref(),
+        Some(TypeDefinition::Float32(t)) => t.unit.as_deref(),
+        _ => None,
+    };
+    check_unit(md, unit.or(inherited), display_unit, at, f);
+    let Some(declared) = declared else {
         return;
     };
-    match type_definitions(md)
-        .iter()
-        .find(|t| type_name(t) == declared)
-    {
+    match definition {
         None => f.warn(
             S244,
             at,
@@ -577,7 +582,12 @@ fn check_dimensions(
             }
             Dimension::Fixed(n) => size = size.and_then(|s| s.checked_mul(*n)),
             Dimension::Variable(vr) => {
-                size = None;
+                // The size the structural parameter starts with.
+                let start = (by_reference.get(vr))
+                    .filter(|p| p.kind() == VariableKind::UInt64)
+                    .and_then(|p| p.numeric_start())
+                    .and_then(|s| s.first().copied());
+                size = size.zip(start).map(|(s, n)| s.saturating_mul(n as u64));
                 let Some(p) = by_reference.get(vr) else {
                     f.error(
                         S247,
