@@ -1,4 +1,14 @@
-//! FMI 2.0 `modelDescription.xml`: types, writer, reader, GUID and validation.
+//! FMI 2.0 `modelDescription.xml`: types, writer, reader, GUID and validation; FMI 3.0 reading and
+//! validation in [`fmi3_import`], and [`read`], which reads either standard.
+//!
+//! Validation: [`ModelDescription::validation`] and [`fmi3_import::Fmi3Description::validation`]
+//! return a [`Validation`], whose [`Problem`]s are errors (a correct run is impossible: refuse)
+//! or warnings (a rule of the standard broken without harm to a run: report and go on), each
+//! naming the standard and section of its rule; [`Validation::refuses`] with `strict` refuses on
+//! warnings too. [`ModelDescription::validate`] lists all of them, for callers that refuse on any.
+//!
+//! This file is longer than 700 lines because it holds the serde types of the FMI 2.0 schema,
+//! one per element with its documented fields; the checks live in their own modules.
 //!
 //! The types follow the FMI 2.0 standard (section 2.2, "FMI Description Schema"); the doc comments quote
 //! or paraphrase it. One set of serde types serves both directions: [`ModelDescription::to_xml`] writes,
