@@ -271,59 +271,7 @@ fn check_variables(md: &ModelDescription, f: &mut Findings) {
             ),
             _ => {}
         }
-        match &v.value {
-            VariableType::Real(r) => {
-                // A variable without a unit has the unit of its declared type.
-                let inherited = (r.declared_type.as_deref())
-                    .and_then(|d| types.get(d))
-                    .and_then(|kind| match kind {
-                        SimpleTypeKind::Real(t) => t.unit.as_deref(),
-                        _ => None,
-                    });
-                let unit = r.unit.as_deref().or(inherited);
-                check_unit(md, unit, r.display_unit.as_deref(), &at, f);
-                check_range(r.min, r.max, r.start, &at, f);
-                if r.start.is_some_and(|s| !s.is_finite()) {
-                    f.warn(S227, &at, "start is not finite");
-                }
-                if let Some(state) = r.derivative
-                    && (state == 0 || state as usize > count)
-                {
-                    f.error(
-                        S227,
-                        &at,
-                        format!("derivative {state} is outside 1..={count}"),
-                    );
-                }
-            }
-            VariableType::Integer(i) => check_range(
-                i.min.map(f64::from),
-                i.max.map(f64::from),
-                i.start.map(f64::from),
-                &at,
-                f,
-            ),
-            VariableType::Enumeration(e) => {
-                check_range(
-                    e.min.map(f64::from),
-                    e.max.map(f64::from),
-                    e.start.map(f64::from),
-                    &at,
-                    f,
-                );
-                if let (Some(start), Some(SimpleTypeKind::Enumeration(def))) =
-                    (e.start, types.get(e.declared_type.as_str()))
-                    && !def.items.iter().any(|item| item.value == start)
-                {
-                    f.warn(
-                        S227,
-                        &at,
-                        format!("start {start} is not an item of \"{}\"", e.declared_type),
-                    );
-                }
-            }
-            VariableType::Boolean(_) | VariableType::String(_) => {}
-        }
+        check_value(md, v, &types, count, &at, f);
     }
     let independent = (md.model_variables.iter())
         .filter(|v| v.causality == Causality::Independent)
@@ -334,6 +282,70 @@ fn check_variables(md: &ModelDescription, f: &mut Findings) {
             "ModelVariables",
             format!("{independent} variables have causality independent, at most one may"),
         );
+    }
+}
+
+/// The type-specific attributes of a variable: unit, range, start, derivative, items.
+fn check_value(
+    md: &ModelDescription,
+    v: &crate::ScalarVariable,
+    types: &HashMap<&str, &SimpleTypeKind>,
+    count: usize,
+    at: &str,
+    f: &mut Findings,
+) {
+    match &v.value {
+        VariableType::Real(r) => {
+            // A variable without a unit has the unit of its declared type.
+            let inherited = (r.declared_type.as_deref())
+                .and_then(|d| types.get(d))
+                .and_then(|kind| match kind {
+                    SimpleTypeKind::Real(t) => t.unit.as_deref(),
+                    _ => None,
+                });
+            let unit = r.unit.as_deref().or(inherited);
+            check_unit(md, unit, r.display_unit.as_deref(), at, f);
+            check_range(r.min, r.max, r.start, at, f);
+            if r.start.is_some_and(|s| !s.is_finite()) {
+                f.warn(S227, at, "start is not finite");
+            }
+            if let Some(state) = r.derivative
+                && (state == 0 || state as usize > count)
+            {
+                f.error(
+                    S227,
+                    at,
+                    format!("derivative {state} is outside 1..={count}"),
+                );
+            }
+        }
+        VariableType::Integer(i) => check_range(
+            i.min.map(f64::from),
+            i.max.map(f64::from),
+            i.start.map(f64::from),
+            at,
+            f,
+        ),
+        VariableType::Enumeration(e) => {
+            check_range(
+                e.min.map(f64::from),
+                e.max.map(f64::from),
+                e.start.map(f64::from),
+                at,
+                f,
+            );
+            if let (Some(start), Some(SimpleTypeKind::Enumeration(def))) =
+                (e.start, types.get(e.declared_type.as_str()))
+                && !def.items.iter().any(|item| item.value == start)
+            {
+                f.warn(
+                    S227,
+                    at,
+                    format!("start {start} is not an item of \"{}\"", e.declared_type),
+                );
+            }
+        }
+        VariableType::Boolean(_) | VariableType::String(_) => {}
     }
 }
 

@@ -469,59 +469,7 @@ fn check_causality(v: &Variable, at: &str, f: &mut Findings) {
     if v.kind() == VariableKind::Clock && !matches!(causality, C::Input | C::Output | C::Local) {
         f.warn(S247, at, "a Clock must be an input, an output or local");
     }
-    let initial = effective_initial(v);
-    let has_start = v.start_len().is_some();
-    match causality {
-        C::Parameter | C::StructuralParameter if initial != Some(Initial::Exact) => {
-            f.warn(
-                S247,
-                at,
-                format!("a {causality} must have initial=\"exact\""),
-            );
-        }
-        C::CalculatedParameter if initial == Some(Initial::Exact) => {
-            f.warn(
-                S247,
-                at,
-                "a calculatedParameter cannot have initial=\"exact\"",
-            );
-        }
-        C::Independent => {
-            if !v.kind().is_float() {
-                f.warn(
-                    S247,
-                    at,
-                    "the independent variable must be a floating point variable",
-                );
-            }
-            if has_start || v.declared_initial().is_some() {
-                f.warn(
-                    S247,
-                    at,
-                    "the independent variable has neither start nor initial",
-                );
-            }
-        }
-        _ => {}
-    }
-    let needs_start = matches!(initial, Some(Initial::Exact | Initial::Approx))
-        || causality == C::Input
-        || causality == C::StructuralParameter;
-    let clocked = v.clocks().is_some() || v.kind() == VariableKind::Clock;
-    if needs_start && !has_start && !clocked && causality != C::Independent {
-        f.warn(
-            S247,
-            at,
-            "start value is required (initial exact/approx, input or structural parameter)",
-        );
-    }
-    if initial == Some(Initial::Calculated) && has_start {
-        f.warn(
-            S247,
-            at,
-            "start value is not allowed with initial=\"calculated\"",
-        );
-    }
+    check_start(v, at, f);
 }
 
 fn check_type(md: &Fmi3Description, v: &Variable, at: &str, f: &mut Findings) {
@@ -588,48 +536,7 @@ fn check_dimensions(
                     .and_then(|p| p.numeric_start())
                     .and_then(|s| s.first().copied());
                 size = size.zip(start).map(|(s, n)| s.saturating_mul(n as u64));
-                let Some(p) = by_reference.get(vr) else {
-                    f.error(
-                        S247,
-                        at,
-                        format!("Dimension names {vr}, no variable's value reference"),
-                    );
-                    continue;
-                };
-                if p.kind() != VariableKind::UInt64 {
-                    f.error(
-                        S247,
-                        at,
-                        format!(
-                            "Dimension names {vr} (\"{}\"), a {:?}: a size is a UInt64",
-                            p.name(),
-                            p.kind()
-                        ),
-                    );
-                } else if !(p.causality() == Causality::StructuralParameter
-                    || p.variability() == Variability::Constant)
-                {
-                    f.warn(
-                        S247,
-                        at,
-                        format!(
-                            "Dimension names {vr} (\"{}\"), neither a structural parameter nor a constant",
-                            p.name()
-                        ),
-                    );
-                } else if p
-                    .numeric_start()
-                    .is_none_or(|s| s.first().is_none_or(|&x| x <= 0.0))
-                {
-                    f.warn(
-                        S247,
-                        at,
-                        format!(
-                            "Dimension names {vr} (\"{}\"), whose start is not larger than 0",
-                            p.name()
-                        ),
-                    );
-                }
+                check_dimension_reference(*vr, by_reference, at, f);
             }
         }
     }
@@ -641,6 +548,116 @@ fn check_dimensions(
             S247,
             at,
             format!("{count} start values for an array of {size} elements"),
+        );
+    }
+}
+
+/// `initial` and `start` by causality (FMI 3.0 section 2.4.7).
+fn check_start(v: &Variable, at: &str, f: &mut Findings) {
+    use Causality as C;
+    let causality = v.causality();
+    let initial = effective_initial(v);
+    let has_start = v.start_len().is_some();
+    match causality {
+        C::Parameter | C::StructuralParameter if initial != Some(Initial::Exact) => {
+            f.warn(
+                S247,
+                at,
+                format!("a {causality} must have initial=\"exact\""),
+            );
+        }
+        C::CalculatedParameter if initial == Some(Initial::Exact) => {
+            f.warn(
+                S247,
+                at,
+                "a calculatedParameter cannot have initial=\"exact\"",
+            );
+        }
+        C::Independent => {
+            if !v.kind().is_float() {
+                f.warn(
+                    S247,
+                    at,
+                    "the independent variable must be a floating point variable",
+                );
+            }
+            if has_start || v.declared_initial().is_some() {
+                f.warn(
+                    S247,
+                    at,
+                    "the independent variable has neither start nor initial",
+                );
+            }
+        }
+        _ => {}
+    }
+    let needs_start = matches!(initial, Some(Initial::Exact | Initial::Approx))
+        || causality == C::Input
+        || causality == C::StructuralParameter;
+    let clocked = v.clocks().is_some() || v.kind() == VariableKind::Clock;
+    if needs_start && !has_start && !clocked && causality != C::Independent {
+        f.warn(
+            S247,
+            at,
+            "start value is required (initial exact/approx, input or structural parameter)",
+        );
+    }
+    if initial == Some(Initial::Calculated) && has_start {
+        f.warn(
+            S247,
+            at,
+            "start value is not allowed with initial=\"calculated\"",
+        );
+    }
+}
+
+/// A `<Dimension valueReference>`: the UInt64 structural parameter or constant holding a size.
+fn check_dimension_reference(
+    vr: u32,
+    by_reference: &HashMap<u32, &Variable>,
+    at: &str,
+    f: &mut Findings,
+) {
+    let Some(p) = by_reference.get(&vr) else {
+        f.error(
+            S247,
+            at,
+            format!("Dimension names {vr}, no variable's value reference"),
+        );
+        return;
+    };
+    if p.kind() != VariableKind::UInt64 {
+        f.error(
+            S247,
+            at,
+            format!(
+                "Dimension names {vr} (\"{}\"), a {:?}: a size is a UInt64",
+                p.name(),
+                p.kind()
+            ),
+        );
+    } else if !(p.causality() == Causality::StructuralParameter
+        || p.variability() == Variability::Constant)
+    {
+        f.warn(
+            S247,
+            at,
+            format!(
+                "Dimension names {vr} (\"{}\"), neither a structural parameter nor a constant",
+                p.name()
+            ),
+        );
+    } else if p
+        .numeric_start()
+        .is_none_or(|s| s.first().is_none_or(|&x| x <= 0.0))
+    {
+        f.warn(
+            S247,
+            at,
+            format!(
+                "Dimension names {vr} (\"{}\"), whose start is not larger than 0",
+                p.name()
+            ),
         );
     }
 }
