@@ -419,6 +419,16 @@ fn check_value_references(md: &ModelDescription, f: &mut Findings) {
             first.insert(key, v);
             continue;
         };
+        // Legal, but worth a word: an exporter that shares a value reference by mistake makes
+        // two variables read one value (the importer's test FMU "collision" does that).
+        f.warn(
+            S227,
+            format!("variable \"{}\"", v.name),
+            format!(
+                "valueReference {} is used twice for this base type: an alias of \"{}\", one value for both",
+                v.value_reference, alias.name
+            ),
+        );
         let enumeration = |t: &VariableType| matches!(t, VariableType::Enumeration(_));
         if enumeration(&alias.value) != enumeration(&v.value) {
             f.warn(
