@@ -299,7 +299,9 @@ impl Objective {
             .map_err(|error| context(error.into()))?
             .run();
         match &run.stop {
-            Stop::Finished => {}
+            // A component that ends the run early gives signals shorter than the targets: the
+            // comparison below names that.
+            Stop::Finished | Stop::Ended { .. } => {}
             Stop::Discarded { last_good_time, .. } => {
                 return Err(context(Error::System(format!(
                     "the run was discarded at t = {last_good_time}"

@@ -35,6 +35,11 @@ impl Error {
         }
     }
 
+    /// Whether a component ended the simulation itself ([`fmi_import::Error::Terminated`]).
+    pub fn is_terminated(&self) -> bool {
+        matches!(self, Error::Import(fmi_import::Error::Terminated { .. }))
+    }
+
     /// Whether this is an FMU's fmi2Discard (the step was not done; the last good state stands).
     pub fn is_discard(&self) -> bool {
         matches!(self, Error::Import(fmi_import::Error::Discard { .. }))

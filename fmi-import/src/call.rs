@@ -39,9 +39,11 @@ pub enum Fmi2Call {
     GetFmuState,
     SetFmuState,
     FreeFmuState,
+    GetBooleanStatus,
+    GetRealStatus,
 }
 
-const CALLS: [Fmi2Call; 20] = [
+const CALLS: [Fmi2Call; 22] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -62,6 +64,8 @@ const CALLS: [Fmi2Call; 20] = [
     Fmi2Call::GetFmuState,
     Fmi2Call::SetFmuState,
     Fmi2Call::FreeFmuState,
+    Fmi2Call::GetBooleanStatus,
+    Fmi2Call::GetRealStatus,
 ];
 
 impl Fmi2Call {
@@ -88,6 +92,8 @@ impl Fmi2Call {
             Fmi2Call::GetFmuState => "fmi2GetFMUstate",
             Fmi2Call::SetFmuState => "fmi2SetFMUstate",
             Fmi2Call::FreeFmuState => "fmi2FreeFMUstate",
+            Fmi2Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Fmi2Call::GetRealStatus => "fmi2GetRealStatus",
         }
     }
 }

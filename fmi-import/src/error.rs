@@ -49,6 +49,12 @@ pub enum Error {
         function: &'static str,
         message: Option<String>,
     },
+    /// The FMU ended the simulation itself: fmi2DoStep returned fmi2Discard with
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` true (FMI 2.0 section 4.2.3), or fmi3DoStep set
+    /// `terminateSimulation`. Its values at `time` (fmi2LastSuccessfulTime) are valid; a master
+    /// records them and ends the run normally.
+    #[error("{instance} ended the simulation at t = {time}")]
+    Terminated { instance: String, time: f64 },
     /// An FMI call returned fmi2Error, fmi2Fatal, fmi2Pending or an unknown status.
     #[error("{instance}: {function} returned {status}{}", message_suffix(.message))]
     Fmi {

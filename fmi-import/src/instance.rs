@@ -15,6 +15,10 @@ use fmi_sys::fmi2::{
     fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2OK, fmi2Status_fmi2Warning, fmi2String,
     fmi2Type_fmi2CoSimulation,
 };
+use fmi_sys::fmi2::{
+    fmi2Boolean as fmi2_sys_boolean, fmi2StatusKind_fmi2LastSuccessfulTime,
+    fmi2StatusKind_fmi2Terminated,
+};
 
 use super::call::{self, Fmi2Call, list};
 use super::logging::{
@@ -333,7 +337,7 @@ impl Instance {
         no_set_fmu_state_prior: bool,
     ) -> Result<()> {
         self.refuse_if_failed("fmi2DoStep")?;
-        self.call(
+        let result = self.call(
             Fmi2Call::DoStep,
             // SAFETY: valid component, plain values.
             |binding, component| unsafe {
@@ -349,7 +353,53 @@ impl Instance {
                     "currentCommunicationPoint={current_time:?}, communicationStepSize={step_size:?}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior}"
                 )
             },
-        )
+        );
+        match result {
+            Err(Error::Discard { .. }) if self.terminated() => Err(Error::Terminated {
+                instance: self.name.clone(),
+                time: self
+                    .last_successful_time()
+                    .unwrap_or(current_time + step_size),
+            }),
+            other => other,
+        }
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` after a Discard: whether the FMU ended the
+    /// simulation (false when the function is missing or does not answer OK).
+    fn terminated(&mut self) -> bool {
+        if self.fmu.binding.fmi2GetBooleanStatus.is_err() {
+            return false;
+        }
+        let mut value: fmi2_sys_boolean = 0;
+        let out: *mut fmi2_sys_boolean = &mut value;
+        let asked = self.call(
+            Fmi2Call::GetBooleanStatus,
+            // SAFETY: valid component; `out` points to one fmi2Boolean that outlives the call.
+            |binding, component| unsafe {
+                binding.fmi2GetBooleanStatus(component, fmi2StatusKind_fmi2Terminated, out)
+            },
+            || "s=fmi2Terminated".into(),
+        );
+        asked.is_ok() && value != 0
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`, None when missing or not answered OK.
+    fn last_successful_time(&mut self) -> Option<f64> {
+        if self.fmu.binding.fmi2GetRealStatus.is_err() {
+            return None;
+        }
+        let mut value = f64::NAN;
+        let out: *mut f64 = &mut value;
+        let asked = self.call(
+            Fmi2Call::GetRealStatus,
+            // SAFETY: valid component; `out` points to one fmi2Real that outlives the call.
+            |binding, component| unsafe {
+                binding.fmi2GetRealStatus(component, fmi2StatusKind_fmi2LastSuccessfulTime, out)
+            },
+            || "s=fmi2LastSuccessfulTime".into(),
+        );
+        (asked.is_ok() && value.is_finite()).then_some(value)
     }
 
     pub fn get_real(&mut self, references: &[u32], values: &mut [f64]) -> Result<()> {

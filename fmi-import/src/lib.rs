@@ -8,10 +8,11 @@ mod instance;
 pub mod logging;
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 
 use fmi_sys::fmi2::Fmi2Binding;
-use model_description::{BaseType, ModelDescription, ScalarVariable};
+use model_description::{BaseType, Description, Interface, ModelDescription, ScalarVariable, Validation};
 
 pub use archive::{ExtractLimits, TempFolder, remove_temp_root, set_temp_root, temp_root};
 pub use call::{Fmi2Call, set_call_timeout};
@@ -114,28 +115,74 @@ impl std::fmt::Debug for Fmu {
 }
 
 /// Reads and parses `modelDescription.xml` from an extracted FMU folder and applies the
-/// `model-description` validation (value-reference and name collisions, ModelStructure indices, start
-/// values): every problem is listed in one [`Error::Validation`].
+/// `model-description` validation for Co-Simulation: the errors (or, with [`set_strict`], every
+/// problem) are listed in one [`Error::Validation`]; the warnings are logged once per FMU
+/// ([`report_warnings`]).
 pub fn read_model_description(archive_path: &Path, folder: &Path) -> Result<ModelDescription> {
     let description = read_model_description_unchecked(archive_path, folder)?;
-    validated(archive_path, description)
+    checked(
+        archive_path,
+        &description.validation(Some(Interface::CoSimulation)),
+    )?;
+    Ok(description)
 }
 
-fn validated(archive_path: &Path, description: ModelDescription) -> Result<ModelDescription> {
-    let problems = description.validate();
-    if problems.is_empty() {
-        return Ok(description);
+static STRICT: AtomicBool = AtomicBool::new(false);
+
+/// Whether warnings of the validation refuse an FMU too (`pamsim run --strict`); off by default.
+pub fn set_strict(strict: bool) {
+    STRICT.store(strict, Ordering::Relaxed);
+}
+
+/// See [`set_strict`].
+pub fn strict() -> bool {
+    STRICT.load(Ordering::Relaxed)
+}
+
+/// Refuses the FMU named `archive_path` if `validation` refuses it (errors; every problem when
+/// [`strict`]), one line per problem; otherwise logs its warnings once.
+pub fn checked(archive_path: &Path, validation: &Validation) -> Result<()> {
+    let strict = strict();
+    let refusals: Vec<String> = validation
+        .refusals(strict)
+        .map(|p| format!("{}: {p}", p.severity))
+        .collect();
+    if !refusals.is_empty() {
+        return Err(Error::Validation(format!(
+            "{}: modelDescription.xml: {} problem(s):\n  {}",
+            archive_path.display(),
+            refusals.len(),
+            refusals.join("\n  ")
+        )));
     }
-    Err(Error::Validation(format!(
-        "{}: modelDescription.xml: {} problem(s):\n  {}",
-        archive_path.display(),
-        problems.len(),
-        problems
-            .iter()
-            .map(ToString::to_string)
-            .collect::<Vec<_>>()
-            .join("\n  ")
-    )))
+    report_warnings(archive_path, validation);
+    Ok(())
+}
+
+/// Whether the warnings of the FMU at `archive_path` are still to be reported (true once, then
+/// false): `pamsim validate` prints them itself and calls this before it opens the FMU.
+pub fn first_report(archive_path: &Path) -> bool {
+    static REPORTED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+    let mut reported = REPORTED.lock().unwrap_or_else(|e| e.into_inner());
+    if reported.iter().any(|p| p == archive_path) {
+        return false;
+    }
+    reported.push(archive_path.to_path_buf());
+    true
+}
+
+/// Logs the warnings of `validation` (`warning: FMU: location: message (section)`), once per FMU
+/// path for the life of the process: an FMU opened for every run of a sweep is reported once.
+pub fn report_warnings(archive_path: &Path, validation: &Validation) {
+    if validation.warnings().next().is_none() {
+        return;
+    }
+    if !first_report(archive_path) {
+        return;
+    }
+    for problem in validation.warnings() {
+        log::warn!(target: "pamsim::validation", "{}: modelDescription.xml: {problem}", archive_path.display());
+    }
 }
 
 /// Reads and parses `modelDescription.xml` from an extracted FMU folder, without the validation.
@@ -143,6 +190,32 @@ pub fn read_model_description_unchecked(
     archive_path: &Path,
     folder: &Path,
 ) -> Result<ModelDescription> {
+    let xml = read_description_text(archive_path, folder)?;
+    ModelDescription::from_xml(&xml).map_err(|e| Error::ModelDescription {
+        path: archive_path.to_path_buf(),
+        reason: e.to_string(),
+    })
+}
+
+/// Reads `modelDescription.xml` of either standard (FMI 2.0 or 3.0; FMI 1.0 is refused as
+/// "FMI 1.0 is not supported") from an extracted FMU folder, without the validation.
+pub fn read_description_unchecked(archive_path: &Path, folder: &Path) -> Result<Description> {
+    let xml = read_description_text(archive_path, folder)?;
+    model_description::read(&xml).map_err(|e| Error::ModelDescription {
+        path: archive_path.to_path_buf(),
+        reason: e.to_string(),
+    })
+}
+
+/// [`read_description_unchecked`] of an `.fmu` (extracted to a temporary folder, nothing loaded).
+pub fn read_description_from_fmu_unchecked(path: &Path) -> Result<Description> {
+    let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
+    read_description_unchecked(path, dir.path())
+}
+
+/// The text of `modelDescription.xml` in `folder`, at most
+/// [`model_description::MAX_MODEL_DESCRIPTION_BYTES`].
+fn read_description_text(archive_path: &Path, folder: &Path) -> Result<String> {
     let xml_path = folder.join("modelDescription.xml");
     let refuse = |reason: String| Error::ModelDescription {
         path: archive_path.to_path_buf(),
@@ -157,12 +230,7 @@ pub fn read_model_description_unchecked(
             model_description::MAX_MODEL_DESCRIPTION_BYTES
         )));
     }
-    let xml =
-        std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))?;
-    ModelDescription::from_xml(&xml).map_err(|e| Error::ModelDescription {
-        path: archive_path.to_path_buf(),
-        reason: e.to_string(),
-    })
+    std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))
 }
 
 /// Reads the model description of an `.fmu` without loading its library (validated, see

@@ -64,7 +64,10 @@ fn import_code(error: &fmi_import::Error) -> i32 {
         Error::Validation(_) => 3,
         Error::Io { .. } | Error::Archive { .. } => 4,
         Error::ModelDescription { .. } | Error::Library { .. } => 5,
-        Error::Discard { .. } | Error::Fmi { .. } | Error::Unsupported { .. } => 1,
+        Error::Discard { .. }
+        | Error::Terminated { .. }
+        | Error::Fmi { .. }
+        | Error::Unsupported { .. } => 1,
     }
 }
 

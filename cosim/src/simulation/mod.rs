@@ -62,6 +62,10 @@ pub struct RunOptions {
 #[derive(Debug)]
 pub enum Stop {
     Finished,
+    /// A component ended the simulation itself (FMI 2.0: fmi2Discard with fmi2Terminated; FMI
+    /// 3.0: terminateSimulation) at `time`: the step was recorded, every component terminated.
+    /// A normal end, like [`Stop::Finished`].
+    Ended { component: String, time: f64 },
     /// A component returned fmi2Discard: stopped cleanly; `last_good_time` is the time of the last row.
     Discarded {
         component: String,
@@ -84,6 +88,9 @@ impl Stop {
     pub fn describe(&self) -> String {
         match self {
             Stop::Finished => "finished".into(),
+            Stop::Ended { component, time } => {
+                format!("ended by {component} at t = {time} (the FMU ended the simulation)")
+            }
             Stop::Discarded {
                 component,
                 last_good_time,
@@ -105,8 +112,17 @@ impl Stop {
         }
     }
 
+    /// Finished, or ended by a component: the run went as it should.
+    pub fn is_normal(&self) -> bool {
+        matches!(self, Stop::Finished | Stop::Ended { .. })
+    }
+
     fn from_error(error: Error, last_good_time: f64) -> Stop {
         match error {
+            Error::Import(fmi_import::Error::Terminated { instance, time }) => Stop::Ended {
+                component: instance,
+                time,
+            },
             Error::Import(fmi_import::Error::Discard {
                 instance, message, ..
             }) => Stop::Discarded {
@@ -158,6 +174,8 @@ impl RunResult {
 enum Phase {
     Instantiated,
     StepMode,
+    /// A component ended the simulation: only terminate() (and reset()) are left.
+    Ended,
     Terminated,
     Failed,
 }
@@ -416,6 +434,7 @@ impl Simulation {
             carried: vec![0.0; slots],
             table: options.inputs.clone(),
             start,
+            ended: None,
         };
         Ok(Simulation {
             network,
@@ -514,6 +533,9 @@ impl Simulation {
             self.phase,
             match phase {
                 Phase::Instantiated => ": call reset() first",
+                Phase::StepMode if self.phase == Phase::Ended => {
+                    ": a component ended the simulation"
+                }
                 Phase::StepMode => ": call initialize() first",
                 _ => "",
             }
@@ -555,6 +577,16 @@ impl Simulation {
         self.time = self
             .algorithm
             .time_after(self.grid(), self.time, self.steps);
+        if let Some((instance, time)) = self.network.ended() {
+            // As FMPy's simulate_fmu: the row at the FMU's last successful time.
+            self.time = self.time.min(time);
+            self.phase = Phase::Ended;
+            return Err(fmi_import::Error::Terminated {
+                instance,
+                time: self.time,
+            }
+            .into());
+        }
         Ok(())
     }
 
@@ -620,7 +652,14 @@ impl Simulation {
             if interrupt::requested() {
                 return Err(Error::Interrupted);
             }
-            self.step()?;
+            match self.step() {
+                Err(ended) if ended.is_terminated() => {
+                    // The step a component ended the run with is recorded, then the run ends.
+                    self.observe(observers, true)?;
+                    return Err(ended);
+                }
+                other => other?,
+            }
             self.observe(observers, self.steps.is_multiple_of(decimation))?;
         }
         Ok(())
@@ -680,20 +719,20 @@ impl Simulation {
             Ok(()) => Stop::Finished,
             Err(error) => Stop::from_error(error, self.time),
         };
-        if matches!(stop, Stop::Finished)
+        if stop.is_normal()
             && let Err(error) = self.record_last(observers)
         {
             stop = Stop::from_error(error, self.time);
         }
-        if self.phase == Phase::StepMode
+        if matches!(self.phase, Phase::StepMode | Phase::Ended)
             && let Err(error) = self.terminate()
-            && matches!(stop, Stop::Finished)
+            && stop.is_normal()
         {
             stop = Stop::from_error(error, self.time);
         }
         for observer in observers.iter_mut() {
             if let Err(error) = observer.finish(&stop)
-                && matches!(stop, Stop::Finished)
+                && stop.is_normal()
             {
                 stop = Stop::from_error(error, self.time);
             }

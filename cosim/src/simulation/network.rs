@@ -178,6 +178,8 @@ pub struct Network {
     pub(crate) carried: Vec<f64>,
     pub(crate) table: Option<InputTable>,
     pub(crate) start: f64,
+    /// The first component that ended the simulation in this step (its name, its last time).
+    pub(crate) ended: Option<(String, f64)>,
 }
 
 impl std::fmt::Debug for Network {
@@ -236,9 +238,22 @@ impl Network {
         self.nodes[component].write_inputs(slots, self.table.as_ref(), time)
     }
 
-    /// fmi2DoStep(time, step, noSetFMUStatePriorToCurrentPoint = true).
+    /// fmi2DoStep(time, step, noSetFMUStatePriorToCurrentPoint = true). A component that ends
+    /// the simulation (fmi2Terminated) has done its step: it is noted in [`Network::ended`] and
+    /// the step goes on for the others, so the row after it holds every component's values.
     pub fn do_step(&mut self, component: usize, time: f64, step: f64) -> Result<()> {
-        Ok(self.nodes[component].instance.do_step(time, step, true)?)
+        match self.nodes[component].instance.do_step(time, step, true) {
+            Err(fmi_import::Error::Terminated { instance, time }) => {
+                self.ended.get_or_insert((instance, time));
+                Ok(())
+            }
+            other => Ok(other?),
+        }
+    }
+
+    /// The component that ended the simulation in the last step, with its time (taken: once).
+    pub fn ended(&mut self) -> Option<(String, f64)> {
+        self.ended.take()
     }
 
     /// Reads the component's outputs into the output buffer.

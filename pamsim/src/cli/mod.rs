@@ -25,7 +25,7 @@ use cosim::sweep::{
     Shard, SweepOptions, SweepParameter, merge_summaries, run_csv_name, run_sweep_with, shard_line,
     summary_header, summary_line, sweep_fingerprint,
 };
-use fmi_import::{Fmu, read_model_description_from_fmu};
+use fmi_import::Fmu;
 use ssp::{SspWriter, SystemFile};
 
 use crate::error::{Error, Result, cosim_exit_code, exit_code};
@@ -59,8 +59,14 @@ pub enum Command {
     /// Show what an FMU is: model, capabilities, default experiment, variables (like `fmpy info`).
     Info { fmu: PathBuf },
     /// Check an FMU's archive, model description and library, or an SSP system (its SSP rules and
-    /// each component FMU); exit 3 if a problem is found.
-    Validate { fmu: PathBuf },
+    /// each component FMU): errors and warnings, each naming its rule and section; exit 3 on an
+    /// error.
+    Validate {
+        fmu: PathBuf,
+        /// Refuse (exit 3) on warnings too.
+        #[arg(long)]
+        strict: bool,
+    },
     /// Run a system (.ssp, .ssd or a single .fmu).
     Run {
         system: PathBuf,
@@ -211,6 +217,10 @@ pub struct RunArgs {
     /// of exit 1).
     #[arg(long)]
     pub accept_discard: bool,
+    /// Refuse an FMU whose model description breaks any rule of the standard (warnings too), not
+    /// only those that make a correct run impossible.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 fn key_value(text: &str) -> Result<(String, String)> {
@@ -283,7 +293,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
 fn run_command(command: Command) -> Result<i32> {
     match command {
         Command::Info { fmu } => info::command(&fmu),
-        Command::Validate { fmu } => validate::command(&fmu),
+        Command::Validate { fmu, strict } => validate::command(&fmu, strict),
         Command::Run {
             system,
             run,

@@ -4,6 +4,8 @@ use super::*;
 
 impl RunArgs {
     pub(super) fn options(&self, params: &[String]) -> Result<RunOptions> {
+        // Every FMU this process opens from here on: refused on warnings too with --strict.
+        fmi_import::set_strict(self.strict);
         Ok(RunOptions {
             algorithm: match self.algorithm {
                 AlgorithmArg::Jacobi => AlgorithmKind::Jacobi,
@@ -214,6 +216,10 @@ fn report_outcome(outcome: &Outcome, accept_discard: bool) -> Result<i32> {
     }
     match &outcome.stop {
         Stop::Finished => Ok(0),
+        Stop::Ended { .. } => {
+            eprintln!("{}", stop_text(&outcome.stop));
+            Ok(0)
+        }
         Stop::Discarded { .. } if accept_discard => {
             eprintln!(
                 "warning: {} (accepted: --accept-discard)",

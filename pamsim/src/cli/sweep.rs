@@ -79,7 +79,7 @@ fn sweep_command(args: SweepArgs) -> Result<i32> {
         match &run.outcome {
             Ok(outcome) => {
                 match &outcome.stop {
-                    Stop::Finished => {}
+                    Stop::Finished | Stop::Ended { .. } => {}
                     Stop::Discarded { .. } if args.run.accept_discard => {}
                     Stop::Interrupted { .. } => interrupted = true,
                     _ => failed += 1,

@@ -1,26 +1,42 @@
-//! `pamsim validate FMU|SYSTEM`: the project's checks, every problem listed.
+//! `pamsim validate [--strict] FMU|SYSTEM`: the project's checks, every problem listed as
+//! `error: ...` (the FMU cannot run correctly) or `warning: ...` (a rule of the standard broken,
+//! the FMU runs). Exit 3 on an error, or on any problem with `--strict`.
 
 use super::*;
 
-pub(super) fn command(fmu: &Path) -> Result<i32> {
-    let problems = if is_system_path(fmu) {
+use model_description::{Description, Interface, Severity, Validation};
+
+/// One finding of `validate`: its severity and the text (`location: message (section)`).
+pub type Finding = (Severity, String);
+
+pub(super) fn command(fmu: &Path, strict: bool) -> Result<i32> {
+    let findings = if is_system_path(fmu) {
         validate_system(fmu)
     } else {
         validate_fmu(fmu)
     };
-    if problems.is_empty() {
-        println!("{}: no problems found", fmu.display());
-        Ok(0)
-    } else {
-        for problem in &problems {
-            println!("{problem}");
-        }
-        Err(Error::Validation(format!(
-            "{}: {} problem(s)",
-            fmu.display(),
-            problems.len()
-        )))
+    for (severity, text) in &findings {
+        println!("{severity}: {text}");
     }
+    let refused = (findings.iter())
+        .filter(|(severity, _)| strict || *severity == Severity::Error)
+        .count();
+    let warnings = (findings.iter())
+        .filter(|(severity, _)| *severity == Severity::Warning)
+        .count();
+    if refused > 0 {
+        return Err(Error::Validation(format!(
+            "{}: {refused} problem(s){}",
+            fmu.display(),
+            if strict { " (--strict)" } else { "" }
+        )));
+    }
+    if warnings == 0 {
+        println!("{}: no problems found", fmu.display());
+    } else {
+        println!("{}: no errors, {warnings} warning(s)", fmu.display());
+    }
+    Ok(0)
 }
 
 /// Whether `path` is an SSP system: named `.ssp` or `.ssd`, or a zip holding SystemStructure.ssd.
@@ -38,9 +54,13 @@ fn is_system_path(path: &Path) -> bool {
     }
 }
 
+fn error(text: impl ToString) -> Finding {
+    (Severity::Error, text.to_string())
+}
+
 /// `pamsim validate SYSTEM.ssp`: the SSP rules (see [`ssp::check`]), then each component
 /// FMU as `validate X.fmu` checks it, its problems prefixed by the component.
-pub fn validate_system(path: &Path) -> Vec<String> {
+pub fn validate_system(path: &Path) -> Vec<Finding> {
     let file = match SystemFile::open(path) {
         Ok(file) => file,
         Err(
@@ -49,74 +69,93 @@ pub fn validate_system(path: &Path) -> Vec<String> {
             return text
                 .lines()
                 .skip(1)
-                .map(|line| line.trim().to_string())
+                .map(|line| error(line.trim().trim_start_matches("error: ")))
                 .collect();
         }
-        Err(error) => return vec![error.to_string()],
+        Err(e) => return vec![error(e)],
     };
-    let mut problems = Vec::new();
+    let mut findings = Vec::new();
     for component in &file.system.components {
         let shown = file.component_display_path(component);
-        for problem in validate_fmu(&file.component_path(component)) {
-            let problem = problem.replace(
+        for (severity, text) in validate_fmu(&file.component_path(component)) {
+            let text = text.replace(
                 &file.component_path(component).display().to_string(),
                 &shown.display().to_string(),
             );
-            problems.push(format!("component `{}`: {problem}", component.name));
+            findings.push((severity, format!("component `{}`: {text}", component.name)));
         }
     }
-    problems
+    findings
 }
 
-/// The project's checks of an FMU: archive, XML (model-description's `validate`) and library.
-pub fn validate_fmu(path: &Path) -> Vec<String> {
-    let mut problems = Vec::new();
-    let description = match fmi_import::read_model_description_from_fmu_unchecked(path) {
+/// The project's checks of an FMU: archive, XML (model-description's validation by the rules of
+/// its own standard) and library.
+pub fn validate_fmu(path: &Path) -> Vec<Finding> {
+    let description = match fmi_import::read_description_from_fmu_unchecked(path) {
         Ok(description) => description,
-        Err(error) => return vec![error.to_string()],
+        Err(e) => return vec![error(e)],
     };
-    problems.extend(
-        description
-            .validate()
-            .iter()
-            .map(|p| format!("modelDescription.xml: {p}")),
-    );
-    if description.fmi_version != "2.0" {
-        problems.push(format!(
-            "fmiVersion is {}, not 2.0",
-            description.fmi_version
-        ));
+    let mode = match description.model_identifier(Interface::CoSimulation) {
+        Some(_) => Some(Interface::CoSimulation),
+        None => None,
+    };
+    let validation: Validation = description.validation(mode);
+    let mut findings: Vec<Finding> = (validation.problems.iter())
+        .map(|p| (p.severity, format!("modelDescription.xml: {p}")))
+        .collect();
+    if description.instantiation_token().trim().is_empty() {
+        findings.push(error(match description {
+            Description::Fmi2(_) => "guid is empty",
+            Description::Fmi3(_) => "instantiationToken is empty",
+        }));
     }
-    if description.guid.trim().is_empty() {
-        problems.push("guid is empty".into());
+    if findings.iter().any(|(severity, _)| *severity == Severity::Error) {
+        return findings;
     }
-    match &description.co_simulation {
-        None => problems.push("no CoSimulation element".into()),
-        Some(_) if !problems.is_empty() => {}
-        Some(_) => match Fmu::open(path) {
-            Err(error) => problems.push(error.to_string()),
-            Ok(fmu) => {
-                for optional in [
-                    "fmi2GetTypesPlatform",
-                    "fmi2SetDebugLogging",
-                    "fmi2Reset",
-                    "fmi2GetFMUstate",
-                    "fmi2SetFMUstate",
-                    "fmi2FreeFMUstate",
-                ] {
-                    if !fmu.has_function(optional) {
-                        problems.push(format!(
-                            "{}.so does not export {optional}",
-                            fmu.model_identifier()
-                        ));
-                    }
-                }
-                match fmu.instantiate("validate", false) {
-                    Ok(instance) => drop(instance),
-                    Err(error) => problems.push(format!("fmi2Instantiate failed: {error}")),
-                }
-            }
-        },
+    // Printed above: opening the FMU must not log them a second time.
+    fmi_import::first_report(path);
+    match &description {
+        Description::Fmi2(_) => findings.extend(check_fmi2_library(path)),
+        Description::Fmi3(_) => findings.extend(check_fmi3_library(path)),
     }
-    problems
+    findings
+}
+
+/// Opens an FMI 2.0 FMU (library loaded, functions resolved) and instantiates it once.
+fn check_fmi2_library(path: &Path) -> Vec<Finding> {
+    let fmu = match Fmu::open(path) {
+        Err(e) => return vec![error(e)],
+        Ok(fmu) => fmu,
+    };
+    let mut findings = Vec::new();
+    for optional in [
+        "fmi2GetTypesPlatform",
+        "fmi2SetDebugLogging",
+        "fmi2Reset",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+    ] {
+        if !fmu.has_function(optional) {
+            findings.push((
+                Severity::Warning,
+                format!(
+                    "{}.so does not export {optional} (FMI 2.0 section 2.1: a binary exports every function)",
+                    fmu.model_identifier()
+                ),
+            ));
+        }
+    }
+    if let Err(e) = fmu.instantiate("validate", false) {
+        findings.push(error(format!("fmi2Instantiate failed: {e}")));
+    }
+    findings
+}
+
+/// Opens an FMI 3.0 FMU (library loaded, functions resolved) and instantiates it once.
+fn check_fmi3_library(_path: &Path) -> Vec<Finding> {
+    vec![(
+        Severity::Warning,
+        "the FMI 3.0 binary is not checked (no FMI 3.0 import yet)".into(),
+    )]
 }

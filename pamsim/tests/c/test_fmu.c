@@ -10,6 +10,9 @@
  *   NOSTATE      feedthrough of one Real (vr 1->2) with canGetAndSetFMUstate="false"
  *   INTEGRATOR   y' = u by explicit Euler: parameter x0 (vr 1), input u (vr 2), output y (vr 3)
  *   GAIN         y = k * u with direct feedthrough: parameter k (vr 1), input u (vr 2), output y (vr 3)
+ *   STAIR        a test double of the Reference FMU Stair: Integer output `counter` (vr 1) starts at 1
+ *                and counts up at t = 1, 2, ...; the step that makes it 10 (t = 9) is done, then
+ *                doStep returns fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) is true
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -109,6 +112,23 @@ static fmi2Status model_step(Instance *m, double t, double h) { (void)t; m->r[3]
 static void model_start(Instance *m) { m->r[1] = 1.0; m->r[2] = 0.0; }
 static void model_calculate(Instance *m) { m->r[3] = m->r[1] * m->r[2]; }
 static fmi2Status model_step(Instance *m, double t, double h) { (void)t; (void)h; model_calculate(m); return fmi2OK; }
+#elif defined(MODEL_STAIR)
+#define GUID "{pamsim-test-stair}"
+/* r[15]: the next time the counter counts; b[15]: the simulation is terminated. */
+static void model_start(Instance *m) { m->i[1] = 1; m->r[15] = 1.0; m->b[15] = 0; }
+static void model_calculate(Instance *m) { (void)m; }
+static fmi2Status model_step(Instance *m, double t, double h) {
+    double end = t + h;
+    while (m->i[1] < 10 && m->r[15] <= end + 1e-9 * (1.0 + end)) { m->i[1]++; m->r[15] += 1.0; }
+    if (m->i[1] >= 10) {
+        m->b[15] = 1;
+        m->time = end;
+        LOG(m, fmi2Discard, "logStatusDiscard", "counter reached 10 at t=%g: the simulation ends", end);
+        return fmi2Discard;
+    }
+    return fmi2OK;
+}
+#define MODEL_TERMINATED(m) ((m)->b[15])
 #elif defined(MODEL_SLEEP)
 #define GUID "{pamsim-test-sleep}"
 /* A hung FMU: doStep never returns once t reaches hang_at (vr 1). */
@@ -277,5 +297,10 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *v) { (void)c; (void)s; (void)v; return fmi2Discard; }
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *v) { Instance *m = c; if (s == fmi2LastSuccessfulTime) { *v = m->time; return fmi2OK; } return fmi2Discard; }
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer *v) { (void)c; (void)s; (void)v; return fmi2Discard; }
-fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *v) { (void)c; (void)s; (void)v; return fmi2Discard; }
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean *v) {
+#ifdef MODEL_TERMINATED
+    if (s == fmi2Terminated) { *v = MODEL_TERMINATED((Instance *)c); return fmi2OK; }
+#endif
+    (void)c; (void)s; (void)v; return fmi2Discard;
+}
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String *v) { (void)c; (void)s; (void)v; return fmi2Discard; }

@@ -4,7 +4,7 @@ use std::process::Command;
 
 use crate::support::{out_dir, test_fmu};
 
-fn pamsim(args: &[&str]) -> (i32, String, String) {
+pub(crate) fn pamsim(args: &[&str]) -> (i32, String, String) {
     let output = Command::new(env!("CARGO_BIN_EXE_pamsim"))
         .args(args)
         .output()
@@ -17,7 +17,7 @@ fn pamsim(args: &[&str]) -> (i32, String, String) {
 }
 
 /// `pamsim ssp create SSP --fmu NAME=<test FMU MODEL>... REST...`, for `(NAME, MODEL)` pairs.
-fn ssp_create(
+pub(crate) fn ssp_create(
     ssp: &std::path::Path,
     fmus: &[(&str, &str)],
     rest: &[&str],

@@ -8,6 +8,7 @@ mod calibrate;
 mod cli;
 mod demo;
 mod dependencies;
+mod ending;
 mod fmus;
 mod hardening;
 mod omsimulator;
