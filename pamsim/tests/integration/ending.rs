@@ -18,7 +18,9 @@ fn corpus() -> PathBuf {
 fn rows(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(str::to_string).collect();
+    let header = (lines.next().unwrap().split(','))
+        .map(|h| h.trim_matches('"').to_string())
+        .collect();
     let rows = lines
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
         .collect();
