@@ -41,9 +41,18 @@ pub enum Fmi2Call {
     FreeFmuState,
     GetBooleanStatus,
     GetRealStatus,
+    /// FMI 3.0 calls (the watchdog names them too).
+    Fmi3Instantiate,
+    Fmi3FreeInstance,
+    Fmi3EnterInitializationMode,
+    Fmi3ExitInitializationMode,
+    Fmi3DoStep,
+    Fmi3Terminate,
+    Fmi3Get,
+    Fmi3Set,
 }
 
-const CALLS: [Fmi2Call; 22] = [
+const CALLS: [Fmi2Call; 30] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -66,6 +75,14 @@ const CALLS: [Fmi2Call; 22] = [
     Fmi2Call::FreeFmuState,
     Fmi2Call::GetBooleanStatus,
     Fmi2Call::GetRealStatus,
+    Fmi2Call::Fmi3Instantiate,
+    Fmi2Call::Fmi3FreeInstance,
+    Fmi2Call::Fmi3EnterInitializationMode,
+    Fmi2Call::Fmi3ExitInitializationMode,
+    Fmi2Call::Fmi3DoStep,
+    Fmi2Call::Fmi3Terminate,
+    Fmi2Call::Fmi3Get,
+    Fmi2Call::Fmi3Set,
 ];
 
 impl Fmi2Call {
@@ -94,6 +111,14 @@ impl Fmi2Call {
             Fmi2Call::FreeFmuState => "fmi2FreeFMUstate",
             Fmi2Call::GetBooleanStatus => "fmi2GetBooleanStatus",
             Fmi2Call::GetRealStatus => "fmi2GetRealStatus",
+            Fmi2Call::Fmi3Instantiate => "fmi3InstantiateCoSimulation",
+            Fmi2Call::Fmi3FreeInstance => "fmi3FreeInstance",
+            Fmi2Call::Fmi3EnterInitializationMode => "fmi3EnterInitializationMode",
+            Fmi2Call::Fmi3ExitInitializationMode => "fmi3ExitInitializationMode",
+            Fmi2Call::Fmi3DoStep => "fmi3DoStep",
+            Fmi2Call::Fmi3Terminate => "fmi3Terminate",
+            Fmi2Call::Fmi3Get => "fmi3Get*",
+            Fmi2Call::Fmi3Set => "fmi3Set*",
         }
     }
 }

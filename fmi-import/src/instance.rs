@@ -30,6 +30,45 @@ use crate::Status;
 use crate::{Error, Result};
 use model_description::BaseType;
 
+/// The get/set pairs whose C buffers are plain arrays of one type (fmi2Real, fmi2Integer and
+/// fmi2Boolean as `int`): one shape, generated from a table (`get set type: C-get C-set calls`).
+macro_rules! typed_access {
+    ($($vis:vis $get:ident $set:ident $t:ty: $cget:ident $cset:ident $call_get:ident $call_set:ident;)*) => {$(
+        #[doc = concat!("`", stringify!($cget), "`: one value per value reference.")]
+        $vis fn $get(&mut self, references: &[u32], values: &mut [$t]) -> Result<()> {
+            assert_eq!(references.len(), values.len(), "one value per value reference");
+            if references.is_empty() {
+                return Ok(());
+            }
+            let out = values.as_mut_ptr();
+            self.call(
+                Fmi2Call::$call_get,
+                // SAFETY: both buffers hold `references.len()` elements.
+                |binding, component| unsafe {
+                    binding.$cget(component, references.as_ptr(), references.len(), out)
+                },
+                || format!("vr={}, value={}", list(references), list(values)),
+            )
+        }
+
+        #[doc = concat!("`", stringify!($cset), "`: one value per value reference.")]
+        $vis fn $set(&mut self, references: &[u32], values: &[$t]) -> Result<()> {
+            assert_eq!(references.len(), values.len(), "one value per value reference");
+            if references.is_empty() {
+                return Ok(());
+            }
+            self.call(
+                Fmi2Call::$call_set,
+                // SAFETY: both buffers hold `references.len()` elements and are only read.
+                |binding, component| unsafe {
+                    binding.$cset(component, references.as_ptr(), references.len(), values.as_ptr())
+                },
+                || format!("vr={}, value={}", list(references), list(values)),
+            )
+        }
+    )*};
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
     Instantiated,
@@ -402,142 +441,26 @@ impl Instance {
         (asked.is_ok() && value.is_finite()).then_some(value)
     }
 
-    pub fn get_real(&mut self, references: &[u32], values: &mut [f64]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        let out = values.as_mut_ptr();
-        self.call(
-            Fmi2Call::GetReal,
-            // SAFETY: both buffers hold `references.len()` elements.
-            |binding, component| unsafe {
-                binding.fmi2GetReal(component, references.as_ptr(), references.len(), out)
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
+    typed_access! {
+        pub get_real set_real f64: fmi2GetReal fmi2SetReal GetReal SetReal;
+        pub get_integer set_integer i32: fmi2GetInteger fmi2SetInteger GetInteger SetInteger;
+        get_boolean_raw set_boolean_raw i32: fmi2GetBoolean fmi2SetBoolean GetBoolean SetBoolean;
     }
 
-    pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        self.call(
-            Fmi2Call::SetReal,
-            // SAFETY: both buffers hold `references.len()` elements and are only read.
-            |binding, component| unsafe {
-                binding.fmi2SetReal(
-                    component,
-                    references.as_ptr(),
-                    references.len(),
-                    values.as_ptr(),
-                )
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
-    }
-
-    pub fn get_integer(&mut self, references: &[u32], values: &mut [i32]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        let out = values.as_mut_ptr();
-        self.call(
-            Fmi2Call::GetInteger,
-            // SAFETY: both buffers hold `references.len()` elements.
-            |binding, component| unsafe {
-                binding.fmi2GetInteger(component, references.as_ptr(), references.len(), out)
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
-    }
-
-    pub fn set_integer(&mut self, references: &[u32], values: &[i32]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        self.call(
-            Fmi2Call::SetInteger,
-            // SAFETY: both buffers hold `references.len()` elements and are only read.
-            |binding, component| unsafe {
-                binding.fmi2SetInteger(
-                    component,
-                    references.as_ptr(),
-                    references.len(),
-                    values.as_ptr(),
-                )
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
-    }
-
+    /// fmi2GetBoolean, as Rust `bool`s.
     pub fn get_boolean(&mut self, references: &[u32], values: &mut [bool]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        let mut raw = vec![0i32; references.len()];
-        let out = raw.as_mut_ptr();
-        self.call(
-            Fmi2Call::GetBoolean,
-            // SAFETY: both buffers hold `references.len()` elements.
-            |binding, component| unsafe {
-                binding.fmi2GetBoolean(component, references.as_ptr(), references.len(), out)
-            },
-            || format!("vr={}, value={}", list(references), list(&raw)),
-        )?;
+        let mut raw = vec![0i32; values.len()];
+        self.get_boolean_raw(references, &mut raw)?;
         for (value, raw) in values.iter_mut().zip(raw) {
             *value = raw != 0;
         }
         Ok(())
     }
 
+    /// fmi2SetBoolean, from Rust `bool`s.
     pub fn set_boolean(&mut self, references: &[u32], values: &[bool]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
         let raw: Vec<i32> = values.iter().map(|v| i32::from(*v)).collect();
-        self.call(
-            Fmi2Call::SetBoolean,
-            // SAFETY: both buffers hold `references.len()` elements and are only read.
-            |binding, component| unsafe {
-                binding.fmi2SetBoolean(
-                    component,
-                    references.as_ptr(),
-                    references.len(),
-                    raw.as_ptr(),
-                )
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
+        self.set_boolean_raw(references, &raw)
     }
 
     pub fn get_string(&mut self, references: &[u32]) -> Result<Vec<String>> {

@@ -4,6 +4,7 @@
 pub mod archive;
 mod call;
 pub mod error;
+pub mod fmi3;
 mod instance;
 pub mod logging;
 
@@ -17,6 +18,7 @@ use model_description::{BaseType, Description, Interface, ModelDescription, Scal
 pub use archive::{ExtractLimits, TempFolder, remove_temp_root, set_temp_root, temp_root};
 pub use call::{Fmi2Call, set_call_timeout};
 pub use error::{Error, Result, Status};
+pub use fmi3::{Fmu3, Instance3};
 pub use instance::{FmuState, Instance};
 pub use logging::warning_count;
 

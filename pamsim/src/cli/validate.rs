@@ -152,10 +152,14 @@ fn check_fmi2_library(path: &Path) -> Vec<Finding> {
     findings
 }
 
-/// Opens an FMI 3.0 FMU (library loaded, functions resolved) and instantiates it once.
-fn check_fmi3_library(_path: &Path) -> Vec<Finding> {
-    vec![(
-        Severity::Warning,
-        "the FMI 3.0 binary is not checked (no FMI 3.0 import yet)".into(),
-    )]
+/// Opens an FMI 3.0 FMU (platform binary checked and loaded, functions resolved) and
+/// instantiates it once.
+fn check_fmi3_library(path: &Path) -> Vec<Finding> {
+    match fmi_import::Fmu3::open(path).and_then(|fmu| fmu.instantiate("validate", false)) {
+        Ok(instance) => {
+            drop(instance);
+            Vec::new()
+        }
+        Err(e) => vec![error(e)],
+    }
 }
