@@ -198,10 +198,13 @@ pub fn interface_problems(
         let Some(description) = description else {
             continue;
         };
-        for problem in description.validate() {
+        // Errors refuse the system (every problem with --strict); the warnings are printed once
+        // when the component's FMU is opened.
+        let validation = description.validation(Some(model_description::Interface::CoSimulation));
+        for problem in validation.refusals(fmi_import::strict()) {
             problems.push(format!(
-                "component `{}` ({}): modelDescription.xml: {problem}",
-                component.name, component.source
+                "component `{}` ({}): modelDescription.xml: {}: {problem}",
+                component.name, component.source, problem.severity
             ));
         }
         for connector in &component.connectors {
