@@ -13,7 +13,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use fmi_sys::fmi2::Fmi2Binding;
-use model_description::{BaseType, Description, Interface, ModelDescription, ScalarVariable, Validation};
+use model_description::{
+    BaseType, Description, Interface, ModelDescription, ScalarVariable, Validation,
+};
 
 pub use archive::{ExtractLimits, TempFolder, remove_temp_root, set_temp_root, temp_root};
 pub use call::{Fmi2Call, set_call_timeout};

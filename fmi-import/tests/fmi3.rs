@@ -15,7 +15,9 @@ fn here() -> PathBuf {
 fn corpus() -> PathBuf {
     std::env::var_os("PAMSIM_FMI_CORPUS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus"))
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus")
+        })
 }
 
 /// The stair3 FMU with `edit` applied to its description, in a folder of the test's own.
@@ -37,7 +39,8 @@ fn stair3(name: &str, edit: impl Fn(String) -> String) -> PathBuf {
     let options = zip::write::SimpleFileOptions::default();
     zip.start_file("modelDescription.xml", options).unwrap();
     zip.write_all(xml.as_bytes()).unwrap();
-    zip.start_file("binaries/x86_64-linux/stair3.so", options).unwrap();
+    zip.start_file("binaries/x86_64-linux/stair3.so", options)
+        .unwrap();
     zip.write_all(&std::fs::read(&library).unwrap()).unwrap();
     zip.finish().unwrap();
     fmu
@@ -59,7 +62,9 @@ fn run(fmu: &Path, gain: f64) -> Vec<(f64, i32, f64)> {
     let fmu = Fmu3::open(fmu).unwrap();
     let mut instance = fmu.instantiate("stair", false).unwrap();
     instance.set_float64(&[2], &[gain]).unwrap();
-    instance.enter_initialization_mode(None, 0.0, Some(10.0)).unwrap();
+    instance
+        .enter_initialization_mode(None, 0.0, Some(10.0))
+        .unwrap();
     instance.exit_initialization_mode().unwrap();
     let mut rows = Vec::new();
     let row = |instance: &mut fmi_import::Instance3, time: f64| {
@@ -74,7 +79,10 @@ fn run(fmu: &Path, gain: f64) -> Vec<(f64, i32, f64)> {
         let next = step as f64 * 0.2;
         match instance.do_step(time, next - time, true) {
             Ok(()) => time = next,
-            Err(Error::Terminated { instance: name, time: at }) => {
+            Err(Error::Terminated {
+                instance: name,
+                time: at,
+            }) => {
                 assert_eq!(name, "stair");
                 rows.push(row(&mut instance, at));
                 instance.terminate().unwrap();
@@ -97,17 +105,26 @@ fn stair3_ends_the_run_at_9_as_the_reference_fmu() {
     for ((t, counter, scaled), (want_t, want)) in rows.iter().zip(&expected) {
         assert!((t - want_t).abs() < 1e-9, "{t} vs {want_t}");
         assert_eq!(counter, want, "t = {t}");
-        assert_eq!(*scaled, 2.5 * f64::from(*want), "t = {t}: the parameter was set");
+        assert_eq!(
+            *scaled,
+            2.5 * f64::from(*want),
+            "t = {t}: the parameter was set"
+        );
     }
 }
 
 /// The token of the description is what the binary gets: a wrong one fails instantiation.
 #[test]
 fn a_wrong_instantiation_token_fails_instantiation() {
-    let fmu = stair3("stair3-token", |x| x.replace("{fmi-import-test-stair3}", "{another}"));
+    let fmu = stair3("stair3-token", |x| {
+        x.replace("{fmi-import-test-stair3}", "{another}")
+    });
     let fmu = Fmu3::open(&fmu).unwrap();
     let error = fmu.instantiate("stair", false).err().expect("refused");
-    assert!(error.to_string().contains("fmi3InstantiateCoSimulation"), "{error}");
+    assert!(
+        error.to_string().contains("fmi3InstantiateCoSimulation"),
+        "{error}"
+    );
 }
 
 /// Clocks need event mode, which this importer does not drive: refused with the reason.
@@ -119,14 +136,22 @@ fn clocks_are_refused_with_their_names() {
             "    <Clock name=\"tick\" valueReference=\"9\" causality=\"input\" variability=\"discrete\" intervalVariability=\"triggered\"/>\n  </ModelVariables>",
         )
     });
-    let error = Fmu3::open(&fmu).err().expect("refused").to_string();
-    assert!(error.contains("clocks are not supported") && error.contains("tick"), "{error}");
+    let error = Fmu3::open(&fmu).expect_err("refused").to_string();
+    assert!(
+        error.contains("clocks are not supported") && error.contains("tick"),
+        "{error}"
+    );
 }
 
 /// An FMU without its platform binary is refused naming the entry.
 #[test]
 fn a_missing_binary_is_named() {
-    let fmu = stair3("stair3-nobinary", |x| x.replace("modelIdentifier=\"stair3\"", "modelIdentifier=\"other\""));
-    let error = Fmu3::open(&fmu).err().expect("refused").to_string();
-    assert!(error.contains("binaries/x86_64-linux/other.so is missing"), "{error}");
+    let fmu = stair3("stair3-nobinary", |x| {
+        x.replace("modelIdentifier=\"stair3\"", "modelIdentifier=\"other\"")
+    });
+    let error = Fmu3::open(&fmu).expect_err("refused").to_string();
+    assert!(
+        error.contains("binaries/x86_64-linux/other.so is missing"),
+        "{error}"
+    );
 }

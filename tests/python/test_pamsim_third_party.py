@@ -98,3 +98,11 @@ def test_the_python_sensor_and_the_container_in_an_ssp_equal_fmpy(third_party_fm
                                        rtol=1e-12, atol=1e-300, err_msg=title)
             compared += 1
     assert compared > 1, (header, theirs.dtype.names)
+
+
+def test_the_pythonfmu3_sensor_is_opened_and_instantiated_by_pamsim(third_party_fmus):
+    """FMI 3.0: the description read and validated, the x86_64-linux binary checked, loaded and
+    instantiated (fmi3InstantiateCoSimulation with its instantiationToken)."""
+    code, stdout, stderr = pamsim("validate", third_party_fmus["AngleSensor3"])
+    assert code == 0, stdout + stderr
+    assert "no problems found" in stdout, stdout

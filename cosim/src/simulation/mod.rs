@@ -65,7 +65,10 @@ pub enum Stop {
     /// A component ended the simulation itself (FMI 2.0: fmi2Discard with fmi2Terminated; FMI
     /// 3.0: terminateSimulation) at `time`: the step was recorded, every component terminated.
     /// A normal end, like [`Stop::Finished`].
-    Ended { component: String, time: f64 },
+    Ended {
+        component: String,
+        time: f64,
+    },
     /// A component returned fmi2Discard: stopped cleanly; `last_good_time` is the time of the last row.
     Discarded {
         component: String,

@@ -37,7 +37,9 @@ unsafe extern "C" fn log_message(
             String::new()
         } else {
             // SAFETY: the FMU passes NUL-terminated strings valid for the call (FMI 3.0 2.3.1).
-            unsafe { CStr::from_ptr(pointer) }.to_string_lossy().into_owned()
+            unsafe { CStr::from_ptr(pointer) }
+                .to_string_lossy()
+                .into_owned()
         }
     };
     // SAFETY: `environment` is the `LogTarget` box this instance owns, alive while it may log.
@@ -127,7 +129,9 @@ impl Instance3 {
             c(&inner.description.instantiation_token)?,
             c(&inner.resource_path)?,
         );
-        let mut log = Box::new(LogTarget { name: name.to_string() });
+        let mut log = Box::new(LogTarget {
+            name: name.to_string(),
+        });
         let environment: *mut LogTarget = &mut *log;
         let id = call::register_instance(&inner.archive_path.display().to_string(), name);
         // SAFETY: the strings live through the call; the environment box outlives the instance;
@@ -157,7 +161,14 @@ impl Instance3 {
                 message: Some("returned NULL".into()),
             });
         }
-        Ok(Instance3 { instance, fmu: inner, _log: log, phase: Phase::Instantiated, name: name.into(), id })
+        Ok(Instance3 {
+            instance,
+            fmu: inner,
+            _log: log,
+            phase: Phase::Instantiated,
+            name: name.into(),
+            id,
+        })
     }
 
     pub fn name(&self) -> &str {
@@ -172,7 +183,11 @@ impl Instance3 {
         ffi: impl FnOnce(&Fmi3Binding, fmi3Instance) -> fmi3Status,
     ) -> Result<()> {
         if self.phase == Phase::Failed {
-            return Err(self.failed(function, Status::Error, Some("instance failed earlier".into())));
+            return Err(self.failed(
+                function,
+                Status::Error,
+                Some("instance failed earlier".into()),
+            ));
         }
         let (binding, instance) = (&self.fmu.binding, self.instance);
         let raw = call::guarded(call, self.id, || ffi(binding, instance));
@@ -186,7 +201,11 @@ impl Instance3 {
                 log::warn!(target: "pamsim::fmu", "[{}] {function} returned fmi3Warning", self.name);
                 Ok(())
             }
-            Status::Discard => Err(Error::Discard { instance: self.name.clone(), function, message: None }),
+            Status::Discard => Err(Error::Discard {
+                instance: self.name.clone(),
+                function,
+                message: None,
+            }),
             status => {
                 self.phase = Phase::Failed;
                 Err(self.failed(function, status, None))
@@ -195,17 +214,38 @@ impl Instance3 {
     }
 
     fn failed(&self, function: &'static str, status: Status, message: Option<String>) -> Error {
-        Error::Fmi { instance: self.name.clone(), function, status, message }
+        Error::Fmi {
+            instance: self.name.clone(),
+            function,
+            status,
+            message,
+        }
     }
 
     /// fmi3EnterInitializationMode(tolerance, startTime, stopTime).
-    pub fn enter_initialization_mode(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<()> {
+    pub fn enter_initialization_mode(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<()> {
         let (tolerance_defined, tolerance) = (tolerance.is_some(), tolerance.unwrap_or(0.0));
         let (stop_defined, stop) = (stop.is_some(), stop.unwrap_or(0.0));
         // SAFETY: valid instance, plain values.
-        self.call(Fmi2Call::Fmi3EnterInitializationMode, "fmi3EnterInitializationMode", |b, i| unsafe {
-            b.fmi3EnterInitializationMode(i, tolerance_defined, tolerance, start, stop_defined, stop)
-        })?;
+        self.call(
+            Fmi2Call::Fmi3EnterInitializationMode,
+            "fmi3EnterInitializationMode",
+            |b, i| unsafe {
+                b.fmi3EnterInitializationMode(
+                    i,
+                    tolerance_defined,
+                    tolerance,
+                    start,
+                    stop_defined,
+                    stop,
+                )
+            },
+        )?;
         self.phase = Phase::Initialization;
         Ok(())
     }
@@ -213,9 +253,11 @@ impl Instance3 {
     /// fmi3ExitInitializationMode: into step mode (event mode is not used).
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
         // SAFETY: valid instance.
-        self.call(Fmi2Call::Fmi3ExitInitializationMode, "fmi3ExitInitializationMode", |b, i| unsafe {
-            b.fmi3ExitInitializationMode(i)
-        })?;
+        self.call(
+            Fmi2Call::Fmi3ExitInitializationMode,
+            "fmi3ExitInitializationMode",
+            |b, i| unsafe { b.fmi3ExitInitializationMode(i) },
+        )?;
         self.phase = Phase::StepMode;
         Ok(())
     }
@@ -224,13 +266,21 @@ impl Instance3 {
     /// values at its `lastSuccessfulTime` are valid), a Discard as [`Error::Discard`].
     pub fn do_step(&mut self, time: f64, step: f64, no_set_prior: bool) -> Result<()> {
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, time + step);
-        let outs = (&mut event as *mut bool, &mut terminate as *mut bool, &mut early as *mut bool, &mut last as *mut f64);
+        let outs = (
+            &mut event as *mut bool,
+            &mut terminate as *mut bool,
+            &mut early as *mut bool,
+            &mut last as *mut f64,
+        );
         // SAFETY: valid instance; the four out-pointers point to locals that outlive the call.
         self.call(Fmi2Call::Fmi3DoStep, "fmi3DoStep", |b, i| unsafe {
             b.fmi3DoStep(i, time, step, no_set_prior, outs.0, outs.1, outs.2, outs.3)
         })?;
         if terminate {
-            return Err(Error::Terminated { instance: self.name.clone(), time: last });
+            return Err(Error::Terminated {
+                instance: self.name.clone(),
+                time: last,
+            });
         }
         Ok(())
     }
@@ -241,7 +291,9 @@ impl Instance3 {
             return Ok(());
         }
         // SAFETY: valid instance.
-        self.call(Fmi2Call::Fmi3Terminate, "fmi3Terminate", |b, i| unsafe { b.fmi3Terminate(i) })?;
+        self.call(Fmi2Call::Fmi3Terminate, "fmi3Terminate", |b, i| unsafe {
+            b.fmi3Terminate(i)
+        })?;
         self.phase = Phase::Terminated;
         Ok(())
     }
@@ -268,7 +320,9 @@ impl Drop for Instance3 {
         }
         let (binding, instance) = (&self.fmu.binding, self.instance);
         // SAFETY: the instance was created by this binding and is freed exactly once.
-        call::guarded(Fmi2Call::Fmi3FreeInstance, self.id, || unsafe { binding.fmi3FreeInstance(instance) });
+        call::guarded(Fmi2Call::Fmi3FreeInstance, self.id, || unsafe {
+            binding.fmi3FreeInstance(instance)
+        });
         call::unregister_instance(self.id);
     }
 }

@@ -73,7 +73,10 @@ impl Fmu3 {
         let description = match read_description_unchecked(&archive_path, dir.path())? {
             Description::Fmi3(description) => *description,
             Description::Fmi2(_) => {
-                return Err(refuse(&archive_path, "an FMI 2.0 FMU: open it with Fmu::open"));
+                return Err(refuse(
+                    &archive_path,
+                    "an FMI 2.0 FMU: open it with Fmu::open",
+                ));
             }
         };
         checked(
@@ -176,15 +179,17 @@ fn load(archive_path: &Path, folder: &Path, identifier: &str) -> Result<Fmi3Bind
     let binding = unsafe { Fmi3Binding::new(&library) }.map_err(|e| {
         broken(format!(
             "cannot load {identifier}.so: {}",
-            e.to_string()
-                .replace(&format!("{}/", folder.display()), "")
+            e.to_string().replace(&format!("{}/", folder.display()), "")
         ))
     })?;
     let missing: Vec<&str> = (REQUIRED.iter().copied())
         .filter(|name| !instance::exports(&binding, name))
         .collect();
     if !missing.is_empty() {
-        return Err(broken(format!("{identifier}.so lacks {}", missing.join(", "))));
+        return Err(broken(format!(
+            "{identifier}.so lacks {}",
+            missing.join(", ")
+        )));
     }
     Ok(binding)
 }

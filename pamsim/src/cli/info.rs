@@ -23,13 +23,22 @@ pub fn info_text_fmi3(description: &Fmi3Description) -> String {
     line("Model name", &description.model_name);
     line("FMI version", &description.fmi_version);
     line("Instantiation token", &description.instantiation_token);
-    line("Description", description.description.as_deref().unwrap_or(""));
-    line("Generation tool", description.generation_tool.as_deref().unwrap_or(""));
+    line(
+        "Description",
+        description.description.as_deref().unwrap_or(""),
+    );
+    line(
+        "Generation tool",
+        description.generation_tool.as_deref().unwrap_or(""),
+    );
     let flag = |v: Option<bool>| v.unwrap_or(false).to_string();
     match &description.co_simulation {
         Some(cs) => {
             line("Co-Simulation", &cs.model_identifier);
-            line("  variable step", &flag(cs.can_handle_variable_communication_step_size));
+            line(
+                "  variable step",
+                &flag(cs.can_handle_variable_communication_step_size),
+            );
             line("  get/set FMU state", &flag(cs.can_get_and_set_fmu_state));
             line("  serialize FMU state", &flag(cs.can_serialize_fmu_state));
             line("  event mode", &flag(cs.has_event_mode));
@@ -38,8 +47,14 @@ pub fn info_text_fmi3(description: &Fmi3Description) -> String {
         None => line("Co-Simulation", "not supported"),
     }
     for (name, identifier) in [
-        ("Model Exchange", description.model_identifier(Interface::ModelExchange)),
-        ("Scheduled Execution", description.model_identifier(Interface::ScheduledExecution)),
+        (
+            "Model Exchange",
+            description.model_identifier(Interface::ModelExchange),
+        ),
+        (
+            "Scheduled Execution",
+            description.model_identifier(Interface::ScheduledExecution),
+        ),
     ] {
         line(name, identifier.unwrap_or("not supported"));
     }

@@ -95,10 +95,8 @@ pub fn validate_fmu(path: &Path) -> Vec<Finding> {
         Ok(description) => description,
         Err(e) => return vec![error(e)],
     };
-    let mode = match description.model_identifier(Interface::CoSimulation) {
-        Some(_) => Some(Interface::CoSimulation),
-        None => None,
-    };
+    let mode =
+        (description.model_identifier(Interface::CoSimulation)).map(|_| Interface::CoSimulation);
     let validation: Validation = description.validation(mode);
     let mut findings: Vec<Finding> = (validation.problems.iter())
         .map(|p| (p.severity, format!("modelDescription.xml: {p}")))
@@ -109,7 +107,10 @@ pub fn validate_fmu(path: &Path) -> Vec<Finding> {
             Description::Fmi3(_) => "instantiationToken is empty",
         }));
     }
-    if findings.iter().any(|(severity, _)| *severity == Severity::Error) {
+    if findings
+        .iter()
+        .any(|(severity, _)| *severity == Severity::Error)
+    {
         return findings;
     }
     // Printed above: opening the FMU must not log them a second time.

@@ -11,7 +11,9 @@ use crate::support::{out_dir, test_fmu, write_zip};
 fn corpus() -> PathBuf {
     std::env::var_os("PAMSIM_FMI_CORPUS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus"))
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus")
+        })
 }
 
 /// The rows of a CSV with a header: (time, the other columns).
@@ -35,7 +37,12 @@ fn rows(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
 fn stair_ends_the_run_at_9_as_the_reference_fmu_does() {
     let stair = test_fmu("stair");
     let csv = out_dir().join("ending-stair.csv");
-    let (code, out, err) = pamsim(&["run", stair.to_str().unwrap(), "--out", csv.to_str().unwrap()]);
+    let (code, out, err) = pamsim(&[
+        "run",
+        stair.to_str().unwrap(),
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{out}{err}");
     assert!(err.contains("ended by stair at t = 9"), "{err}");
     let (header, ours) = rows(&csv);
@@ -44,7 +51,12 @@ fn stair_ends_the_run_at_9_as_the_reference_fmu_does() {
     let (_, expected) = rows(&reference);
     assert_eq!(ours.len(), expected.len(), "rows: {ours:?}");
     for (row, (got, want)) in ours.iter().zip(&expected).enumerate() {
-        assert!((got[0] - want[0]).abs() < 1e-9, "row {row}: t {} vs {}", got[0], want[0]);
+        assert!(
+            (got[0] - want[0]).abs() < 1e-9,
+            "row {row}: t {} vs {}",
+            got[0],
+            want[0]
+        );
         assert_eq!(got[1], want[1], "row {row} (t = {}): counter", want[0]);
     }
     assert_eq!(ours.last().unwrap()[1], 10.0);
@@ -58,7 +70,14 @@ fn one_component_ending_the_run_ends_it_for_all() {
     let (code, out, err) = ssp_create(
         &ssp,
         &[("stair", "stair"), ("copy", "feedthrough")],
-        &["--connect", "stair.counter:copy.integer_in", "--stop-time", "10", "--step", "0.2"],
+        &[
+            "--connect",
+            "stair.counter:copy.integer_in",
+            "--stop-time",
+            "10",
+            "--step",
+            "0.2",
+        ],
     );
     assert_eq!(code, 0, "{out}{err}");
     for (algorithm, copied) in [("gauss-seidel", 10.0), ("jacobi", 9.0)] {
@@ -72,7 +91,10 @@ fn one_component_ending_the_run_ends_it_for_all() {
             csv.to_str().unwrap(),
         ]);
         assert_eq!(code, 0, "{algorithm}: {out}{err}");
-        assert!(err.contains("ended by stair at t = 9"), "{algorithm}: {err}");
+        assert!(
+            err.contains("ended by stair at t = 9"),
+            "{algorithm}: {err}"
+        );
         let (header, rows) = rows(&csv);
         let last = rows.last().unwrap();
         let column = |name: &str| header.iter().position(|h| h == name).unwrap();
@@ -100,7 +122,10 @@ fn fmu_with_a_warning() -> PathBuf {
             let end = text.find("</InitialUnknowns>").unwrap() + "</InitialUnknowns>".len();
             bytes = format!("{}{}", &text[..start], &text[end..]).into_bytes();
         }
-        entries.push((Box::leak(entry.name().to_string().into_boxed_str()) as &str, bytes));
+        entries.push((
+            Box::leak(entry.name().to_string().into_boxed_str()) as &str,
+            bytes,
+        ));
     }
     write_zip(&fmu, &entries);
     fmu
@@ -114,7 +139,10 @@ fn warnings_are_printed_once_and_refused_only_when_strict() {
     let fmu = fmu.to_str().unwrap();
     let (code, out, err) = pamsim(&["validate", fmu]);
     assert_eq!(code, 0, "{out}{err}");
-    assert!(out.contains("warning: modelDescription.xml: ModelStructure/InitialUnknowns"), "{out}");
+    assert!(
+        out.contains("warning: modelDescription.xml: ModelStructure/InitialUnknowns"),
+        "{out}"
+    );
     assert!(out.contains("FMI 2.0 section 2.2.8"), "{out}");
     assert!(!err.contains("InitialUnknowns"), "printed twice: {err}");
     let (code, out, err) = pamsim(&["validate", "--strict", fmu]);
@@ -141,12 +169,20 @@ fn description_only(name: &str, xml: Vec<u8>) -> PathBuf {
 /// Regression (issue 16): `info` on an FMI 3.0 FMU said `missing field @guid`.
 #[test]
 fn info_shows_an_fmi3_description() {
-    let xml = std::fs::read(corpus().join("reference-fmus-0.0.41/fmi3/VanDerPol/modelDescription.xml"))
-        .unwrap();
+    let xml =
+        std::fs::read(corpus().join("reference-fmus-0.0.41/fmi3/VanDerPol/modelDescription.xml"))
+            .unwrap();
     let fmu = description_only("ending-vdp3.fmu", xml);
     let (code, out, err) = pamsim(&["info", fmu.to_str().unwrap()]);
     assert_eq!(code, 0, "{out}{err}");
-    for expected in ["3.0", "Instantiation token", "Co-Simulation", "x0", "Float64", "mu"] {
+    for expected in [
+        "3.0",
+        "Instantiation token",
+        "Co-Simulation",
+        "x0",
+        "Float64",
+        "mu",
+    ] {
         assert!(out.contains(expected), "{expected}: {out}");
     }
 }
