@@ -318,34 +318,50 @@ fn fmu_warnings_are_shown_and_counted() {
     );
 }
 
-/// A modelDescription with a value-reference collision: `validate` found it, `info` and `run`
-/// accepted it (issue 9 item 7).
+/// A modelDescription with an error: `validate` found it, `info` and `run` accepted it (issue 9
+/// item 7). Since issue 16 an error is what makes a correct run impossible (here an Outputs index
+/// out of range); two Real variables sharing a value reference are aliases, legal by FMI 2.0
+/// section 2.2.7 (a warning at most, the FMU runs).
 #[test]
 fn info_and_run_apply_the_model_description_validation() {
     let good = test_fmu("gain");
-    let fmu = unique("collision.fmu");
-    rewrite_zip(&good, &fmu, |name, bytes| {
-        Some(if name == "modelDescription.xml" {
-            String::from_utf8(bytes)
-                .unwrap()
-                .replace(
-                    "name=\"y\" valueReference=\"3\"",
-                    "name=\"y\" valueReference=\"2\"",
-                )
-                .into_bytes()
-        } else {
-            bytes
-        })
-    });
+    let broken = |file: &str, from: &'static str, to: &'static str| {
+        let fmu = unique(file);
+        rewrite_zip(&good, &fmu, |name, bytes| {
+            Some(if name == "modelDescription.xml" {
+                String::from_utf8(bytes)
+                    .unwrap()
+                    .replace(from, to)
+                    .into_bytes()
+            } else {
+                bytes
+            })
+        });
+        fmu
+    };
+    let fmu = broken(
+        "bad-index.fmu",
+        "<Unknown index=\"3\" dependencies=\"2\"/>",
+        "<Unknown index=\"9\" dependencies=\"2\"/>",
+    );
     for command in ["info", "run"] {
         let outcome = pamsim(&[command, fmu.to_str().unwrap()]);
         assert_exits_cleanly(&outcome, 3, "modelDescription.xml");
         assert!(
-            outcome.stderr.contains("valueReference 2 is used twice"),
+            outcome
+                .stderr
+                .contains("error: ModelStructure/Outputs: index 9 is outside 1..=3"),
             "{}",
             outcome.stderr
         );
     }
+    let alias = broken(
+        "alias.fmu",
+        "name=\"y\" valueReference=\"3\"",
+        "name=\"y\" valueReference=\"2\"",
+    );
+    let outcome = pamsim(&["run", alias.to_str().unwrap()]);
+    assert_eq!(outcome.code, Some(0), "{}", outcome.stderr);
 }
 
 /// A good two-component SSP (gain -> integrator -> gain) to break.
