@@ -39,9 +39,20 @@ pub enum Fmi2Call {
     GetFmuState,
     SetFmuState,
     FreeFmuState,
+    GetBooleanStatus,
+    GetRealStatus,
+    /// FMI 3.0 calls (the watchdog names them too).
+    Fmi3Instantiate,
+    Fmi3FreeInstance,
+    Fmi3EnterInitializationMode,
+    Fmi3ExitInitializationMode,
+    Fmi3DoStep,
+    Fmi3Terminate,
+    Fmi3Get,
+    Fmi3Set,
 }
 
-const CALLS: [Fmi2Call; 20] = [
+const CALLS: [Fmi2Call; 30] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -62,6 +73,16 @@ const CALLS: [Fmi2Call; 20] = [
     Fmi2Call::GetFmuState,
     Fmi2Call::SetFmuState,
     Fmi2Call::FreeFmuState,
+    Fmi2Call::GetBooleanStatus,
+    Fmi2Call::GetRealStatus,
+    Fmi2Call::Fmi3Instantiate,
+    Fmi2Call::Fmi3FreeInstance,
+    Fmi2Call::Fmi3EnterInitializationMode,
+    Fmi2Call::Fmi3ExitInitializationMode,
+    Fmi2Call::Fmi3DoStep,
+    Fmi2Call::Fmi3Terminate,
+    Fmi2Call::Fmi3Get,
+    Fmi2Call::Fmi3Set,
 ];
 
 impl Fmi2Call {
@@ -88,6 +109,16 @@ impl Fmi2Call {
             Fmi2Call::GetFmuState => "fmi2GetFMUstate",
             Fmi2Call::SetFmuState => "fmi2SetFMUstate",
             Fmi2Call::FreeFmuState => "fmi2FreeFMUstate",
+            Fmi2Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Fmi2Call::GetRealStatus => "fmi2GetRealStatus",
+            Fmi2Call::Fmi3Instantiate => "fmi3InstantiateCoSimulation",
+            Fmi2Call::Fmi3FreeInstance => "fmi3FreeInstance",
+            Fmi2Call::Fmi3EnterInitializationMode => "fmi3EnterInitializationMode",
+            Fmi2Call::Fmi3ExitInitializationMode => "fmi3ExitInitializationMode",
+            Fmi2Call::Fmi3DoStep => "fmi3DoStep",
+            Fmi2Call::Fmi3Terminate => "fmi3Terminate",
+            Fmi2Call::Fmi3Get => "fmi3Get*",
+            Fmi2Call::Fmi3Set => "fmi3Set*",
         }
     }
 }
