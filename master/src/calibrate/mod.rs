@@ -11,7 +11,9 @@
 //!
 //! See `docs/calibrate.md` for the workflow.
 
+pub mod check;
 pub mod config;
+pub mod identifiability;
 pub mod objective;
 pub mod optimizer;
 pub mod report;
@@ -53,6 +55,16 @@ pub struct CalibrateArgs {
     /// No progress bar (it is shown only when stderr is a terminal anyway).
     #[arg(long)]
     pub no_progress: bool,
+    /// Identifiability before the fit: the Fisher information of the experiments at the start
+    /// point (and `--check-points` points across the bounds), no fit (see docs/calibrate.md).
+    #[arg(long)]
+    pub check: bool,
+    /// `--check`: Latin-hypercube points across the bounds besides the start point.
+    #[arg(long, default_value_t = 0)]
+    pub check_points: usize,
+    /// `--check`: identifiable means the expected 95 % half-width within this fraction of the value.
+    #[arg(long, default_value_t = 0.05)]
+    pub check_tolerance: f64,
 }
 
 /// What a calibration found.
@@ -79,6 +91,38 @@ fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
     Ok(map)
 }
 
+/// `--out-dir`, else the config's `output`, else `<config stem>-calibration` beside it.
+pub fn out_dir_of(args: &CalibrateArgs, config: &Config) -> PathBuf {
+    args.out_dir.clone().unwrap_or_else(|| {
+        config.output.as_ref().map_or_else(
+            || {
+                let stem = args
+                    .config
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "calibration".into());
+                config.base.join(format!("{stem}-calibration"))
+            },
+            |o| config.resolve(o),
+        )
+    })
+}
+
+/// `pamsim calibrate --check`: prints the identifiability table and writes it to the output folder.
+pub fn run_check(args: &CalibrateArgs) -> Result<i32> {
+    let mut config = Config::read(&args.config)?;
+    if let Some(jobs) = args.jobs {
+        config.optimizer.jobs = jobs;
+    }
+    let data = parse_data(&args.data)?;
+    let found = check::check(&config, &data, args.check_points, args.check_tolerance)?;
+    print!("{}", check::table(&found));
+    for path in check::write(&found, &out_dir_of(args, &config))? {
+        println!("wrote {}", path.display());
+    }
+    Ok(0)
+}
+
 /// Runs a calibration as the arguments say.
 pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
     let mut config = Config::read(&args.config)?;
@@ -101,19 +145,7 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
     if let Some(jobs) = args.jobs {
         config.optimizer.jobs = jobs;
     }
-    let out_dir = args.out_dir.clone().unwrap_or_else(|| {
-        config.output.as_ref().map_or_else(
-            || {
-                let stem = args
-                    .config
-                    .file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_else(|| "calibration".into());
-                config.base.join(format!("{stem}-calibration"))
-            },
-            |o| config.resolve(o),
-        )
-    });
+    let out_dir = out_dir_of(args, &config);
     let data = parse_data(&args.data)?;
     let objective = Objective::new(&config, &data)?;
     std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
@@ -205,6 +237,9 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
 
 /// `pamsim calibrate`: runs, prints the fitted table, returns the exit code.
 pub fn run_cli(args: &CalibrateArgs) -> Result<i32> {
+    if args.check {
+        return run_check(args);
+    }
     let calibration = calibrate(args)?;
     print!("{}", summary_table(&calibration));
     for path in &calibration.written {

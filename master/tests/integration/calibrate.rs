@@ -79,6 +79,9 @@ fn args(config: &Path, out: &Path) -> CalibrateArgs {
         max_evaluations: None,
         jobs: None,
         no_progress: true,
+        check: false,
+        check_points: 0,
+        check_tolerance: 0.05,
     }
 }
 
