@@ -79,6 +79,8 @@ pub enum Command {
     },
     /// Fit parameters of a system to measured logs and targets (see docs/calibrate.md).
     Calibrate(crate::calibrate::CalibrateArgs),
+    /// Design an excitation that identifies a config's parameters (see docs/calibrate.md).
+    Design(crate::calibrate::design::DesignArgs),
     /// SSP files.
     Ssp {
         #[command(subcommand)]
@@ -390,6 +392,7 @@ fn run_command(command: Command) -> Result<i32> {
             },
         ),
         Command::Calibrate(args) => crate::calibrate::run_cli(&args),
+        Command::Design(args) => crate::calibrate::design::run_cli(&args),
         Command::Ssp { command } => match command {
             SspCommand::Create {
                 out,

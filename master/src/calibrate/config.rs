@@ -59,6 +59,12 @@ pub struct Config {
     pub optimizer: OptimizerConfig,
     pub parameters: Vec<FitParameter>,
     pub experiments: Vec<ExperimentConfig>,
+    /// `[intervals]`: which intervals are profiled (see `intervals.rs`).
+    #[serde(default)]
+    pub intervals: super::intervals::IntervalConfig,
+    /// `[design]`: read by `pamsim design` (see `design.rs`).
+    #[serde(default)]
+    pub design: Option<toml::Table>,
     /// The folder relative paths are resolved in (the config file's folder); not read from TOML.
     #[serde(skip)]
     pub base: PathBuf,
@@ -359,6 +365,9 @@ impl Config {
     }
 
     fn check(&self) -> Result<()> {
+        self.intervals
+            .check()
+            .map_err(|(key, what)| bad(key, what))?;
         let o = &self.optimizer;
         if o.max_evaluations == 0 {
             return Err(bad(

@@ -164,8 +164,22 @@ impl Probe {
 
     /// Runs experiment `index` with `values` for the fitted parameters.
     pub fn run(&self, index: usize, values: &[f64]) -> Result<RunResult> {
+        self.run_with(index, values, None)
+    }
+
+    /// [`Probe::run`] with another input table and stop time.
+    pub fn run_with(
+        &self,
+        index: usize,
+        values: &[f64],
+        input: Option<(InputTable, f64)>,
+    ) -> Result<RunResult> {
         let experiment = &self.experiments[index];
         let mut options = experiment.options.clone();
+        if let Some((table, stop)) = input {
+            options.inputs = Some(table);
+            options.stop_time = Some(stop);
+        }
         options.progress = false;
         options.parameters.extend(
             self.names
@@ -186,6 +200,11 @@ impl Probe {
             ))),
             Stop::Failed { .. } => Err(failed(run.into_result().unwrap_err().to_string())),
         }
+    }
+
+    /// The scaled outputs of experiment `index` from its run.
+    pub fn outputs_of(&self, index: usize, run: &RunResult) -> Result<Vec<f64>> {
+        experiment_outputs(&self.experiments[index], run)
     }
 
     /// The scaled outputs of every experiment at `values`: `weight model / scale` per signal on

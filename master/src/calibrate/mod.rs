@@ -13,7 +13,10 @@
 
 pub mod check;
 pub mod config;
+pub mod design;
+pub mod design_plot;
 pub mod identifiability;
+pub mod intervals;
 pub mod objective;
 pub mod optimizer;
 pub mod report;
@@ -203,7 +206,16 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
     }
     evaluator.finish_progress();
     let series = report::score_series(&outcomes);
-    let statistics = statistics(&jacobian, &residuals, &found.best, &series);
+    let mut statistics = statistics(&jacobian, &residuals, &found.best, &series);
+    let (notes, profiled) = intervals::apply(
+        &evaluator,
+        &config.intervals,
+        config.optimizer.difference_step,
+        &found.best,
+        found.cost,
+        &mut statistics,
+        &out_dir,
+    )?;
     let history = evaluator
         .history
         .lock()
@@ -223,6 +235,7 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
             history: &history,
             evaluations: evaluator.evaluations(),
             wall_seconds: evaluator.elapsed().as_secs_f64(),
+            notes: &notes,
         },
     )?;
     Ok(Calibration {
@@ -231,7 +244,10 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
         statistics,
         evaluations: evaluator.evaluations(),
         out_dir,
-        written: std::iter::once(log_path).chain(written).collect(),
+        written: std::iter::once(log_path)
+            .chain(written)
+            .chain(profiled)
+            .collect(),
     })
 }
 
@@ -266,8 +282,12 @@ pub fn summary_table(calibration: &Calibration) -> String {
     );
     for (j, name) in calibration.names.iter().enumerate() {
         text.push_str(&format!(
-            "{name:<44} {:>14.6e} {:>14.6e} [{:>13.6e}, {:>13.6e}]\n",
-            search.start[j], search.best[j], s.intervals[j].0, s.intervals[j].1
+            "{name:<44} {:>14.6e} {:>14.6e} [{:>13.6e}, {:>13.6e}] {}\n",
+            search.start[j],
+            search.best[j],
+            s.intervals[j].0,
+            s.intervals[j].1,
+            s.interval_kinds[j].split(" (").next().unwrap_or("")
         ));
     }
     if s.rank_deficient {

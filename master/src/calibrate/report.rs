@@ -55,6 +55,8 @@ pub struct Statistics {
     pub sensitivities: Vec<f64>,
     /// `J^T J` is singular to working precision: some combination of parameters is not identifiable.
     pub rank_deficient: bool,
+    /// What each reported interval is (`wald`, `wald (log space)`, `profile likelihood (...)`) and why.
+    pub interval_kinds: Vec<String>,
 }
 
 /// One time series of residuals whose errors may be correlated in time: `series[t]` holds the
@@ -329,6 +331,7 @@ pub fn statistics(
         correlations,
         sensitivities,
         rank_deficient,
+        interval_kinds: vec!["wald".into(); n],
     }
 }
 
@@ -371,6 +374,8 @@ pub struct ReportInput<'a> {
     pub history: &'a [LoggedEvaluation],
     pub evaluations: usize,
     pub wall_seconds: f64,
+    /// Markdown appended before the file list (the profiles).
+    pub notes: &'a str,
 }
 
 fn relative(value: f64, reference: f64) -> String {
@@ -391,12 +396,12 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
     written.push(ssv);
 
     let mut csv = String::from(
-        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound,naive_standard_error,naive_ci95_low,naive_ci95_high,simultaneous95_low,simultaneous95_high\n",
+        "name,start,fitted,lower,upper,log,standard_error,ci95_low,ci95_high,sensitivity,at_bound,naive_standard_error,naive_ci95_low,naive_ci95_high,simultaneous95_low,simultaneous95_high,interval\n",
     );
     for (j, p) in input.parameters.iter().enumerate() {
         let at_bound = p.to_unit(best[j]) < 1e-3 || p.to_unit(best[j]) > 1.0 - 1e-3;
         csv.push_str(&format!(
-            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{:?}\n",
+            "\"{}\",{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{:?},\"{}\"\n",
             p.name,
             input.search.start[j],
             best[j],
@@ -413,6 +418,7 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
             statistics.naive_intervals[j].1,
             statistics.simultaneous_intervals[j].0,
             statistics.simultaneous_intervals[j].1,
+            statistics.interval_kinds[j].replace('"', "'"),
         ));
     }
     let path = out.join("parameters.csv");
@@ -517,7 +523,7 @@ fn markdown(input: &ReportInput) -> String {
         ));
     }
     md.push_str(&format!("Each 95 % interval holds its truth with probability 95 %; of n = {} such intervals some miss by chance (at n = 11 and independent estimates only 57 % of fits have every truth inside). The simultaneous ones (Bonferroni, `p +- t(1 - 0.025/n, m - n) se`, t = {:.4}) hold all n truths together with probability at least 95 %.\n\n", input.parameters.len(), s.simultaneous_quantile));
-    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | simultaneous 95 % interval | naive standard error | naive 95 % interval | sensitivity | bounds |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    md.push_str("| parameter | start | fitted | standard error | 95 % interval | ± (relative) | simultaneous 95 % interval | naive standard error | naive 95 % interval | sensitivity | bounds | interval |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (j, p) in input.parameters.iter().enumerate() {
         let value = search.best[j];
         let (low, high) = s.intervals[j];
@@ -528,7 +534,7 @@ fn markdown(input: &ReportInput) -> String {
             ""
         };
         md.push_str(&format!(
-            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | [{:.6e}, {:.6e}] | {:.3e} | [{:.6e}, {:.6e}] | {:.3e} | [{:e}, {:e}]{}{bound_note} |\n",
+            "| `{}` | {:.6e} | {:.6e} | {:.3e} | [{:.6e}, {:.6e}] | {} | [{:.6e}, {:.6e}] | {:.3e} | [{:.6e}, {:.6e}] | {:.3e} | [{:e}, {:e}]{}{bound_note} | {} |\n",
             p.name,
             search.start[j],
             value,
@@ -545,6 +551,7 @@ fn markdown(input: &ReportInput) -> String {
             p.lower,
             p.upper,
             if p.log { " log" } else { "" },
+            s.interval_kinds[j],
         ));
     }
     md.push_str("\n## Correlations\n\n|   |");
@@ -599,6 +606,7 @@ fn markdown(input: &ReportInput) -> String {
             md.push('\n');
         }
     }
+    md.push_str(input.notes);
     md.push_str("Files: `fitted.ssv` (for `pamsim run --parameter-set` and FMPy's `read_ssv`), `parameters.csv`, `correlations.csv`, `evaluations.csv` (every evaluation; `--resume` continues from it), `fit-*.png`, `objective.png`.\n");
     md
 }
