@@ -510,6 +510,7 @@ pub fn apply(
     cost: f64,
     statistics: &mut Statistics,
     out: &std::path::Path,
+    stopped: bool,
 ) -> crate::Result<(String, Vec<std::path::PathBuf>)> {
     let parameters = evaluator.parameters.clone();
     let names: Vec<String> = parameters.iter().map(|p| p.name.clone()).collect();
@@ -524,9 +525,23 @@ pub fn apply(
             ProfileMode::None => false,
         })
         .collect();
-    if !(variance.is_finite() && variance > 0.0) && !chosen.is_empty() {
-        notes
-            .push_str("No profiles: the fit has no degrees of freedom (no residual variance).\n\n");
+    let skip = if stopped {
+        Some("the evaluation limit or time budget ended the search, so the point is not an optimum")
+    } else if !(variance.is_finite() && variance > 0.0) {
+        Some("the fit has no degrees of freedom (no residual variance)")
+    } else {
+        None
+    };
+    if let Some(why) = skip
+        && !chosen.is_empty()
+    {
+        for (j, reason) in reasons.iter().enumerate() {
+            if let Some(reason) = reason {
+                statistics.interval_kinds[j]
+                    .push_str(&format!(" (not trusted: {reason}; no profile)"));
+            }
+        }
+        notes.push_str(&format!("No profiles: {why}.\n\n"));
         return Ok((notes, Vec::new()));
     }
     notes.push_str(&format!(

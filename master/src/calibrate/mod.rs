@@ -215,6 +215,7 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<Calibration> {
         found.cost,
         &mut statistics,
         &out_dir,
+        evaluator.was_stopped(),
     )?;
     let history = evaluator
         .history

@@ -212,3 +212,64 @@ fn config_and_data_errors_name_the_key_or_column() {
         "{error}"
     );
 }
+
+/// Item 1 of issue 19 on the loop: with noise on the log, every interval profiled
+/// (`[intervals] profile = "all"`). The model is nearly linear in k and x0 over the interval, so
+/// the profile-likelihood interval is the Wald one to a few %; x0, searched in log space, keeps a
+/// positive interval; the report says which kind each interval is; `profiles.csv` holds the
+/// profile points with Delta chi^2 rising away from the optimum on both sides.
+#[test]
+fn profile_intervals_agree_with_wald_where_the_model_is_nearly_linear() {
+    let (config, folder) = setup("profile", "[intervals]\nprofile = \"all\"\n");
+    let measured = folder.join("measured.csv");
+    let clean = pamsim::results::Results::read_csv(&measured).unwrap();
+    let mut noisy = pamsim::results::Results::new(clean.names.clone());
+    let column = clean.column_index("integrator.y").unwrap();
+    for i in 0..clean.len() {
+        let mut row = clean.row(i).to_vec();
+        // A deterministic, zero-mean, white-looking sequence of standard deviation ~0.01.
+        row[column + 1] += 0.01 * 3f64.sqrt() * (2.0 * ((i as f64 * 0.618_034).fract()) - 1.0);
+        noisy.push_row(row[0], &row[1..]);
+    }
+    noisy.write_csv(&measured).unwrap();
+    let out = folder.join("out");
+    let calibration = calibrate(&args(&config, &out)).unwrap();
+    let s = &calibration.statistics;
+    for j in 0..2 {
+        assert!(
+            s.interval_kinds[j].starts_with("profile"),
+            "{:?}",
+            s.interval_kinds
+        );
+        let (low, high) = s.intervals[j];
+        let best = calibration.search.best[j];
+        let wald = s.t_quantile * s.naive_standard_errors[j];
+        assert!(low < best && best < high, "{low} {best} {high}");
+        for (side, expected) in [(best - low, wald), (high - best, wald)] {
+            assert!(
+                (side / expected - 1.0).abs() < 0.15,
+                "{j}: {side} vs Wald {expected}"
+            );
+        }
+    }
+    assert!(s.intervals[1].0 > 0.0);
+    let profiles = std::fs::read_to_string(out.join("profiles.csv")).unwrap();
+    let x0: Vec<(f64, f64)> = profiles
+        .lines()
+        .skip(1)
+        .filter(|l| l.starts_with("\"integrator.x0\""))
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[1].parse().unwrap(), f[3].parse().unwrap())
+        })
+        .collect();
+    assert!(x0.len() >= 3, "{profiles}");
+    assert!(x0.iter().any(|p| p.1 > 3.84) && x0.iter().any(|p| p.0 < calibration.search.best[1]));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("## Intervals") && report.contains("profile likelihood"),
+        "{report}"
+    );
+    let csv = std::fs::read_to_string(out.join("parameters.csv")).unwrap();
+    assert!(csv.lines().next().unwrap().ends_with(",interval"), "{csv}");
+}
