@@ -75,7 +75,7 @@ impl Probe {
     /// Prepares the experiments of `config` (`data` replaces measured files by experiment name;
     /// a measured file only limits the compared time span).
     pub fn new(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<Probe> {
-        let system = SystemFile::open_any(&config.resolve(&config.system))?;
+        let system = SystemFile::open_any(config.resolve(&config.system))?;
         let mut experiments = Vec::new();
         for e in &config.experiments {
             let key = format!("experiments `{}`", e.name);

@@ -506,12 +506,12 @@ pub fn apply(
     evaluator: &Evaluator,
     settings: &IntervalConfig,
     difference_step: f64,
-    best: &[f64],
-    cost: f64,
+    search: &super::optimizer::Search,
     statistics: &mut Statistics,
     out: &std::path::Path,
     stopped: bool,
 ) -> crate::Result<(String, Vec<std::path::PathBuf>)> {
+    let (best, cost) = (search.best.as_slice(), search.cost);
     let parameters = evaluator.parameters.clone();
     let names: Vec<String> = parameters.iter().map(|p| p.name.clone()).collect();
     to_search_space(&parameters, best, statistics);
