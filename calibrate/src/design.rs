@@ -48,9 +48,7 @@ use rayon::prelude::*;
 use serde::Deserialize;
 
 use super::config::{Config, FitParameter};
-use super::identifiability::{
-    Assessment, Probe, Z95, describe_direction, difference_points, sensitivity_of,
-};
+use super::identifiability::{Assessment, Probe, difference_points, sensitivity_of};
 use crate::{Error, Result};
 use cosim::algorithms::RunResult;
 use cosim::results::{InputTable, Results};
@@ -225,7 +223,7 @@ impl DesignConfig {
         Ok(())
     }
 
-    fn period(&self) -> f64 {
+    pub fn period(&self) -> f64 {
         self.period.unwrap_or(self.duration)
     }
 
@@ -249,7 +247,7 @@ pub struct Multisine {
 }
 
 impl Multisine {
-    fn width(&self) -> usize {
+    pub fn width(&self) -> usize {
         1 + 2 * self.harmonics
     }
 
@@ -688,123 +686,4 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
         config,
         out,
     ))
-}
-
-fn percent(relative: f64) -> String {
-    if relative.is_finite() {
-        format!("{:.3} %", 100.0 * relative)
-    } else {
-        "inf".into()
-    }
-}
-
-/// `design.md`: the criterion and the expected standard errors, designed beside configured.
-pub fn markdown(designed: &Designed, design: &DesignConfig, config: &Config) -> String {
-    let names = config.parameter_names();
-    let checked = designed.checked.assessment.as_ref();
-    let mut md = format!(
-        "# Designed excitation\n\n{} inputs x {} harmonics of 1/{} s, {} s, range [{}, {}]; criterion {}; {} candidate designs ({} runs each) in {:.1} s.\n\n",
-        design.inputs.len(),
-        design.harmonics,
-        design.period(),
-        design.duration,
-        design.range[0],
-        design.range[1],
-        match design.criterion {
-            Criterion::D => "D (log det F)",
-            Criterion::E => "E (smallest eigenvalue of F)",
-        },
-        designed.evaluations,
-        names.len() + 1,
-        designed.seconds
-    );
-    let line = |label: &str, s: &Scored| match &s.assessment {
-        Some(a) => format!(
-            "- {label}: log det F = {:.4}, smallest eigenvalue {:.4e}, limits {}\n",
-            a.log_det,
-            a.min_eigenvalue(),
-            if s.violation > 0.0 {
-                format!("**violated** ({:.3} of a band)", s.violation)
-            } else {
-                "kept".into()
-            }
-        ),
-        None => format!(
-            "- {label}: did not run: {}\n",
-            s.error.clone().unwrap_or_default()
-        ),
-    };
-    md.push_str(&line("start design", &designed.start));
-    md.push_str(&line("designed", &designed.best));
-    md.push_str(&line(
-        "designed, simulated again from design-input.csv",
-        &designed.checked,
-    ));
-    if let Some(c) = &designed.configured {
-        md.push_str(&format!(
-            "- the configured experiment: log det F = {:.4}, smallest eigenvalue {:.4e}\n",
-            c.log_det,
-            c.min_eigenvalue()
-        ));
-    }
-    md.push_str(&format!(
-        "\nExpected standard errors at the start values (relative; {Z95:.2} se within 5 %: identifiable to +-5 %):\n\n| parameter | value | designed se | relative | within 5 % | configured experiment relative |\n|---|---|---|---|---|---|\n"
-    ));
-    if let Some(a) = checked {
-        for (j, name) in names.iter().enumerate() {
-            md.push_str(&format!(
-                "| `{name}` | {:.6e} | {:.3e} | {} | {} | {} |\n",
-                a.values[j],
-                a.standard_errors[j],
-                percent(a.relative_errors[j]),
-                if a.identifiable(j) { "yes" } else { "**no**" },
-                designed
-                    .configured
-                    .as_ref()
-                    .map_or("-".into(), |c| percent(c.relative_errors[j]))
-            ));
-        }
-        let weak = a.weak_directions();
-        if !weak.is_empty() {
-            md.push_str("\nDirections the designed excitation still cannot identify to 5 %:\n\n| eigenvalue | expected se | combination |\n|---|---|---|\n");
-            for d in weak {
-                md.push_str(&format!(
-                    "| {:.4e} | {} | {} |\n",
-                    d.eigenvalue,
-                    percent(d.standard_error),
-                    describe_direction(&names, &d.vector)
-                ));
-            }
-        }
-    }
-    md.push_str("\nCoefficients (offset, then a_k sin + b_k cos for k = 1..H):\n\n");
-    let width = designed.multisine.width();
-    for (v, input) in design.inputs.iter().enumerate() {
-        let c = &designed.multisine.coefficients[v * width..(v + 1) * width];
-        md.push_str(&format!(
-            "- `{input}`: {}\n",
-            c.iter()
-                .map(|x| format!("{x:.4}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
-    }
-    md.push_str("\nFiles: `design-input.csv` (`pamsim run SYSTEM --input design-input.csv`), `design.md`, `design.png`.\n");
-    md
-}
-
-/// `pamsim design`: designs and writes `design-input.csv`, `design.md` and `design.png`;
-/// returns the Markdown summary and the files written.
-pub fn run(args: &DesignOptions) -> Result<(String, Vec<PathBuf>)> {
-    let (designed, design, config, out) = design(args)?;
-    let md = markdown(&designed, &design, &config);
-    let path = out.join("design.md");
-    std::fs::write(&path, &md).map_err(|e| Error::io(&path, e))?;
-    let mut written = vec![out.join("design-input.csv"), path];
-    if let Some(run) = &designed.checked.run {
-        let plot = out.join("design.png");
-        super::design_plot::plot(&plot, run, &designed.multisine, &design)?;
-        written.push(plot);
-    }
-    Ok((md, written))
 }

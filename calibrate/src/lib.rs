@@ -14,7 +14,7 @@
 pub mod check;
 pub mod config;
 pub mod design;
-pub mod design_plot;
+pub mod design_report;
 pub mod error;
 pub mod identifiability;
 pub mod intervals;

@@ -40,7 +40,7 @@ pub(super) fn command(args: DesignArgs) -> Result<i32> {
             DesignCriterion::E => calibrate::design::Criterion::E,
         }),
     };
-    let (summary, written) = calibrate::design::run(&options)?;
+    let (summary, written) = calibrate::design_report::run(&options)?;
     print!("{summary}");
     for path in &written {
         println!("wrote {}", path.display());
