@@ -1,7 +1,7 @@
+//! `pamsim design CONFIG.toml`: an excitation designed to identify the config's parameters.
+//!
 //! (About 780 lines with its unit tests: the `[design]` config, the multisine and its search are one unit;
 //! the report and the plot are in `design_report.rs`.)
-//!
-//! `pamsim design CONFIG.toml`: an excitation designed to identify the config's parameters.
 //!
 //! Per valve input a periodic finite Fourier series (Swevers, Ganseman, Tukel, De Schutter & Van
 //! Brussel 1997, IEEE Trans. Robotics and Automation 13(5), 730-740: periodic excitation,
