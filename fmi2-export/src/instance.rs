@@ -62,6 +62,10 @@ impl Clock {
     }
 }
 
+/// How a Model Exchange instance brings its outputs up to date (the model's
+/// [`crate::ModelExchange::outputs`]); None for a Co-Simulation instance.
+pub(crate) type Refresh<M> = fn(&mut M, &mut Values) -> Result<(), ModelError>;
+
 /// An instance of model `M`.
 pub(crate) struct Instance<M> {
     pub context: Context,
@@ -69,6 +73,10 @@ pub(crate) struct Instance<M> {
     pub enabled_categories: HashSet<String>,
     /// Strings returned by fmi2GetString, valid until the next call.
     pub string_buffer: Vec<CString>,
+    /// Model Exchange: how the outputs are computed; None for Co-Simulation.
+    pub refresh: Option<Refresh<M>>,
+    /// Model Exchange: time, states or inputs changed since the outputs were last computed.
+    pub stale: bool,
 }
 
 /// A refusal: the function's status and the message to log.
@@ -126,7 +134,23 @@ impl<M: CoSimModel> Instance<M> {
             },
             enabled_categories,
             string_buffer: Vec::new(),
+            refresh: None,
+            stale: false,
         }
+    }
+
+    /// Whether this is a Model Exchange instance.
+    pub fn model_exchange(&self) -> bool {
+        self.refresh.is_some()
+    }
+
+    /// Model Exchange: the outputs are computed again before they are read.
+    pub fn refresh_outputs(&mut self) -> Result<(), Refusal> {
+        if let (Some(refresh), Some(model)) = (self.refresh, self.snapshot.model.as_mut()) {
+            refresh(model, &mut self.snapshot.values)?;
+        }
+        self.stale = false;
+        Ok(())
     }
 
     pub fn state(&self) -> State {
@@ -183,6 +207,8 @@ impl<M: CoSimModel> Instance<M> {
         }
         self.snapshot.clock = Clock::new(start_time, stop_time);
         self.context.start_time = start_time;
+        // A model built before (fmi2GetNominalsOfContinuousStates may build it) is rebuilt.
+        self.snapshot.dirty = true;
         Ok(())
     }
 
@@ -200,7 +226,11 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn exit_initialization(&mut self) -> Result<(), Refusal> {
         self.ensure_model()?;
-        self.snapshot.state = State::StepComplete;
+        self.snapshot.state = if self.model_exchange() {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
         Ok(())
     }
 
@@ -214,7 +244,7 @@ impl<M: CoSimModel> Instance<M> {
         let max_step = M::max_communication_step();
         if h > max_step {
             return Err(Refusal::error(format!(
-                "communicationStepSize {} s is longer than this FMU's maximum communication step of {} s per fmi2DoStep; take several shorter steps",
+                "communicationStepSize {} s is longer than this FMU's maximum communication step of {} s per doStep call; take several shorter steps",
                 readable(h),
                 readable(max_step)
             )));
@@ -240,7 +270,7 @@ impl<M: CoSimModel> Instance<M> {
             && next.time() > stop + clock.tolerance(stop)
         {
             return Err(Refusal::error(format!(
-                "a step of {} from {} ends at {} past the stopTime {} given to fmi2SetupExperiment",
+                "a step of {} from {} ends at {} past the stopTime {} of the experiment (fmi2SetupExperiment, fmi3EnterInitializationMode)",
                 readable(h),
                 readable(now),
                 readable(next.time()),
@@ -276,10 +306,15 @@ impl<M: CoSimModel> Instance<M> {
                 variable.variability != Variability::Constant
                     && (initial() == Some(Initial::Exact) || variable.causality == Causality::Input)
             }
-            State::StepComplete => {
+            State::StepComplete | State::EventMode => {
                 variable.causality == Causality::Input
                     || (variable.causality == Causality::Parameter
                         && variable.variability == Variability::Tunable)
+            }
+            // Model Exchange between events: the continuous inputs only (FMI 2.0 section 3.2.3).
+            State::ContinuousTimeMode => {
+                variable.causality == Causality::Input
+                    && variable.variability == Variability::Continuous
             }
             _ => false,
         };
@@ -293,16 +328,23 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
-    fn lookup(&self, base: BaseType, vr: u32) -> Result<&'static ScalarVariable, Refusal> {
+    pub(crate) fn lookup(
+        &self,
+        base: BaseType,
+        vr: u32,
+    ) -> Result<&'static ScalarVariable, Refusal> {
         M::interface()
             .variable(base, vr)
             .ok_or_else(|| unknown(base, vr))
     }
 
     /// Reading in initialization mode computes what is calculated from the current parameters.
-    fn prepare_read(&mut self) -> Result<(), Refusal> {
+    /// A Model Exchange instance computes its outputs at the time and state last set.
+    pub(crate) fn prepare_read(&mut self) -> Result<(), Refusal> {
         if self.snapshot.state == State::InitializationMode {
             self.ensure_model()?;
+        } else if self.stale {
+            self.refresh_outputs()?;
         }
         Ok(())
     }
@@ -407,7 +449,7 @@ impl<M: CoSimModel> Instance<M> {
             tunable |= variable.causality == Causality::Parameter;
         }
         let accepted = vrs[..count].iter().zip(inline.into_iter().chain(spilled));
-        if self.snapshot.state == State::StepComplete && tunable {
+        if matches!(self.snapshot.state, State::StepComplete | State::EventMode) && tunable {
             // The model may refuse the new tunables: change a copy, keep it only if accepted.
             let mut values = self.snapshot.values.clone();
             for (vr, value) in accepted {
@@ -434,6 +476,7 @@ impl<M: CoSimModel> Instance<M> {
         ) {
             self.snapshot.dirty = true;
         }
+        self.stale |= self.model_exchange();
         Ok(())
     }
 }

@@ -1,4 +1,5 @@
-//! The FMU side of the FMI 2.0 Co-Simulation C ABI, written once for every model of the project.
+//! The FMU side of the FMI 2.0 C ABI, Co-Simulation and Model Exchange, written once for every model
+//! of the project.
 //!
 //! A model implements the safe [`CoSimModel`] trait over a variable table ([`Interface`]) and one line,
 //! [`export_fmu!`], emits every `fmi2*` function of `fmi2Functions.h` that a Co-Simulation FMU provides.
@@ -6,30 +7,53 @@
 //! generated `modelDescription.xml` and its GUID.
 //!
 //! What the glue guarantees, for any model:
-//! * the FMI 2.0 state machine (standard section 4.2.4) as one table of allowed states checked by one guard
+//! * the FMI 2.0 state machines (standard sections 4.2.4 and 3.2.3) as one table of allowed states checked by one guard
 //!   at the top of every function ([`state`]); an illegal call returns `fmi2Error` and logs the function
 //!   and the state; after an Error only the calls the standard still allows are accepted;
 //! * every exported body runs under `catch_unwind`: a panic becomes `fmi2Fatal` with a log line;
 //! * the logger is always called with the format `"%s"` and the message as its argument;
 //! * bad input (unknown value reference, NaN, out of range, not settable now) is refused with a message
 //!   naming the variable and the value, and no variable of the instance changes;
-//! * FMU state save/restore is exact, serialized bytes carry a format version, the GUID and a checksum.
+//! * FMU state save/restore is exact, serialized bytes carry a format version, the GUID and a checksum;
+//! * a model that also implements [`ModelExchange`] is exported with both interfaces in one binary
+//!   ([`export_fmu!`] with `model_exchange`, functions in [`glue_me`]); the instance's type is chosen
+//!   by fmi2Instantiate and each function checks it.
 
+pub mod fmi3;
 pub mod glue;
+pub mod glue_me;
 mod instance;
 mod interface;
+pub mod parameters;
 mod snapshot;
 pub mod state;
 
 pub use fmi_sys::fmi2 as sys;
+pub use fmi_sys::fmi3 as sys3;
 pub use interface::{
-    BoolVar, Context, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError, ModelStatus,
-    RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
+    BoolVar, Context, EventUpdate, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError,
+    ModelExchange, ModelStatus, RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
 };
 pub use model_description;
 
 /// The default [`CoSimModel::max_communication_step`]: 10 s per fmi2DoStep.
 pub const DEFAULT_MAX_COMMUNICATION_STEP: f64 = 10.0;
+
+/// What a `<modelIdentifier>-description` binary prints for its arguments: the FMI 2.0
+/// modelDescription.xml with none, the FMI 3.0 one with `--fmi3`; anything else is refused by name.
+pub fn description_for_args<M: CoSimModel>(
+    args: impl IntoIterator<Item = String>,
+) -> Result<String, String> {
+    let args: Vec<String> = args.into_iter().collect();
+    match args.as_slice() {
+        [] => Ok(M::interface().model_description().to_xml()),
+        [flag] if flag == "--fmi3" => Ok(M::interface().fmi3_model_description().to_xml()),
+        other => Err(format!(
+            "unknown arguments {other:?}; usage: {}-description [--fmi3]",
+            M::interface().model_identifier
+        )),
+    }
+}
 
 /// A number as people read it: `1e308`, not 309 digits; `0.01` stays `0.01`.
 pub fn readable(value: f64) -> String {
@@ -39,6 +63,46 @@ pub fn readable(value: f64) -> String {
     } else {
         format!("{value}")
     }
+}
+
+/// Every decimal number of more than 20 digits in `message` (what `{}` prints for 1e300 or 1e-300,
+/// in a model's own message) rewritten in the shortest exponent form: whatever a model formats, the
+/// importer's log never shows 300 digits (issue 20, findings 13 and 16). Digits inside a word (a
+/// GUID, a hash) are left alone.
+pub fn compact_numbers(message: &str) -> String {
+    let word = |c: char| c.is_ascii_alphanumeric() || c == '_';
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    let mut previous: Option<char> = None;
+    while let Some(c) = rest.chars().next() {
+        if c.is_ascii_digit() && !previous.is_some_and(|p| word(p) || p == '.') {
+            let mut seen_dot = false;
+            let len = rest
+                .char_indices()
+                .find(|&(k, ch)| {
+                    let dot = ch == '.'
+                        && !seen_dot
+                        && rest[k + 1..].starts_with(|d: char| d.is_ascii_digit());
+                    seen_dot |= dot;
+                    !(ch.is_ascii_digit() || dot)
+                })
+                .map_or(rest.len(), |(k, _)| k);
+            let (token, after) = rest.split_at(len);
+            let digits = token.bytes().filter(u8::is_ascii_digit).count();
+            let inside_word = after.starts_with(word);
+            match token.parse::<f64>() {
+                Ok(v) if digits > 20 && !inside_word => out.push_str(&format!("{v:e}")),
+                _ => out.push_str(token),
+            }
+            previous = token.chars().last();
+            rest = after;
+        } else {
+            out.push(c);
+            previous = Some(c);
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    out
 }
 
 /// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
@@ -92,20 +156,155 @@ pub trait CoSimModel:
     }
 }
 
-/// Emits every `fmi2*` function of a Co-Simulation FMU for the model type, as `#[no_mangle]` C symbols.
+/// Emits every `fmi2*` and every `fmi3*` function of a Co-Simulation FMU for the model type, as
+/// `#[no_mangle]` C symbols: one shared library serves the FMI 2.0 and the FMI 3.0 archive (the two
+/// standards' names do not clash; see [`fmi3`]). With `model_exchange`, the FMI 2.0 Model Exchange
+/// functions too (the model implements [`ModelExchange`] and its interface declares
+/// [`InterfaceBuilder::model_exchange`]): one binary, both interfaces.
 ///
-/// Use once per shared library: `fmi2_export::export_fmu!(PlantModel);`
+/// Use once per shared library: `fmi2_export::export_fmu!(PlantModel);` or
+/// `fmi2_export::export_fmu!(PlantModel, model_exchange);`
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        $crate::__export_fmu_functions!($model);
+        $crate::__export_fmu_functions!($model, glue);
+        $crate::__export_fmi3_functions!($model);
+        const _: () = {
+            use $crate::sys::*;
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                unknown: *const fmi2ValueReference,
+                n_unknown: usize,
+                known: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                let _ = (unknown, n_unknown, known, n_known, dv_known, dv_unknown);
+                unsafe {
+                    $crate::glue::unsupported::<$model>(
+                        c,
+                        $crate::glue::Function::GetDirectionalDerivative,
+                    )
+                }
+            }
+        };
+    };
+    ($model:ty, model_exchange) => {
+        $crate::__export_fmu_functions!($model, glue_me);
+        $crate::__export_model_exchange_functions!($model);
+        $crate::__export_fmi3_functions!($model);
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_model_exchange_functions {
+    ($model:ty) => {
+        const _: () = {
+            use $crate::glue_me;
+            use $crate::sys::*;
+
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                unknown: *const fmi2ValueReference,
+                n_unknown: usize,
+                known: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    glue_me::get_directional_derivative::<$model>(
+                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { glue_me::enter_event_mode::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                event_info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                unsafe { glue_me::new_discrete_states::<$model>(c, event_info) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { glue_me::enter_continuous_time_mode::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                no_set_fmu_state_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate_simulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    glue_me::completed_integrator_step::<$model>(
+                        c,
+                        no_set_fmu_state_prior,
+                        enter_event_mode,
+                        terminate_simulation,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                unsafe { glue_me::set_time::<$model>(c, time) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::set_continuous_states::<$model>(c, x, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_derivatives::<$model>(c, dx, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_event_indicators::<$model>(c, z, ni) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_continuous_states::<$model>(c, x, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { glue_me::get_nominals_of_continuous_states::<$model>(c, x, nx) }
+            }
+        };
     };
 }
 
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_fmu_functions {
-    ($model:ty) => {
+    ($model:ty, $instantiate:ident) => {
         const _: () = {
             use ::std::os::raw::c_char;
             use $crate::glue;
@@ -139,7 +338,7 @@ macro_rules! __export_fmu_functions {
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 unsafe {
-                    glue::instantiate::<$model>(
+                    $crate::$instantiate::instantiate::<$model>(
                         instance_name,
                         fmu_type,
                         guid,
@@ -310,19 +509,6 @@ macro_rules! __export_fmu_functions {
                 unsafe { glue::deserialize_fmu_state::<$model>(c, bytes, size, state) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                unknown: *const fmi2ValueReference,
-                n_unknown: usize,
-                known: *const fmi2ValueReference,
-                n_known: usize,
-                dv_known: *const fmi2Real,
-                dv_unknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                let _ = (unknown, n_unknown, known, n_known, dv_known, dv_unknown);
-                unsafe { glue::unsupported::<$model>(c, glue::Function::GetDirectionalDerivative) }
-            }
-            #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
                 vr: *const fmi2ValueReference,
@@ -406,4 +592,30 @@ macro_rules! __export_fmu_functions {
             }
         };
     };
+}
+
+#[cfg(test)]
+mod message_tests {
+    use super::compact_numbers;
+
+    #[test]
+    fn long_numbers_in_a_message_are_compacted_and_the_rest_kept() {
+        let huge = format!("t = {} s", 1e300);
+        assert_eq!(compact_numbers(&huge), "t = 1e300 s");
+        let tiny = format!("step fell to {} s (limit 1e-14)", 1e-300);
+        assert_eq!(
+            compact_numbers(&tiny),
+            "step fell to 1e-300 s (limit 1e-14)"
+        );
+        let v = -9.693069114387507e21;
+        let negative = format!("x = {v}, y = 0.25");
+        assert_eq!(compact_numbers(&negative), format!("x = {v:e}, y = 0.25"));
+        for kept in [
+            "t = 0.1 s, h = 1e-3, 600.01 and 123456789012345678",
+            "GUID 5a1c0e1e-7a3d-4c2b-9f4e-0a6d2b8c9e11, sweep 1234567890123456789012345abc",
+            "ümlaut 3.5 — ok",
+        ] {
+            assert_eq!(compact_numbers(kept), kept);
+        }
+    }
 }

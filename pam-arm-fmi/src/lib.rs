@@ -6,24 +6,26 @@
 //! `muscle[i].a.pressure`, `muscle[i].b.pressure` (axis 1 has only `a`), `muscle[i].a.force`,
 //! `muscle[i].b.force`, `sensor[i].angle`, `tip.x/y/z`; parameters from the typed table
 //! [`PlantParameters::table`] (Reals, the switches `hysteresis`, `sensor_noise` and the Integer
-//! `noise_seed`), declared by [`table::declare_table`].
+//! `noise_seed`), declared by [`fmi2_export::parameters::declare_table`].
 //!
 //! [`rig`] holds the rig contract (UUID, port, time resolution, valve range, the DCP exchange list) that
 //! `fmu-rig` and `rig-emulator` both read.
 #![forbid(unsafe_code)]
 
+mod exchange;
 pub mod rig;
-pub mod table;
+
+pub use exchange::StateVariables;
 
 use std::sync::OnceLock;
 
 use fmi2_export::model_description::{Causality, Variability};
+use fmi2_export::parameters::{self as table, ParameterVar, numeric_value};
 use fmi2_export::{
     CoSimModel, Context, Interface, InterfaceBuilder, ModelError, RealAttributes, RealVar, Values,
 };
 use pam_arm::{AXES, Plant, PlantOutputs, PlantParameters};
 use serde::{Deserialize, Serialize};
-use table::{ParameterVar, numeric_value};
 
 /// Handles of every plant variable.
 #[derive(Clone, Debug)]
@@ -57,7 +59,7 @@ fn axes<T>(f: impl FnMut(usize) -> T) -> [T; AXES] {
 /// Declares the plant's variables in `b`, in a fixed order (the value references follow from it).
 pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
     use Causality::{Input, Output};
-    use Variability::{Continuous, Discrete};
+    use Variability::Continuous;
     let valve_u = axes(|i| {
         b.real(
             &format!("valve[{}].u", i + 1),
@@ -146,7 +148,9 @@ pub fn declare_plant_variables(b: &mut InterfaceBuilder) -> PlantVariables {
                 i + 1
             ),
             Output,
-            Discrete,
+            // Continuous: in Model Exchange without noise it is the quantization of the state at any
+            // time (FMI 2.0: a continuous Real may change without restriction in ME).
+            Continuous,
             None,
             RealAttributes::unit("rad").display("deg"),
         )
@@ -223,9 +227,16 @@ pub fn valve_commands(values: &Values, vars: &PlantVariables) -> [f64; AXES] {
 /// Model identifier of the simulated plant.
 pub const PLANT_IDENTIFIER: &str = "pam_arm_plant";
 
-static PLANT: OnceLock<(Interface, PlantVariables)> = OnceLock::new();
+/// The plant's interface: the table, its variables and (Model Exchange) its state variables.
+pub(crate) struct PlantInterface {
+    pub interface: Interface,
+    pub vars: PlantVariables,
+    pub states: StateVariables,
+}
 
-fn plant_interface() -> &'static (Interface, PlantVariables) {
+static PLANT: OnceLock<PlantInterface> = OnceLock::new();
+
+pub(crate) fn plant_interface() -> &'static PlantInterface {
     PLANT.get_or_init(|| {
         let mut b = InterfaceBuilder::new(
             PLANT_IDENTIFIER,
@@ -237,28 +248,62 @@ fn plant_interface() -> &'static (Interface, PlantVariables) {
         b.default_experiment(0.0, 30.0, 0.01);
         // Outputs after a step are the integrated state: no direct feed-through (issue 10).
         b.outputs_depend_on_state_only();
+        // Model Exchange beside Co-Simulation, one binary (issue 17); the rig stays CS only.
+        b.model_exchange(pam_arm::EVENT_INDICATORS as u32);
+        b.provides_directional_derivative();
         let vars = declare_plant_variables(&mut b);
-        (b.build(), vars)
+        let states = exchange::declare_state_variables(&mut b, &vars);
+        PlantInterface {
+            interface: b.build(),
+            vars,
+            states,
+        }
     })
 }
 
-/// The simulated plant as an FMU model.
+/// The simulated plant as an FMU model (Co-Simulation, and Model Exchange in `exchange`). A
+/// deserialized one (fmi2DeSerializeFMUstate) is checked against the plant's physical limits first
+/// ([`Plant::check_restored`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(try_from = "UncheckedPlantModel")]
 pub struct PlantModel {
     plant: Plant,
+    /// Model Exchange: the sample instants taken so far.
+    samples: u64,
+}
+
+/// A [`PlantModel`] as read, before its check.
+#[derive(Deserialize)]
+struct UncheckedPlantModel {
+    plant: Plant,
+    samples: u64,
+}
+
+impl TryFrom<UncheckedPlantModel> for PlantModel {
+    type Error = pam_arm::PlantError;
+    fn try_from(read: UncheckedPlantModel) -> Result<Self, Self::Error> {
+        read.plant.check_restored()?;
+        Ok(PlantModel {
+            plant: read.plant,
+            samples: read.samples,
+        })
+    }
 }
 
 impl CoSimModel for PlantModel {
     fn interface() -> &'static Interface {
-        &plant_interface().0
+        &plant_interface().interface
     }
 
-    fn initialize(values: &mut Values, _context: &Context) -> Result<Self, ModelError> {
-        let vars = &plant_interface().1;
+    fn initialize(values: &mut Values, context: &Context) -> Result<Self, ModelError> {
+        let vars = &plant_interface().vars;
         let plant = Plant::new(parameters_from(values, vars)?)
             .map_err(|e| ModelError::new(e.to_string()))?;
         write_outputs(values, vars, &plant.outputs());
-        Ok(PlantModel { plant })
+        let _ = context;
+        let mut model = PlantModel { plant, samples: 0 };
+        exchange::write_states(&mut model, values);
+        Ok(model)
     }
 
     fn do_step(
@@ -268,7 +313,7 @@ impl CoSimModel for PlantModel {
         step: f64,
         _context: &Context,
     ) -> Result<(), ModelError> {
-        let vars = &plant_interface().1;
+        let vars = &plant_interface().vars;
         self.plant
             .advance(valve_commands(values, vars), step)
             .map_err(|e| ModelError::new(e.to_string()))?;
@@ -277,7 +322,7 @@ impl CoSimModel for PlantModel {
     }
 
     fn tunable_changed(&mut self, values: &Values) -> Result<(), ModelError> {
-        let vars = &plant_interface().1;
+        let vars = &plant_interface().vars;
         for (name, var) in &vars.parameters {
             let Some(value) = numeric_value(values, *var) else {
                 continue;

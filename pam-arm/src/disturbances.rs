@@ -68,8 +68,9 @@ impl Levels {
     }
 }
 
-/// What the disturbances hold over one `advance` call.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// What the disturbances hold over one `advance` call (or, in Model Exchange, over one sample
+/// period).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Held {
     /// The valve commands the spools follow, V (the commands themselves when the valve disturbances are
     /// off).
@@ -99,6 +100,41 @@ pub struct Disturbances {
     reset_offset_rad: [f64; AXES],
     drift_rng: SplitMix64,
     wearer_rng: SplitMix64,
+}
+
+impl Disturbances {
+    /// A restored state's disturbances within physical limits (`plant/restore.rs`), naming the
+    /// value and the limit.
+    pub(crate) fn check_restored(&self) -> Result<(), crate::PlantError> {
+        let pi = std::f64::consts::PI;
+        let mut values = vec![
+            ("supply_flow_kg_s", self.supply_flow_kg_s, -1e3, 1e3),
+            ("ripple_phase_rad", self.ripple_phase_rad, -1e12, 1e12),
+            (
+                "drift_temperature_k",
+                self.drift_temperature_k,
+                -200.0,
+                200.0,
+            ),
+        ];
+        for i in 0..AXES {
+            values.push(("play_v", self.play_v[i], -10.0, 10.0));
+            values.push(("drift_contraction", self.drift_contraction[i], -1.0, 1.0));
+            values.push(("wearer_torque_n_m", self.wearer_torque_n_m[i], -1e4, 1e4));
+            values.push(("reset_offset_rad", self.reset_offset_rad[i], -pi, pi));
+        }
+        match values
+            .into_iter()
+            .find(|(_, v, lo, hi)| !(v.is_finite() && v >= lo && v <= hi))
+        {
+            None => Ok(()),
+            Some((name, value, lo, hi)) => Err(crate::PlantError::ImplausibleState {
+                what: format!("disturbance {name}"),
+                value,
+                limit: format!("outside [{}, {}]", crate::readable(lo), crate::readable(hi)),
+            }),
+        }
+    }
 }
 
 /// x e^{−Δt/τ} + σ √(1 − e^{−2Δt/τ}) ξ: one exact step of an Ornstein-Uhlenbeck process of stationary
@@ -271,6 +307,17 @@ impl Disturbances {
             held.interaction_torque_n_m = self.wearer_torque_n_m;
         }
         held
+    }
+
+    /// Whether any disturbance is on (all off: [`Disturbances::step`] returns the inputs unchanged).
+    pub fn any_on(p: &PlantParameters) -> bool {
+        let levels = Levels::of(p);
+        levels.valve() || levels.supply() || levels.drift() || levels.wearer_std_n_m > 0.0
+    }
+
+    /// Whether the valve disturbances (dead band, play) shape the commands the spools follow.
+    pub fn shapes_valve(p: &PlantParameters) -> bool {
+        Levels::of(p).valve()
     }
 
     /// Records the supply mass flow at the end of a step (the droop of the next step), kg/s.
