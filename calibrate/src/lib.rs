@@ -11,8 +11,13 @@
 //!
 //! See `docs/calibrate.md` for the workflow.
 
+pub mod check;
 pub mod config;
+pub mod design;
+pub mod design_report;
 pub mod error;
+pub mod identifiability;
+pub mod intervals;
 pub mod objective;
 pub mod optimizer;
 pub mod report;
@@ -73,6 +78,41 @@ fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
     Ok(map)
 }
 
+/// `--out-dir`, else the config's `output`, else `<config stem>-calibration` beside it.
+pub fn out_dir_of(args: &CalibrateOptions, config: &Config) -> PathBuf {
+    args.out_dir.clone().unwrap_or_else(|| {
+        config.output.as_ref().map_or_else(
+            || {
+                let stem = args
+                    .config
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "calibration".into());
+                config.base.join(format!("{stem}-calibration"))
+            },
+            |o| config.resolve(o),
+        )
+    })
+}
+
+/// `pamsim calibrate --check`: the identifiability check of the options' config at its start
+/// point and `points` points across the bounds (`tolerance`: see [`check::check`]), written to
+/// the output folder; returns the check and the files written.
+pub fn run_check(
+    args: &CalibrateOptions,
+    points: usize,
+    tolerance: f64,
+) -> Result<(check::Check, Vec<PathBuf>)> {
+    let mut config = Config::read(&args.config)?;
+    if let Some(jobs) = args.jobs {
+        config.optimizer.jobs = jobs;
+    }
+    let data = parse_data(&args.data)?;
+    let found = check::check(&config, &data, points, tolerance)?;
+    let written = check::write(&found, &out_dir_of(args, &config))?;
+    Ok((found, written))
+}
+
 /// Runs a calibration as the arguments say.
 pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
     let mut config = Config::read(&args.config)?;
@@ -95,19 +135,7 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
     if let Some(jobs) = args.jobs {
         config.optimizer.jobs = jobs;
     }
-    let out_dir = args.out_dir.clone().unwrap_or_else(|| {
-        config.output.as_ref().map_or_else(
-            || {
-                let stem = args
-                    .config
-                    .file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_else(|| "calibration".into());
-                config.base.join(format!("{stem}-calibration"))
-            },
-            |o| config.resolve(o),
-        )
-    });
+    let out_dir = out_dir_of(args, &config);
     let data = parse_data(&args.data)?;
     let objective = Objective::new(&config, &data)?;
     std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
@@ -165,7 +193,16 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
     }
     evaluator.finish_progress();
     let series = report::score_series(&outcomes);
-    let statistics = statistics(&jacobian, &residuals, &found.best, &series);
+    let mut statistics = statistics(&jacobian, &residuals, &found.best, &series);
+    let (notes, profiled) = intervals::apply(
+        &evaluator,
+        &config.intervals,
+        config.optimizer.difference_step,
+        &found,
+        &mut statistics,
+        &out_dir,
+        evaluator.was_stopped(),
+    )?;
     let history = evaluator
         .history
         .lock()
@@ -185,6 +222,7 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
             history: &history,
             evaluations: evaluator.evaluations(),
             wall_seconds: evaluator.elapsed().as_secs_f64(),
+            notes: &notes,
         },
     )?;
     Ok(Calibration {
@@ -193,7 +231,10 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
         statistics,
         evaluations: evaluator.evaluations(),
         out_dir,
-        written: std::iter::once(log_path).chain(written).collect(),
+        written: std::iter::once(log_path)
+            .chain(written)
+            .chain(profiled)
+            .collect(),
     })
 }
 
@@ -215,8 +256,12 @@ pub fn summary_table(calibration: &Calibration) -> String {
     );
     for (j, name) in calibration.names.iter().enumerate() {
         text.push_str(&format!(
-            "{name:<44} {:>14.6e} {:>14.6e} [{:>13.6e}, {:>13.6e}]\n",
-            search.start[j], search.best[j], s.intervals[j].0, s.intervals[j].1
+            "{name:<44} {:>14.6e} {:>14.6e} [{:>13.6e}, {:>13.6e}] {}\n",
+            search.start[j],
+            search.best[j],
+            s.intervals[j].0,
+            s.intervals[j].1,
+            s.interval_kinds[j].split(" (").next().unwrap_or("")
         ));
     }
     if s.rank_deficient {

@@ -28,6 +28,16 @@ pub struct CalibrateArgs {
     /// No progress bar (it is shown only when stderr is a terminal anyway).
     #[arg(long)]
     pub no_progress: bool,
+    /// Identifiability before the fit: the Fisher information of the experiments at the start
+    /// point (and `--check-points` points across the bounds); no fit (see docs/calibrate.md).
+    #[arg(long)]
+    pub check: bool,
+    /// `--check`: Latin-hypercube points across the bounds besides the start point.
+    #[arg(long, default_value_t = 0)]
+    pub check_points: usize,
+    /// `--check`: identifiable means the expected 95 % half-width within this fraction of the value.
+    #[arg(long, default_value_t = 0.05)]
+    pub check_tolerance: f64,
 }
 
 /// `pamsim calibrate`: runs, prints the fitted table, returns the exit code.
@@ -42,6 +52,15 @@ pub(super) fn command(args: CalibrateArgs) -> Result<i32> {
         jobs: args.jobs,
         no_progress: args.no_progress,
     };
+    if args.check {
+        let (check, written) =
+            calibrate::run_check(&options, args.check_points, args.check_tolerance)?;
+        print!("{}", calibrate::check::table(&check));
+        for path in &written {
+            println!("wrote {}", path.display());
+        }
+        return Ok(0);
+    }
     let calibration = calibrate::calibrate(&options)?;
     print!("{}", calibrate::summary_table(&calibration));
     for path in &calibration.written {

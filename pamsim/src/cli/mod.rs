@@ -2,6 +2,7 @@
 //! Errors are mapped to exit codes in exactly one place, [`crate::error::exit_code`].
 
 mod calibrate_cmd;
+mod design_cmd;
 mod info;
 mod run;
 mod ssp_cmd;
@@ -95,6 +96,8 @@ pub enum Command {
     },
     /// Fit parameters of a system to measured logs and targets (see docs/calibrate.md).
     Calibrate(CalibrateArgs),
+    /// Design an excitation that identifies a config's parameters (see docs/calibrate.md).
+    Design(design_cmd::DesignArgs),
     /// SSP files.
     Ssp {
         #[command(subcommand)]
@@ -310,6 +313,7 @@ fn run_command(command: Command) -> Result<i32> {
             },
         ),
         Command::Calibrate(args) => calibrate_cmd::command(args),
+        Command::Design(args) => design_cmd::command(args),
         Command::Ssp { command } => ssp_cmd::command(command),
     }
 }
