@@ -191,7 +191,7 @@ impl Probe {
         let failed =
             |why: String| Error::System(format!("experiment `{}`: {why}", experiment.name));
         match &run.stop {
-            Stop::Finished => Ok(run),
+            Stop::Finished | Stop::Ended { .. } => Ok(run),
             Stop::Discarded { last_good_time, .. } => Err(failed(format!(
                 "the run was discarded at t = {last_good_time}"
             ))),
