@@ -39,9 +39,19 @@ pub enum Fmi2Call {
     GetFmuState,
     SetFmuState,
     FreeFmuState,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
-const CALLS: [Fmi2Call; 20] = [
+const CALLS: [Fmi2Call; 30] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -62,6 +72,16 @@ const CALLS: [Fmi2Call; 20] = [
     Fmi2Call::GetFmuState,
     Fmi2Call::SetFmuState,
     Fmi2Call::FreeFmuState,
+    Fmi2Call::EnterEventMode,
+    Fmi2Call::NewDiscreteStates,
+    Fmi2Call::EnterContinuousTimeMode,
+    Fmi2Call::CompletedIntegratorStep,
+    Fmi2Call::SetTime,
+    Fmi2Call::SetContinuousStates,
+    Fmi2Call::GetDerivatives,
+    Fmi2Call::GetEventIndicators,
+    Fmi2Call::GetContinuousStates,
+    Fmi2Call::GetNominalsOfContinuousStates,
 ];
 
 impl Fmi2Call {
@@ -88,6 +108,16 @@ impl Fmi2Call {
             Fmi2Call::GetFmuState => "fmi2GetFMUstate",
             Fmi2Call::SetFmuState => "fmi2SetFMUstate",
             Fmi2Call::FreeFmuState => "fmi2FreeFMUstate",
+            Fmi2Call::EnterEventMode => "fmi2EnterEventMode",
+            Fmi2Call::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Fmi2Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Fmi2Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Fmi2Call::SetTime => "fmi2SetTime",
+            Fmi2Call::SetContinuousStates => "fmi2SetContinuousStates",
+            Fmi2Call::GetDerivatives => "fmi2GetDerivatives",
+            Fmi2Call::GetEventIndicators => "fmi2GetEventIndicators",
+            Fmi2Call::GetContinuousStates => "fmi2GetContinuousStates",
+            Fmi2Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 }

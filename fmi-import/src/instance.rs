@@ -1,4 +1,4 @@
-//! A safe, typed FMI 2.0 Co-Simulation instance.
+//! A safe, typed FMI 2.0 instance: Co-Simulation, or Model Exchange driven by [`crate::me_step`].
 //!
 //! Every C call goes through [`Instance::call`], the one choke point: it runs the call under the
 //! watchdog ([`super::call`]), logs it at `trace` level with its arguments and status (`pamsim -vvv`)
@@ -13,7 +13,7 @@ use std::sync::Arc;
 use fmi_sys::fmi2::{
     Fmi2Binding, fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2FMUstate,
     fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2OK, fmi2Status_fmi2Warning, fmi2String,
-    fmi2Type_fmi2CoSimulation,
+    fmi2Type_fmi2CoSimulation, fmi2Type_fmi2ModelExchange,
 };
 
 use super::call::{self, Fmi2Call, list};
@@ -21,7 +21,8 @@ use super::logging::{
     LogContext, count_warning, pamsim_allocate_memory, pamsim_free_memory, pamsim_logger,
     status_from_raw,
 };
-use super::{Fmu, FmuInner, Value};
+use super::me_step::{Driver, MeSettings};
+use super::{Fmu, FmuInner, Interface, Value};
 use crate::Status;
 use crate::{Error, Result};
 use model_description::BaseType;
@@ -58,6 +59,10 @@ pub struct Instance {
     id: u64,
     /// FMU states saved by this instance and not yet freed.
     states: Vec<fmi2FMUstate>,
+    /// A Model Exchange instance's integrator (taken out while it drives the instance).
+    model_exchange: Option<Box<Driver>>,
+    interface: Interface,
+    start_time: f64,
 }
 
 impl std::fmt::Debug for Instance {
@@ -85,7 +90,14 @@ fn status_name(raw: fmi2Status) -> String {
 }
 
 impl Instance {
-    pub(super) fn new(fmu: &Fmu, instance_name: &str, logging_on: bool) -> Result<Instance> {
+    pub(super) fn new(
+        fmu: &Fmu,
+        instance_name: &str,
+        logging_on: bool,
+        interface: Interface,
+        settings: &MeSettings,
+    ) -> Result<Instance> {
+        settings.validate()?;
         let inner = Arc::clone(&fmu.inner);
         let description = &inner.description;
         let name = c_string(instance_name, "instance name")?;
@@ -101,12 +113,16 @@ impl Instance {
         });
         let id = call::register_instance(&inner.archive_path.display().to_string(), instance_name);
         let visible = 0;
+        let fmu_type = match interface {
+            Interface::CoSimulation => fmi2Type_fmi2CoSimulation,
+            Interface::ModelExchange => fmi2Type_fmi2ModelExchange,
+        };
         // SAFETY: the strings are NUL-terminated and alive for the call; `callbacks` and the logger
         // context it points to are boxed and owned by the Instance, which frees the component first.
         let component = call::guarded(Fmi2Call::Instantiate, id, || unsafe {
             inner.binding.fmi2Instantiate(
                 name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
+                fmu_type,
                 guid.as_ptr(),
                 resources.as_ptr(),
                 &*callbacks,
@@ -119,7 +135,7 @@ impl Instance {
                 instance_name,
                 Fmi2Call::Instantiate,
                 &format!(
-                    "instanceName={instance_name:?}, fmuType=fmi2CoSimulation, fmuGUID={:?}, fmuResourceLocation={:?}, visible=false, loggingOn={logging_on}",
+                    "instanceName={instance_name:?}, fmuType={interface}, fmuGUID={:?}, fmuResourceLocation={:?}, visible=false, loggingOn={logging_on}",
                     description.guid, inner.resource_uri
                 ),
                 if component.is_null() {
@@ -140,11 +156,25 @@ impl Instance {
                     .or(Some("returned NULL".into())),
             });
         }
-        let can_get_and_set_state = description
-            .co_simulation
-            .as_ref()
-            .map(|c| c.can_get_and_set_fmu_state)
-            .unwrap_or(false);
+        let can_get_and_set_state = match interface {
+            Interface::CoSimulation => description
+                .co_simulation
+                .as_ref()
+                .is_some_and(|c| c.can_get_and_set_fmu_state),
+            Interface::ModelExchange => description
+                .model_exchange
+                .as_ref()
+                .is_some_and(|m| m.can_get_and_set_fmu_state),
+        };
+        let model_exchange = match (interface, &description.model_exchange) {
+            (Interface::ModelExchange, Some(me)) => Some(Box::new(Driver::new(
+                settings,
+                description.model_structure.derivatives.len(),
+                description.number_of_event_indicators.unwrap_or(0) as usize,
+                !me.completed_integrator_step_not_needed,
+            ))),
+            _ => None,
+        };
         Ok(Instance {
             component,
             fmu: inner,
@@ -155,7 +185,25 @@ impl Instance {
             name: instance_name.to_string(),
             id,
             states: Vec::new(),
+            model_exchange,
+            interface,
+            start_time: 0.0,
         })
+    }
+
+    /// The interface this instance was made for.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// The number of event instants a Model Exchange instance has handled (initialisation included).
+    pub fn events(&self) -> u64 {
+        self.model_exchange.as_ref().map_or(0, |d| d.events)
+    }
+
+    /// The solver counts of a Model Exchange instance.
+    pub fn solver_stats(&self) -> Option<ode::Stats> {
+        self.model_exchange.as_ref().map(|d| d.stats())
     }
 
     pub fn name(&self) -> &str {
@@ -170,7 +218,7 @@ impl Instance {
     /// The one choke point of every FMI call on the instance: runs `ffi` under the watchdog, traces
     /// the call (`arguments` is evaluated after the call, only when tracing, so it may show outputs)
     /// and converts the status.
-    fn call(
+    pub(crate) fn call(
         &mut self,
         function: Fmi2Call,
         ffi: impl FnOnce(&Fmi2Binding, fmi2Component) -> fmi2Status,
@@ -216,7 +264,7 @@ impl Instance {
         }
     }
 
-    fn refuse_if_failed(&self, function: &'static str) -> Result<()> {
+    pub(crate) fn refuse_if_failed(&self, function: &'static str) -> Result<()> {
         if self.phase == Phase::Failed {
             return Err(Error::Fmi {
                 instance: self.name.clone(),
@@ -249,6 +297,7 @@ impl Instance {
         stop_time: Option<f64>,
     ) -> Result<()> {
         self.refuse_if_failed("fmi2SetupExperiment")?;
+        self.start_time = start_time;
         self.call(
             Fmi2Call::SetupExperiment,
             // SAFETY: valid component, plain values.
@@ -287,6 +336,11 @@ impl Instance {
             String::new,
         )?;
         self.phase = Phase::StepMode;
+        if let Some(mut driver) = self.model_exchange.take() {
+            let result = driver.start(self, self.start_time);
+            self.model_exchange = Some(driver);
+            result?;
+        }
         Ok(())
     }
 
@@ -333,6 +387,11 @@ impl Instance {
         no_set_fmu_state_prior: bool,
     ) -> Result<()> {
         self.refuse_if_failed("fmi2DoStep")?;
+        if let Some(mut driver) = self.model_exchange.take() {
+            let result = driver.advance(self, current_time + step_size);
+            self.model_exchange = Some(driver);
+            return result;
+        }
         self.call(
             Fmi2Call::DoStep,
             // SAFETY: valid component, plain values.

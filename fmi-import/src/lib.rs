@@ -1,4 +1,4 @@
-//! FMI 2.0 Co-Simulation importer: opens an `.fmu`, loads its shared library, and gives safe,
+//! FMI 2.0 Co-Simulation and Model Exchange importer: opens an `.fmu`, loads its shared library, and gives safe,
 //! typed instances. All of pamsim's `unsafe` lives in this module.
 
 pub mod archive;
@@ -6,6 +6,8 @@ mod call;
 pub mod error;
 mod instance;
 pub mod logging;
+mod me;
+mod me_step;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -18,6 +20,8 @@ pub use call::{Fmi2Call, set_call_timeout};
 pub use error::{Error, Result, Status};
 pub use instance::{FmuState, Instance};
 pub use logging::warning_count;
+pub use me::{EventInfo, Interface};
+pub use me_step::MeSettings;
 
 /// A typed value of an FMI 2.0 variable (Enumeration values are Integers).
 #[derive(Debug, Clone, PartialEq)]
@@ -84,7 +88,23 @@ const REQUIRED_FUNCTIONS: &[&str] = &[
     "fmi2SetInteger",
     "fmi2SetBoolean",
     "fmi2SetString",
-    "fmi2DoStep",
+];
+
+/// The Co-Simulation function, required when the FMU declares Co-Simulation.
+const CO_SIMULATION_FUNCTIONS: &[&str] = &["fmi2DoStep"];
+
+/// The Model Exchange functions, required when an instance of that interface is made.
+pub(crate) const MODEL_EXCHANGE_FUNCTIONS: &[&str] = &[
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 pub(crate) struct FmuInner {
@@ -266,13 +286,16 @@ impl Fmu {
                 reason: format!("fmiVersion {} is not FMI 2.0", description.fmi_version),
             });
         }
-        let Some(co_simulation) = &description.co_simulation else {
-            return Err(Error::ModelDescription {
-                path: archive_path,
-                reason: "the FMU does not support Co-Simulation".into(),
-            });
+        let identifier = match (&description.co_simulation, &description.model_exchange) {
+            (Some(co_simulation), _) => co_simulation.model_identifier.clone(),
+            (None, Some(model_exchange)) => model_exchange.model_identifier.clone(),
+            (None, None) => {
+                return Err(Error::ModelDescription {
+                    path: archive_path,
+                    reason: "the FMU declares neither Co-Simulation nor Model Exchange".into(),
+                });
+            }
         };
-        let identifier = co_simulation.model_identifier.clone();
         if identifier.is_empty() || identifier.contains(['/', '\\']) || identifier.contains("..") {
             return Err(Error::ModelDescription {
                 path: archive_path,
@@ -306,8 +329,14 @@ impl Fmu {
                     .replace(&format!("{}/", dir.path().display()), "")
             ),
         })?;
+        let co_simulation = if description.co_simulation.is_some() {
+            CO_SIMULATION_FUNCTIONS
+        } else {
+            &[]
+        };
         let missing: Vec<&str> = REQUIRED_FUNCTIONS
             .iter()
+            .chain(co_simulation)
             .copied()
             .filter(|name| !has_function(&binding, name))
             .collect();
@@ -334,12 +363,18 @@ impl Fmu {
         &self.inner.description
     }
 
+    /// The model identifier of the loaded library: Co-Simulation's, or Model Exchange's for an
+    /// FMU without Co-Simulation.
     pub fn model_identifier(&self) -> &str {
-        self.inner
-            .description
+        let description = &self.inner.description;
+        description
             .co_simulation
             .as_ref()
             .map(|c| c.model_identifier.as_str())
+            .or(description
+                .model_exchange
+                .as_ref()
+                .map(|m| m.model_identifier.as_str()))
             .unwrap_or("")
     }
 
@@ -369,9 +404,38 @@ impl Fmu {
         has_function(&self.inner.binding, name)
     }
 
-    /// Creates a Co-Simulation instance (fmi2Instantiate, not visible).
+    /// Creates a Co-Simulation instance (fmi2Instantiate, not visible); for an FMU with Model
+    /// Exchange only, a Model Exchange instance integrated by the importer with the default
+    /// [`MeSettings`] (see [`Fmu::instantiate_as`]).
     pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance> {
-        Instance::new(self, instance_name, logging_on)
+        let interface = if self.inner.description.co_simulation.is_some() {
+            Interface::CoSimulation
+        } else {
+            Interface::ModelExchange
+        };
+        self.instantiate_as(instance_name, logging_on, interface, &MeSettings::default())
+    }
+
+    /// Whether the FMU declares `interface`.
+    pub fn supports(&self, interface: Interface) -> bool {
+        match interface {
+            Interface::CoSimulation => self.inner.description.co_simulation.is_some(),
+            Interface::ModelExchange => self.inner.description.model_exchange.is_some(),
+        }
+    }
+
+    /// Creates an instance of `interface`. A Model Exchange instance is driven like a Co-Simulation
+    /// one: its [`Instance::do_step`] integrates the FMU with `settings` (the solver, its tolerance)
+    /// to the end of the step, handling time, state and step events on the way.
+    pub fn instantiate_as(
+        &self,
+        instance_name: &str,
+        logging_on: bool,
+        interface: Interface,
+        settings: &MeSettings,
+    ) -> Result<Instance> {
+        me::check_interface(self, interface)?;
+        Instance::new(self, instance_name, logging_on, interface, settings)
     }
 }
 
@@ -421,7 +485,7 @@ pub fn check_elf(bytes: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
-fn has_function(binding: &Fmi2Binding, name: &str) -> bool {
+pub(crate) fn has_function(binding: &Fmi2Binding, name: &str) -> bool {
     match name {
         "fmi2GetTypesPlatform" => binding.fmi2GetTypesPlatform.is_ok(),
         "fmi2GetVersion" => binding.fmi2GetVersion.is_ok(),
@@ -448,6 +512,16 @@ fn has_function(binding: &Fmi2Binding, name: &str) -> bool {
         "fmi2CancelStep" => binding.fmi2CancelStep.is_ok(),
         "fmi2GetStatus" => binding.fmi2GetStatus.is_ok(),
         "fmi2GetRealStatus" => binding.fmi2GetRealStatus.is_ok(),
+        "fmi2EnterEventMode" => binding.fmi2EnterEventMode.is_ok(),
+        "fmi2NewDiscreteStates" => binding.fmi2NewDiscreteStates.is_ok(),
+        "fmi2EnterContinuousTimeMode" => binding.fmi2EnterContinuousTimeMode.is_ok(),
+        "fmi2CompletedIntegratorStep" => binding.fmi2CompletedIntegratorStep.is_ok(),
+        "fmi2SetTime" => binding.fmi2SetTime.is_ok(),
+        "fmi2SetContinuousStates" => binding.fmi2SetContinuousStates.is_ok(),
+        "fmi2GetDerivatives" => binding.fmi2GetDerivatives.is_ok(),
+        "fmi2GetEventIndicators" => binding.fmi2GetEventIndicators.is_ok(),
+        "fmi2GetContinuousStates" => binding.fmi2GetContinuousStates.is_ok(),
+        "fmi2GetNominalsOfContinuousStates" => binding.fmi2GetNominalsOfContinuousStates.is_ok(),
         _ => false,
     }
 }

@@ -93,10 +93,7 @@ impl Settings {
             }
         }
         if self.max_step.is_nan() || self.max_step < 0.0 {
-            return Err(format!(
-                "max step must be positive, got {}",
-                self.max_step
-            ));
+            return Err(format!("max step must be positive, got {}", self.max_step));
         }
         Ok(())
     }
@@ -160,6 +157,10 @@ pub struct Solver {
     /// The time at which `jacobian` was formed at the current point (reused after a rejection).
     pub(crate) jacobian_at: Option<f64>,
     pub(crate) stats: Stats,
+    /// Absolute tolerance per component (all `settings.absolute_tolerance` unless set).
+    absolute: Vec<f64>,
+    /// The last step was a sliver's Euler step: interpolate linearly.
+    linear: bool,
 }
 
 impl Solver {
@@ -180,11 +181,20 @@ impl Solver {
             jacobian: vec![0.0; n * n],
             jacobian_at: None,
             stats: Stats::default(),
+            absolute: vec![settings.absolute_tolerance; n],
+            linear: false,
         }
     }
 
     pub fn settings(&self) -> &Settings {
         &self.settings
+    }
+
+    /// One absolute tolerance per component (e.g. the relative tolerance times each state's nominal
+    /// value, as FMI 2.0 section 3.2.2 suggests).
+    pub fn set_absolute_tolerances(&mut self, absolute: &[f64]) {
+        assert_eq!(absolute.len(), self.n, "one tolerance per state");
+        self.absolute.copy_from_slice(absolute);
     }
 
     pub fn stats(&self) -> Stats {
@@ -197,6 +207,11 @@ impl Solver {
 
     pub fn t_previous(&self) -> f64 {
         self.t_previous
+    }
+
+    /// The step size the next [`Solver::step`] tries first.
+    pub fn next_step(&self) -> f64 {
+        self.h
     }
 
     pub fn y(&self) -> &[f64] {
@@ -242,6 +257,19 @@ impl Solver {
             .map_err(StepError::System)
     }
 
+    /// f(t, work[Y_NEW]) into work[F_NEW].
+    fn evaluate_new<S: System>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+    ) -> Result<(), StepError<S::Error>> {
+        self.stats.evaluations += 1;
+        let candidate = std::mem::take(&mut self.work[Y_NEW]);
+        let result = system.derivatives(t, &candidate, &mut self.work[F_NEW]);
+        self.work[Y_NEW] = candidate;
+        result.map_err(StepError::System)
+    }
+
     /// f(t, work[Y_TEMP]) into work[k].
     pub(crate) fn evaluate_temp<S: System>(
         &mut self,
@@ -260,7 +288,7 @@ impl Solver {
     pub(crate) fn error_norm(&self, error: impl Fn(usize) -> f64) -> f64 {
         let mut sum = 0.0;
         for i in 0..self.n {
-            let sc = self.scale(self.y[i], self.work[Y_NEW][i]);
+            let sc = self.scale(i, self.y[i], self.work[Y_NEW][i]);
             sum += (error(i) / sc).powi(2);
         }
         (sum / self.n.max(1) as f64).sqrt()
@@ -274,11 +302,12 @@ impl Solver {
         std::mem::swap(&mut self.y, &mut self.work[Y_NEW]);
         std::mem::swap(&mut self.f, &mut self.work[F_NEW]);
         self.jacobian_at = None;
+        self.linear = false;
     }
 
     /// The error norm's weight of component `i` between two values.
-    fn scale(&self, a: f64, b: f64) -> f64 {
-        self.settings.absolute_tolerance + self.settings.relative_tolerance * a.abs().max(b.abs())
+    fn scale(&self, i: usize, a: f64, b: f64) -> f64 {
+        self.absolute[i] + self.settings.relative_tolerance * a.abs().max(b.abs())
     }
 
     /// Hairer-Wanner's starting step (Solving ODEs I, II.4): one explicit Euler step to estimate
@@ -287,12 +316,16 @@ impl Solver {
         let n = self.n.max(1) as f64;
         let (mut d0, mut d1) = (0.0, 0.0);
         for i in 0..self.n {
-            let sc = self.scale(self.y[i], self.y[i]);
+            let sc = self.scale(i, self.y[i], self.y[i]);
             d0 += (self.y[i] / sc).powi(2);
             d1 += (self.f[i] / sc).powi(2);
         }
         let (d0, d1) = ((d0 / n).sqrt(), (d1 / n).sqrt());
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         let h0 = h0.min(self.max_step());
         let saved = self.y.clone();
         for i in 0..self.n {
@@ -302,7 +335,7 @@ impl Solver {
         self.y.copy_from_slice(&saved);
         let mut d2 = 0.0;
         for i in 0..self.n {
-            let sc = self.scale(self.y[i], self.y[i]);
+            let sc = self.scale(i, self.y[i], self.y[i]);
             d2 += ((self.work[0][i] - self.f[i]) / sc).powi(2);
         }
         let d2 = (d2 / n).sqrt() / h0;
@@ -336,14 +369,31 @@ impl Solver {
         let mut rejected_before = false;
         loop {
             let remaining = t_limit - self.t;
-            let mut h = self.h.min(self.max_step());
+            let proposed = self.h.min(self.max_step());
+            let mut h = proposed;
             // Land on the limit; halve the rest rather than leave a sliver before it.
             if h >= remaining * (1.0 - 1e-12) {
                 h = remaining;
             } else if 2.0 * h > remaining {
                 h = 0.5 * remaining;
             }
-            if h < self.settings.min_step && remaining > self.settings.min_step {
+            if remaining
+                <= self
+                    .settings
+                    .min_step
+                    .max(8.0 * f64::EPSILON * self.t.abs())
+            {
+                // A sliver (a limit a rounding error away): one Euler step.
+                for i in 0..self.n {
+                    self.work[Y_NEW][i] = self.y[i] + remaining * self.f[i];
+                }
+                self.evaluate_new(system, t_limit)?;
+                self.accept(t_limit);
+                self.linear = true;
+                self.h = proposed;
+                return Ok(t_limit);
+            }
+            if h < self.settings.min_step {
                 return Err(StepError::StepTooSmall { t: self.t, h });
             }
             let error = match self.settings.method {
@@ -361,7 +411,17 @@ impl Solver {
             if error <= 1.0 {
                 let t_new = if h == remaining { t_limit } else { self.t + h };
                 self.accept(t_new);
-                self.h = h * if rejected_before { factor.min(1.0) } else { factor };
+                let next = h * if rejected_before {
+                    factor.min(1.0)
+                } else {
+                    factor
+                };
+                // A step cut short by the limit does not shrink the next one.
+                self.h = if h < proposed {
+                    next.max(proposed)
+                } else {
+                    next
+                };
                 self.stats.accepted += 1;
                 return Ok(t_new);
             }
@@ -379,6 +439,12 @@ impl Solver {
             return;
         }
         let s = ((t - self.t_previous) / h).clamp(0.0, 1.0);
+        if self.linear {
+            for (i, value) in out.iter_mut().enumerate() {
+                *value = self.y_previous[i] + s * (self.y[i] - self.y_previous[i]);
+            }
+            return;
+        }
         match self.settings.method {
             Method::DormandPrince => dopri::interpolate(&self.dense, s, out),
             Method::Rosenbrock => rosenbrock::interpolate(&self.y_previous, &self.dense, h, s, out),

@@ -33,7 +33,11 @@ fn settings(method: Method, tolerance: f64) -> Settings {
     }
 }
 
-fn run<S: System>(solver: &mut Solver, system: &mut S, until: f64) -> Result<(), StepError<S::Error>> {
+fn run<S: System>(
+    solver: &mut Solver,
+    system: &mut S,
+    until: f64,
+) -> Result<(), StepError<S::Error>> {
     while solver.t() < until {
         solver.step(system, until)?;
     }
@@ -47,7 +51,9 @@ fn both_methods_follow_the_oscillator_to_their_tolerance_and_interpolate() {
         (Method::Rosenbrock, 1e-7, 1e-4),
     ] {
         let mut solver = Solver::new(settings(method, tolerance), 2);
-        solver.restart(&mut Oscillator, 0.0, &[1.0, 0.0], None).unwrap();
+        solver
+            .restart(&mut Oscillator, 0.0, &[1.0, 0.0], None)
+            .unwrap();
         let mut worst: f64 = 0.0;
         let mut at = [0.0; 2];
         while solver.t() < 10.0 {
@@ -58,7 +64,10 @@ fn both_methods_follow_the_oscillator_to_their_tolerance_and_interpolate() {
             worst = worst.max((solver.y()[0] - solver.t().cos()).abs());
         }
         assert_eq!(solver.t(), 10.0, "lands on the limit exactly");
-        assert!(worst < allowed, "{method:?}: error {worst:e} above {allowed:e}");
+        assert!(
+            worst < allowed,
+            "{method:?}: error {worst:e} above {allowed:e}"
+        );
         assert!(worst > 0.0);
     }
 }
@@ -73,10 +82,17 @@ fn rosenbrock_takes_far_fewer_steps_than_dopri_on_a_stiff_van_der_pol() {
         run(&mut solver, &mut system, 1000.0).unwrap();
         // The reduced (slow-branch) equation μ (1 - x²) x' = x puts the jump from x = 1 at
         // t = μ (3/2 - ln 2) ≈ 807, and x back at ≈ -1.86 by t = 1000 (μ ∫ (x² - 1)/x dx).
-        assert!(solver.y()[0] > -1.9 && solver.y()[0] < -1.82, "{method:?}: {:?}", solver.y());
+        assert!(
+            solver.y()[0] > -1.9 && solver.y()[0] < -1.82,
+            "{method:?}: {:?}",
+            solver.y()
+        );
         counts.push(solver.stats().accepted);
     }
-    assert!(counts[1] * 20 < counts[0], "steps dopri/rosenbrock: {counts:?}");
+    assert!(
+        counts[1] * 20 < counts[0],
+        "steps dopri/rosenbrock: {counts:?}"
+    );
 }
 
 #[test]

@@ -53,6 +53,12 @@ pub struct RunOptions {
     pub parameters: Vec<(String, String)>,
     /// fmi2Instantiate's loggingOn.
     pub logging_on: bool,
+    /// The interface of FMUs that offer both (default Co-Simulation, as FMPy); an FMU with one
+    /// interface runs with that one.
+    pub mode: fmi_import::Interface,
+    /// The solver of Model Exchange components (each integrated to the communication points on
+    /// its own, see `fmi_import::MeSettings`).
+    pub model_exchange: fmi_import::MeSettings,
     /// [`Simulation::run`]: show a progress bar on stderr when the run takes longer than a second
     /// (and stderr is a terminal).
     pub progress: bool,
@@ -221,6 +227,18 @@ fn parameter_value(
     Ok((scalar.value_reference, value))
 }
 
+/// `mode` where the FMU offers it, else the interface it has.
+fn interface_for(fmu: &Fmu, mode: fmi_import::Interface) -> fmi_import::Interface {
+    use fmi_import::Interface;
+    if fmu.supports(mode) {
+        mode
+    } else if fmu.supports(Interface::CoSimulation) {
+        Interface::CoSimulation
+    } else {
+        Interface::ModelExchange
+    }
+}
+
 fn unit_of(value: &VariableType) -> Option<String> {
     match value {
         VariableType::Real(real) => real.unit.clone(),
@@ -301,7 +319,12 @@ impl Simulation {
         let mut nodes = Vec::new();
         let mut input_columns = Vec::new();
         for (component, fmu) in system.components.iter().zip(&fmus) {
-            let instance = fmu.instantiate(&component.name, options.logging_on)?;
+            let instance = fmu.instantiate_as(
+                &component.name,
+                options.logging_on,
+                interface_for(fmu, options.mode),
+                &options.model_exchange,
+            )?;
             let mut outputs = TypedPorts::default();
             let mut inputs = TypedPorts::default();
             let mut input_sources = Vec::new();

@@ -182,8 +182,33 @@ pub enum AlgorithmArg {
     GaussSeidel,
 }
 
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ModeArg {
+    /// Co-Simulation: the FMU integrates itself.
+    Cs,
+    /// Model Exchange: pamsim integrates the FMU (see --solver, --tolerance).
+    Me,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum SolverArg {
+    /// Dormand-Prince 5(4), explicit: non-stiff models.
+    Dopri5,
+    /// Rosenbrock 2(3) (Shampine-Reichelt), linearly implicit, L-stable: stiff models.
+    Rosenbrock,
+}
+
 #[derive(Debug, Args)]
 pub struct RunArgs {
+    /// The interface of FMUs that offer both Co-Simulation and Model Exchange.
+    #[arg(long, value_enum, default_value = "cs")]
+    pub mode: ModeArg,
+    /// Model Exchange: the solver's relative tolerance (absolute: this times each state's nominal).
+    #[arg(long, default_value_t = 1e-6)]
+    pub tolerance: f64,
+    /// Model Exchange: the solver.
+    #[arg(long, value_enum, default_value = "dopri5")]
+    pub solver: SolverArg,
     #[arg(long)]
     pub start_time: Option<f64>,
     #[arg(long)]

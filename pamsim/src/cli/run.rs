@@ -25,7 +25,25 @@ impl RunArgs {
                 .collect(),
             logging_on: self.fmu_logging,
             progress: !self.no_progress,
+            mode: match self.mode {
+                ModeArg::Cs => fmi_import::Interface::CoSimulation,
+                ModeArg::Me => fmi_import::Interface::ModelExchange,
+            },
+            model_exchange: self.model_exchange()?,
         })
+    }
+
+    fn model_exchange(&self) -> Result<fmi_import::MeSettings> {
+        let settings = fmi_import::MeSettings {
+            method: match self.solver {
+                SolverArg::Dopri5 => ode::Method::DormandPrince,
+                SolverArg::Rosenbrock => ode::Method::Rosenbrock,
+            },
+            tolerance: self.tolerance,
+            ..fmi_import::MeSettings::default()
+        };
+        settings.validate()?;
+        Ok(settings)
     }
 }
 

@@ -90,10 +90,10 @@ pub fn validate_fmu(path: &Path) -> Vec<String> {
     if description.guid.trim().is_empty() {
         problems.push("guid is empty".into());
     }
-    match &description.co_simulation {
-        None => problems.push("no CoSimulation element".into()),
-        Some(_) if !problems.is_empty() => {}
-        Some(_) => match Fmu::open(path) {
+    match description.co_simulation.is_some() || description.model_exchange.is_some() {
+        false => problems.push("neither a CoSimulation nor a ModelExchange element".into()),
+        true if !problems.is_empty() => {}
+        true => match Fmu::open(path) {
             Err(error) => problems.push(error.to_string()),
             Ok(fmu) => {
                 for optional in [
