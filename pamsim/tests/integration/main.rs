@@ -10,6 +10,7 @@ mod demo;
 mod dependencies;
 mod fmus;
 mod hardening;
+mod model_exchange;
 mod omsimulator;
 mod simulation;
 mod ssp;

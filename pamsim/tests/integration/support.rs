@@ -17,14 +17,23 @@ fn source_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../pamsim/tests/c")
 }
 
-/// Compiles `tests/c/test_fmu.c` for `model` (lower case, e.g. "gain") into an `.so`.
+/// The Model Exchange test models, built from `tests/c/me_fmu.c`.
+const MODEL_EXCHANGE: &[&str] = &["bouncingball", "vanderpol", "timer"];
+
+/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models) for `model` (lower
+/// case, e.g. "gain") into an `.so`.
 pub fn build_library(model: &str, out: &Path) {
+    let source = if MODEL_EXCHANGE.contains(&model) {
+        "me_fmu.c"
+    } else {
+        "test_fmu.c"
+    };
     let status = std::process::Command::new("cc")
         .args(["-shared", "-fPIC", "-O2", "-Wall"])
         .arg(format!("-DMODEL_{}", model.to_uppercase()))
         .arg("-I")
         .arg(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../fmi-import/c")) // the FMI 2.0 declarations, shared with the logger shim
-        .arg(source_dir().join("test_fmu.c"))
+        .arg(source_dir().join(source))
         .arg("-o")
         .arg(out)
         .status()
