@@ -110,3 +110,52 @@ def test_a_model_exchange_only_fmu_runs_without_mode_and_cs_is_refused_naming_th
     result = subprocess.run([pamsim_binary(), "run", str(fmus["vanderpol"]), "--tolerance", "2",
                              "--out", str(tmp_path / "b.csv"), "--no-progress"], capture_output=True, text=True)
     assert result.returncode == 2 and "--tolerance must be in (0, 1), got 2" in result.stderr, result.stderr
+
+
+def plant_with_model_exchange():
+    from conftest import DIST
+    from fmpy import read_model_description
+    path = DIST / "pam_arm_plant.fmu"
+    if not path.exists() or read_model_description(str(path)).modelExchange is None:
+        pytest.skip("dist/pam_arm_plant.fmu with Model Exchange (the me-export branch) is not built")
+    return path
+
+
+def test_the_plant_in_model_exchange_follows_its_co_simulation_run(tmp_path):
+    """The plant alone (inputs at their start values, 30 s): pamsim's ME run (DOPRI5 at 1e-8) against
+    the plant's own CS integrator, every output on the 0.01 s grid."""
+    plant = plant_with_model_exchange()
+    ours = {}
+    for mode in ["cs", "me"]:
+        out = tmp_path / f"{mode}.csv"
+        result = subprocess.run([pamsim_binary(), "run", str(plant), "--mode", mode, "--tolerance", "1e-8",
+                                 "--out", str(out), "--no-progress"], capture_output=True, text=True)
+        assert result.returncode == 0, result.stderr
+        ours[mode] = read_csv(str(out))
+    assert len(ours["cs"]) == len(ours["me"])
+    for name in ours["cs"].dtype.names[1:]:
+        cs, me = ours["cs"][name], ours["me"][name]
+        scale = max(np.max(np.abs(cs)), 1e-9)
+        # The plant's CS integrator has its own error control (pam-arm's DOPRI5): 1e-3 of each
+        # output's range, measured largest 9e-5 (joint velocities).
+        assert np.max(np.abs(cs - me)) <= 1e-3 * scale, name
+
+
+def test_the_closed_loop_ssp_in_model_exchange_learns_as_in_co_simulation(tmp_path):
+    """dist/rehab-ilc.ssp (plant + controller, both ME + CS) with --mode me: both components integrated
+    by pamsim, each to the communication points; the ILC RMSE of every trial and axis within 5 % of
+    the CS run's or 0.002 deg (the small axis-2 RMSEs: measured largest difference 0.0013 deg, the
+    same at --tolerance 1e-6 and 1e-8, so a difference of the FMU's ME and CS variants, not of the
+    solver)."""
+    plant_with_model_exchange()
+    from conftest import DIST
+    tables = {}
+    for mode in ["cs", "me"]:
+        result = subprocess.run([pamsim_binary(), "run", str(DIST / "rehab-ilc.ssp"), "--algorithm", "gauss-seidel",
+                                 "--mode", mode, "--out", str(tmp_path / f"{mode}.csv"), "--no-progress"],
+                                capture_output=True, text=True)
+        assert result.returncode == 0, result.stderr
+        rows = re.findall(r"^\s+(\d+)((?:\s+[0-9.]+){4})$", result.stdout + result.stderr, re.MULTILINE)
+        tables[mode] = np.array([[float(v) for v in values.split()] for _, values in rows])
+    assert tables["cs"].shape == tables["me"].shape and tables["cs"].shape[0] >= 10
+    np.testing.assert_allclose(tables["me"], tables["cs"], rtol=0.05, atol=0.002)
