@@ -49,9 +49,20 @@ pub enum Fmi2Call {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    GetBooleanStatus,
+    GetRealStatus,
+    /// FMI 3.0 calls (the watchdog names them too).
+    Fmi3Instantiate,
+    Fmi3FreeInstance,
+    Fmi3EnterInitializationMode,
+    Fmi3ExitInitializationMode,
+    Fmi3DoStep,
+    Fmi3Terminate,
+    Fmi3Get,
+    Fmi3Set,
 }
 
-const CALLS: [Fmi2Call; 30] = [
+const CALLS: [Fmi2Call; 40] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -82,6 +93,16 @@ const CALLS: [Fmi2Call; 30] = [
     Fmi2Call::GetEventIndicators,
     Fmi2Call::GetContinuousStates,
     Fmi2Call::GetNominalsOfContinuousStates,
+    Fmi2Call::GetBooleanStatus,
+    Fmi2Call::GetRealStatus,
+    Fmi2Call::Fmi3Instantiate,
+    Fmi2Call::Fmi3FreeInstance,
+    Fmi2Call::Fmi3EnterInitializationMode,
+    Fmi2Call::Fmi3ExitInitializationMode,
+    Fmi2Call::Fmi3DoStep,
+    Fmi2Call::Fmi3Terminate,
+    Fmi2Call::Fmi3Get,
+    Fmi2Call::Fmi3Set,
 ];
 
 impl Fmi2Call {
@@ -118,6 +139,16 @@ impl Fmi2Call {
             Fmi2Call::GetEventIndicators => "fmi2GetEventIndicators",
             Fmi2Call::GetContinuousStates => "fmi2GetContinuousStates",
             Fmi2Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            Fmi2Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Fmi2Call::GetRealStatus => "fmi2GetRealStatus",
+            Fmi2Call::Fmi3Instantiate => "fmi3InstantiateCoSimulation",
+            Fmi2Call::Fmi3FreeInstance => "fmi3FreeInstance",
+            Fmi2Call::Fmi3EnterInitializationMode => "fmi3EnterInitializationMode",
+            Fmi2Call::Fmi3ExitInitializationMode => "fmi3ExitInitializationMode",
+            Fmi2Call::Fmi3DoStep => "fmi3DoStep",
+            Fmi2Call::Fmi3Terminate => "fmi3Terminate",
+            Fmi2Call::Fmi3Get => "fmi3Get*",
+            Fmi2Call::Fmi3Set => "fmi3Set*",
         }
     }
 }

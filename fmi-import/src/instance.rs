@@ -15,6 +15,10 @@ use fmi_sys::fmi2::{
     fmi2Status, fmi2Status_fmi2Discard, fmi2Status_fmi2OK, fmi2Status_fmi2Warning, fmi2String,
     fmi2Type_fmi2CoSimulation, fmi2Type_fmi2ModelExchange,
 };
+use fmi_sys::fmi2::{
+    fmi2Boolean as fmi2_sys_boolean, fmi2StatusKind_fmi2LastSuccessfulTime,
+    fmi2StatusKind_fmi2Terminated,
+};
 
 use super::call::{self, Fmi2Call, list};
 use super::logging::{
@@ -22,10 +26,49 @@ use super::logging::{
     status_from_raw,
 };
 use super::me_step::{Driver, MeSettings};
-use super::{Fmu, FmuInner, Interface, Value};
+use super::{Fmu, FmuInner, Mode, Value};
 use crate::Status;
 use crate::{Error, Result};
 use model_description::BaseType;
+
+/// The get/set pairs whose C buffers are plain arrays of one type (fmi2Real, fmi2Integer and
+/// fmi2Boolean as `int`): one shape, generated from a table (`get set type: C-get C-set calls`).
+macro_rules! typed_access {
+    ($($vis:vis $get:ident $set:ident $t:ty: $cget:ident $cset:ident $call_get:ident $call_set:ident;)*) => {$(
+        #[doc = concat!("`", stringify!($cget), "`: one value per value reference.")]
+        $vis fn $get(&mut self, references: &[u32], values: &mut [$t]) -> Result<()> {
+            assert_eq!(references.len(), values.len(), "one value per value reference");
+            if references.is_empty() {
+                return Ok(());
+            }
+            let out = values.as_mut_ptr();
+            self.call(
+                Fmi2Call::$call_get,
+                // SAFETY: both buffers hold `references.len()` elements.
+                |binding, component| unsafe {
+                    binding.$cget(component, references.as_ptr(), references.len(), out)
+                },
+                || format!("vr={}, value={}", list(references), list(values)),
+            )
+        }
+
+        #[doc = concat!("`", stringify!($cset), "`: one value per value reference.")]
+        $vis fn $set(&mut self, references: &[u32], values: &[$t]) -> Result<()> {
+            assert_eq!(references.len(), values.len(), "one value per value reference");
+            if references.is_empty() {
+                return Ok(());
+            }
+            self.call(
+                Fmi2Call::$call_set,
+                // SAFETY: both buffers hold `references.len()` elements and are only read.
+                |binding, component| unsafe {
+                    binding.$cset(component, references.as_ptr(), references.len(), values.as_ptr())
+                },
+                || format!("vr={}, value={}", list(references), list(values)),
+            )
+        }
+    )*};
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
@@ -61,7 +104,7 @@ pub struct Instance {
     states: Vec<fmi2FMUstate>,
     /// A Model Exchange instance's integrator (taken out while it drives the instance).
     model_exchange: Option<Box<Driver>>,
-    interface: Interface,
+    interface: Mode,
     start_time: f64,
 }
 
@@ -94,7 +137,7 @@ impl Instance {
         fmu: &Fmu,
         instance_name: &str,
         logging_on: bool,
-        interface: Interface,
+        interface: Mode,
         settings: &MeSettings,
     ) -> Result<Instance> {
         settings.validate()?;
@@ -114,8 +157,8 @@ impl Instance {
         let id = call::register_instance(&inner.archive_path.display().to_string(), instance_name);
         let visible = 0;
         let fmu_type = match interface {
-            Interface::CoSimulation => fmi2Type_fmi2CoSimulation,
-            Interface::ModelExchange => fmi2Type_fmi2ModelExchange,
+            Mode::CoSimulation => fmi2Type_fmi2CoSimulation,
+            Mode::ModelExchange => fmi2Type_fmi2ModelExchange,
         };
         // SAFETY: the strings are NUL-terminated and alive for the call; `callbacks` and the logger
         // context it points to are boxed and owned by the Instance, which frees the component first.
@@ -157,17 +200,17 @@ impl Instance {
             });
         }
         let can_get_and_set_state = match interface {
-            Interface::CoSimulation => description
+            Mode::CoSimulation => description
                 .co_simulation
                 .as_ref()
                 .is_some_and(|c| c.can_get_and_set_fmu_state),
-            Interface::ModelExchange => description
+            Mode::ModelExchange => description
                 .model_exchange
                 .as_ref()
                 .is_some_and(|m| m.can_get_and_set_fmu_state),
         };
         let model_exchange = match (interface, &description.model_exchange) {
-            (Interface::ModelExchange, Some(me)) => Some(Box::new(Driver::new(
+            (Mode::ModelExchange, Some(me)) => Some(Box::new(Driver::new(
                 settings,
                 description.model_structure.derivatives.len(),
                 description.number_of_event_indicators.unwrap_or(0) as usize,
@@ -192,7 +235,7 @@ impl Instance {
     }
 
     /// The interface this instance was made for.
-    pub fn interface(&self) -> Interface {
+    pub fn interface(&self) -> Mode {
         self.interface
     }
 
@@ -392,7 +435,7 @@ impl Instance {
             self.model_exchange = Some(driver);
             return result;
         }
-        self.call(
+        let result = self.call(
             Fmi2Call::DoStep,
             // SAFETY: valid component, plain values.
             |binding, component| unsafe {
@@ -408,145 +451,75 @@ impl Instance {
                     "currentCommunicationPoint={current_time:?}, communicationStepSize={step_size:?}, noSetFMUStatePriorToCurrentPoint={no_set_fmu_state_prior}"
                 )
             },
-        )
-    }
-
-    pub fn get_real(&mut self, references: &[u32], values: &mut [f64]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
         );
-        if references.is_empty() {
-            return Ok(());
+        match result {
+            Err(Error::Discard { .. }) if self.terminated() => Err(Error::Terminated {
+                instance: self.name.clone(),
+                time: self
+                    .last_successful_time()
+                    .unwrap_or(current_time + step_size),
+            }),
+            other => other,
         }
-        let out = values.as_mut_ptr();
-        self.call(
-            Fmi2Call::GetReal,
-            // SAFETY: both buffers hold `references.len()` elements.
-            |binding, component| unsafe {
-                binding.fmi2GetReal(component, references.as_ptr(), references.len(), out)
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
     }
 
-    pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
+    /// `fmi2GetBooleanStatus(fmi2Terminated)` after a Discard: whether the FMU ended the
+    /// simulation (false when the function is missing or does not answer OK).
+    fn terminated(&mut self) -> bool {
+        if self.fmu.binding.fmi2GetBooleanStatus.is_err() {
+            return false;
+        }
+        let mut value: fmi2_sys_boolean = 0;
+        let out: *mut fmi2_sys_boolean = &mut value;
+        let asked = self.call(
+            Fmi2Call::GetBooleanStatus,
+            // SAFETY: valid component; `out` points to one fmi2Boolean that outlives the call.
+            |binding, component| unsafe {
+                binding.fmi2GetBooleanStatus(component, fmi2StatusKind_fmi2Terminated, out)
+            },
+            || "s=fmi2Terminated".into(),
         );
-        if references.is_empty() {
-            return Ok(());
-        }
-        self.call(
-            Fmi2Call::SetReal,
-            // SAFETY: both buffers hold `references.len()` elements and are only read.
-            |binding, component| unsafe {
-                binding.fmi2SetReal(
-                    component,
-                    references.as_ptr(),
-                    references.len(),
-                    values.as_ptr(),
-                )
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
+        asked.is_ok() && value != 0
     }
 
-    pub fn get_integer(&mut self, references: &[u32], values: &mut [i32]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`, None when missing or not answered OK.
+    fn last_successful_time(&mut self) -> Option<f64> {
+        if self.fmu.binding.fmi2GetRealStatus.is_err() {
+            return None;
+        }
+        let mut value = f64::NAN;
+        let out: *mut f64 = &mut value;
+        let asked = self.call(
+            Fmi2Call::GetRealStatus,
+            // SAFETY: valid component; `out` points to one fmi2Real that outlives the call.
+            |binding, component| unsafe {
+                binding.fmi2GetRealStatus(component, fmi2StatusKind_fmi2LastSuccessfulTime, out)
+            },
+            || "s=fmi2LastSuccessfulTime".into(),
         );
-        if references.is_empty() {
-            return Ok(());
-        }
-        let out = values.as_mut_ptr();
-        self.call(
-            Fmi2Call::GetInteger,
-            // SAFETY: both buffers hold `references.len()` elements.
-            |binding, component| unsafe {
-                binding.fmi2GetInteger(component, references.as_ptr(), references.len(), out)
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
+        (asked.is_ok() && value.is_finite()).then_some(value)
     }
 
-    pub fn set_integer(&mut self, references: &[u32], values: &[i32]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        self.call(
-            Fmi2Call::SetInteger,
-            // SAFETY: both buffers hold `references.len()` elements and are only read.
-            |binding, component| unsafe {
-                binding.fmi2SetInteger(
-                    component,
-                    references.as_ptr(),
-                    references.len(),
-                    values.as_ptr(),
-                )
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
+    typed_access! {
+        pub get_real set_real f64: fmi2GetReal fmi2SetReal GetReal SetReal;
+        pub get_integer set_integer i32: fmi2GetInteger fmi2SetInteger GetInteger SetInteger;
+        get_boolean_raw set_boolean_raw i32: fmi2GetBoolean fmi2SetBoolean GetBoolean SetBoolean;
     }
 
+    /// fmi2GetBoolean, as Rust `bool`s.
     pub fn get_boolean(&mut self, references: &[u32], values: &mut [bool]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
-        let mut raw = vec![0i32; references.len()];
-        let out = raw.as_mut_ptr();
-        self.call(
-            Fmi2Call::GetBoolean,
-            // SAFETY: both buffers hold `references.len()` elements.
-            |binding, component| unsafe {
-                binding.fmi2GetBoolean(component, references.as_ptr(), references.len(), out)
-            },
-            || format!("vr={}, value={}", list(references), list(&raw)),
-        )?;
+        let mut raw = vec![0i32; values.len()];
+        self.get_boolean_raw(references, &mut raw)?;
         for (value, raw) in values.iter_mut().zip(raw) {
             *value = raw != 0;
         }
         Ok(())
     }
 
+    /// fmi2SetBoolean, from Rust `bool`s.
     pub fn set_boolean(&mut self, references: &[u32], values: &[bool]) -> Result<()> {
-        assert_eq!(
-            references.len(),
-            values.len(),
-            "one value per value reference"
-        );
-        if references.is_empty() {
-            return Ok(());
-        }
         let raw: Vec<i32> = values.iter().map(|v| i32::from(*v)).collect();
-        self.call(
-            Fmi2Call::SetBoolean,
-            // SAFETY: both buffers hold `references.len()` elements and are only read.
-            |binding, component| unsafe {
-                binding.fmi2SetBoolean(
-                    component,
-                    references.as_ptr(),
-                    references.len(),
-                    raw.as_ptr(),
-                )
-            },
-            || format!("vr={}, value={}", list(references), list(values)),
-        )
+        self.set_boolean_raw(references, &raw)
     }
 
     pub fn get_string(&mut self, references: &[u32]) -> Result<Vec<String>> {

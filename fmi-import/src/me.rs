@@ -8,28 +8,28 @@ use crate::{Error, Fmu, Instance, MODEL_EXCHANGE_FUNCTIONS, Result, has_function
 
 /// Which FMI 2.0 interface an instance uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Interface {
+pub enum Mode {
     #[default]
     CoSimulation,
     ModelExchange,
 }
 
-impl std::str::FromStr for Interface {
+impl std::str::FromStr for Mode {
     type Err = String;
-    fn from_str(text: &str) -> std::result::Result<Interface, String> {
+    fn from_str(text: &str) -> std::result::Result<Mode, String> {
         match text {
-            "cs" | "co-simulation" => Ok(Interface::CoSimulation),
-            "me" | "model-exchange" => Ok(Interface::ModelExchange),
+            "cs" | "co-simulation" => Ok(Mode::CoSimulation),
+            "me" | "model-exchange" => Ok(Mode::ModelExchange),
             other => Err(format!("unknown mode `{other}` (expected cs or me)")),
         }
     }
 }
 
-impl std::fmt::Display for Interface {
+impl std::fmt::Display for Mode {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
-            Interface::CoSimulation => "Co-Simulation",
-            Interface::ModelExchange => "Model Exchange",
+            Mode::CoSimulation => "Co-Simulation",
+            Mode::ModelExchange => "Model Exchange",
         })
     }
 }
@@ -46,19 +46,19 @@ pub struct EventInfo {
 
 /// Refuses an interface the FMU does not declare, or whose functions its library lacks, naming
 /// what is missing.
-pub(crate) fn check_interface(fmu: &Fmu, interface: Interface) -> Result<()> {
+pub(crate) fn check_interface(fmu: &Fmu, interface: Mode) -> Result<()> {
     let description = &fmu.inner.description;
     let refuse = |reason: String| Error::ModelDescription {
         path: fmu.inner.archive_path.clone(),
         reason,
     };
     match interface {
-        Interface::CoSimulation if description.co_simulation.is_none() => Err(refuse(
+        Mode::CoSimulation if description.co_simulation.is_none() => Err(refuse(
             "the FMU does not support Co-Simulation (it has Model Exchange: run it with --mode me)"
                 .into(),
         )),
-        Interface::CoSimulation => Ok(()),
-        Interface::ModelExchange => {
+        Mode::CoSimulation => Ok(()),
+        Mode::ModelExchange => {
             let Some(model_exchange) = &description.model_exchange else {
                 return Err(refuse(
                     "the FMU does not support Model Exchange (run it with --mode cs)".into(),

@@ -9,7 +9,7 @@
 //! - at each event: fmi2EnterEventMode, fmi2NewDiscreteStates until no new iteration is needed,
 //!   fmi2EnterContinuousTimeMode, states re-read (valuesOfContinuousStatesChanged), nominals and
 //!   tolerances re-read (nominalsOfContinuousStatesChanged), the solver restarted;
-//! - terminateSimulation ends the run as a Discard naming the time.
+//! - terminateSimulation ends the run normally ([`Error::Terminated`] at the event's time).
 //!
 //! Inputs set between steps take effect at the next step: the solver restarts at each communication
 //! point (its derivative there is evaluated afresh).
@@ -191,14 +191,14 @@ impl Driver {
         Ok(())
     }
 
-    fn terminated(&self, instance: &Instance) -> Error {
-        Error::Discard {
+    /// terminateSimulation (of fmi2NewDiscreteStates or fmi2CompletedIntegratorStep): the FMU
+    /// ended the run at the current time; its values there are valid (FMI 2.0 section 3.2.2).
+    fn terminated(&self, instance: &mut Instance) -> Error {
+        // Outputs are read at the time the run ended.
+        let _ = instance.set_time(self.time);
+        Error::Terminated {
             instance: instance.name().to_string(),
-            function: "fmi2NewDiscreteStates",
-            message: Some(format!(
-                "the FMU asked to terminate the simulation (terminateSimulation) at t = {}",
-                self.time
-            )),
+            time: self.time,
         }
     }
 

@@ -3,7 +3,7 @@
 //! FMPy's CVode runs is tests/python/test_pamsim_model_exchange.py.
 
 use cosim::algorithms::{AlgorithmKind, RunOptions, Simulation, Stop};
-use fmi_import::{Fmu, Interface, MeSettings};
+use fmi_import::{Fmu, MeSettings, Mode};
 use ssp::{SspWriter, SystemFile};
 
 use crate::support::{out_dir, test_fmu};
@@ -67,7 +67,7 @@ fn a_model_exchange_ball_drives_a_co_simulation_gain_in_an_ssp() {
 }
 
 #[test]
-fn time_events_reset_the_state_and_terminate_simulation_ends_the_run_as_a_discard() {
+fn time_events_reset_the_state_and_terminate_simulation_ends_the_run_normally() {
     let fmu = test_fmu("timer");
     let outcome = run(&fmu, RunOptions::default());
     assert!(matches!(outcome.stop, Stop::Finished), "{:?}", outcome.stop);
@@ -94,14 +94,18 @@ fn time_events_reset_the_state_and_terminate_simulation_ends_the_run_as_a_discar
         },
     );
     match ended.stop {
-        Stop::Discarded { message, .. } => assert!(
-            message
-                .as_deref()
-                .is_some_and(|m| m.contains("terminateSimulation) at t = 0.5")),
-            "{message:?}"
-        ),
+        Stop::Ended { component, time } => {
+            assert_eq!((component.as_str(), time), ("timer", 0.5));
+        }
         other => panic!("expected the FMU to end the run, got {other:?}"),
     }
+    // The row of the end: two ticks, x reset.
+    let time = ended.results.time();
+    assert_eq!(*time.last().unwrap(), 0.5, "{time:?}");
+    assert_eq!(
+        *ended.results.column("timer.ticks").unwrap().last().unwrap(),
+        2.0
+    );
 }
 
 #[test]
@@ -112,7 +116,7 @@ fn bad_settings_and_interfaces_are_refused_naming_them() {
         ..MeSettings::default()
     };
     let error = fmu
-        .instantiate_as("v", false, Interface::ModelExchange, &bad)
+        .instantiate_as("v", false, Mode::ModelExchange, &bad)
         .unwrap_err();
     assert!(
         error
@@ -121,7 +125,7 @@ fn bad_settings_and_interfaces_are_refused_naming_them() {
         "{error}"
     );
     let error = fmu
-        .instantiate_as("v", false, Interface::CoSimulation, &MeSettings::default())
+        .instantiate_as("v", false, Mode::CoSimulation, &MeSettings::default())
         .unwrap_err();
     assert!(
         error.to_string().contains("does not support Co-Simulation"),
