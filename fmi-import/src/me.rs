@@ -115,7 +115,7 @@ impl Instance {
             Fmi2Call::NewDiscreteStates,
             // SAFETY: valid component; `out` points to an fmi2EventInfo alive for the call.
             |binding, component| unsafe { binding.fmi2NewDiscreteStates(component, out) },
-            || String::new(),
+            String::new,
         )?;
         Ok(EventInfo {
             new_discrete_states_needed: info.newDiscreteStatesNeeded != 0,

@@ -15,6 +15,9 @@
 //! (`pam-arm/src/plant/integrator.rs`, `rosenbrock.rs`) use the same two families on `[f64; 26]` and can
 //! move onto it later.
 
+// Stage, tableau and matrix loops read clearest with indices over several arrays at once.
+#![allow(clippy::needless_range_loop)]
+
 mod dopri;
 mod linalg;
 mod rosenbrock;
