@@ -136,7 +136,7 @@ fn clocks_are_refused_with_their_names() {
             "    <Clock name=\"tick\" valueReference=\"9\" causality=\"input\" variability=\"discrete\" intervalVariability=\"triggered\"/>\n  </ModelVariables>",
         )
     });
-    let error = Fmu3::open(&fmu).err().expect("refused").to_string();
+    let error = Fmu3::open(&fmu).expect_err("refused").to_string();
     assert!(
         error.contains("clocks are not supported") && error.contains("tick"),
         "{error}"
@@ -149,7 +149,7 @@ fn a_missing_binary_is_named() {
     let fmu = stair3("stair3-nobinary", |x| {
         x.replace("modelIdentifier=\"stair3\"", "modelIdentifier=\"other\"")
     });
-    let error = Fmu3::open(&fmu).err().expect("refused").to_string();
+    let error = Fmu3::open(&fmu).expect_err("refused").to_string();
     assert!(
         error.contains("binaries/x86_64-linux/other.so is missing"),
         "{error}"
