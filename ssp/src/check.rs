@@ -200,7 +200,13 @@ pub fn interface_problems(
         };
         // Errors refuse the system (every problem with --strict); the warnings are printed once
         // when the component's FMU is opened.
-        let validation = description.validation(Some(model_description::Interface::CoSimulation));
+        // Co-Simulation where the FMU has it, else Model Exchange (pamsim integrates it).
+        let interface = if description.co_simulation.is_some() {
+            model_description::Interface::CoSimulation
+        } else {
+            model_description::Interface::ModelExchange
+        };
+        let validation = description.validation(Some(interface));
         for problem in validation.refusals(fmi_import::strict()) {
             problems.push(format!(
                 "component `{}` ({}): modelDescription.xml: {}: {problem}",
