@@ -95,8 +95,10 @@ pub fn validate_fmu(path: &Path) -> Vec<Finding> {
         Ok(description) => description,
         Err(e) => return vec![error(e)],
     };
-    let mode =
-        (description.model_identifier(Interface::CoSimulation)).map(|_| Interface::CoSimulation);
+    // Co-Simulation where the FMU has it, else Model Exchange (which pamsim runs too).
+    let mode = [Interface::CoSimulation, Interface::ModelExchange]
+        .into_iter()
+        .find(|interface| description.model_identifier(*interface).is_some());
     let validation: Validation = description.validation(mode);
     let mut findings: Vec<Finding> = (validation.problems.iter())
         .map(|p| (p.severity, format!("modelDescription.xml: {p}")))

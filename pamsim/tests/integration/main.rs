@@ -11,6 +11,7 @@ mod dependencies;
 mod ending;
 mod fmus;
 mod hardening;
+mod model_exchange;
 mod omsimulator;
 mod simulation;
 mod ssp;
