@@ -63,8 +63,13 @@ def run_both(ssp, stop_time, step, tmp_path):
 
 
 def assert_same_every_step(ours, theirs):
-    assert len(ours) == len(theirs) + 1, (len(ours), len(theirs))
-    np.testing.assert_array_equal(ours["time"][1:-1], theirs["time"][1:])
+    # pamsim's grid is start + n h and ends at the stop time (issue 20, finding 6); FMPy accumulates
+    # time and may take one step past it (0.1 ten times is 0.9999999999999999 < 1): compare the
+    # steps both took.
+    steps = len(ours) - 1
+    assert len(theirs) in (steps, steps + 1), (len(ours), len(theirs))
+    theirs = theirs[:steps]
+    np.testing.assert_allclose(ours["time"][1:-1], theirs["time"][1:], rtol=0, atol=1e-9)
     names = [n for n in theirs.dtype.names if n != "time"]
     assert names, "FMPy recorded no connector"
     for name in names:
@@ -112,5 +117,5 @@ def test_rehab_ilc_demo_matches_fmpy_at_every_step(tmp_path):
     assert_same_every_step(ours, theirs)
     assert "controller.rmse[4]" in theirs.dtype.names and "plant.joint[4].angle" in theirs.dtype.names
     # Both learned the same: the controller's RMSE after trial 1 and the trial counter agree.
-    np.testing.assert_array_equal(ours["controller.trial"][1:], theirs["controller.trial"])
+    np.testing.assert_array_equal(ours["controller.trial"][1:], theirs["controller.trial"][:len(ours) - 1])
     assert ours["controller.trial"][-1] == 3 and ours["controller.rmse[1]"][-1] > 0

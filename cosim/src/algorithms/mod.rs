@@ -5,15 +5,18 @@
 //! fmi2SetupExperiment(startTime, no tolerance, no stop time), parameters, fmi2EnterInitializationMode,
 //! fmi2ExitInitializationMode); every connection starts with the value 0; each step sets every
 //! component's connected inputs from the values after the previous step, calls fmi2DoStep(t, h) on
-//! all components in SSD order, reads their outputs and only then copies outputs to inputs; time is
-//! accumulated as `t += h` while `t < stop` (FMPy's loop, including its step count). Default stop
-//! time 1 and step stop/100, as FMPy.
+//! all components in SSD order, reads their outputs and only then copies outputs to inputs. Default
+//! stop time 1 and step stop/100, as FMPy. (FMPy accumulates time, `t += h` while `t < stop`, and so
+//! steps past the stop time: 0.1 ten times is 0.9999999999999999 and it takes an eleventh step;
+//! pamsim does not, see [`Grid`].)
 //!
 //! **[`GaussSeidel`]** orders the components along the connection graph (a consumer after its
 //! producers; a cycle is opened at a component whose outputs do not depend directly on its inputs,
 //! by the ModelStructure; see `graph.rs`), initialises them in that order passing outputs to inputs
-//! during initialisation mode, and in each step passes a component's new outputs on at once. Its time
-//! grid is exact, `t_n = start + n * h`, with `ceil((stop - start) / h - 1e-9)` steps.
+//! during initialisation mode, and in each step passes a component's new outputs on at once.
+//!
+//! Both run on one time grid ([`Grid`]): `t_n = start + n h`, the last step ending exactly at the
+//! stop time.
 //!
 //! Rows are recorded at the time the values hold: the first row at the start time (outputs after
 //! initialisation), then one row after every `decimation`-th step at `t + h`. FMPy's rows carry the
@@ -22,6 +25,7 @@
 //! The loop that calls an algorithm, records and observes is [`crate::simulation::Simulation`].
 
 mod graph;
+mod grid;
 
 use crate::Result;
 use crate::simulation::{Carried, Network};
@@ -29,15 +33,9 @@ use fmi_import::Fmu;
 use ssp::System;
 
 pub use graph::{AlgebraicLoop, algebraic_loop, gauss_seidel_order};
+pub use grid::{Grid, MAX_STEPS, num};
 // The loop and its options live in `simulation`; re-exported here for existing callers.
 pub use crate::simulation::{IlcSummary, RunOptions, RunResult, Simulation, Stop};
-
-/// The time grid of a run: where it starts and the communication step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Grid {
-    pub start: f64,
-    pub step: f64,
-}
 
 /// A fixed-step co-simulation master algorithm: the order of the components, how they are
 /// initialised, what one communication step does, and the time grid.
@@ -54,12 +52,6 @@ pub trait Algorithm: Send + Sync + std::fmt::Debug {
 
     /// One communication step of every component from `time` over `step`.
     fn step(&self, network: &mut Network, time: f64, step: f64) -> Result<()>;
-
-    /// Whether another step is due, after `steps` steps that reached `time`, to reach `until`.
-    fn continues(&self, grid: Grid, time: f64, steps: u64, until: f64) -> bool;
-
-    /// The time after `steps` steps (the last one from `time`).
-    fn time_after(&self, grid: Grid, time: f64, steps: u64) -> f64;
 }
 
 /// FMPy-compatible Jacobi (see the module documentation).
@@ -96,16 +88,6 @@ impl Algorithm for Jacobi {
         }
         network.carry_outputs();
         Ok(())
-    }
-
-    /// FMPy's loop: `while time < stop` with accumulated time (so 0.1 ten times is
-    /// 0.9999999999999999 and FMPy takes an eleventh step).
-    fn continues(&self, _grid: Grid, time: f64, _steps: u64, until: f64) -> bool {
-        time < until
-    }
-
-    fn time_after(&self, grid: Grid, time: f64, _steps: u64) -> f64 {
-        time + grid.step
     }
 }
 
@@ -144,16 +126,6 @@ impl Algorithm for GaussSeidel {
             network.get_outputs(component)?;
         }
         Ok(())
-    }
-
-    /// The exact grid `start + n * step`, n = 1..=N with N the rounded number of steps to `until`.
-    fn continues(&self, grid: Grid, _time: f64, steps: u64, until: f64) -> bool {
-        let total = (((until - grid.start) / grid.step) - 1e-9).ceil().max(0.0) as u64;
-        steps < total
-    }
-
-    fn time_after(&self, grid: Grid, _time: f64, steps: u64) -> f64 {
-        grid.start + steps as f64 * grid.step
     }
 }
 
