@@ -567,23 +567,50 @@ impl Observer for CsvRecorder {
 #[derive(Debug, Clone)]
 pub struct InputTable {
     table: Results,
+    /// The file it was read from (for messages).
+    path: PathBuf,
 }
 
 impl InputTable {
     pub fn read(path: &Path) -> Result<InputTable> {
         let table = Results::read_csv(path)?;
         let time = table.time();
-        if time.windows(2).any(|w| w[1] < w[0]) {
+        if let Some(k) = time.windows(2).position(|w| w[1] < w[0]) {
             return Err(Error::Usage(format!(
-                "{}: time must not decrease",
-                path.display()
+                "{}: line {}: time {} is before the previous row's {}: time must not decrease",
+                path.display(),
+                k + 3,
+                crate::algorithms::num(time[k + 1]),
+                crate::algorithms::num(time[k])
             )));
         }
-        Ok(InputTable { table })
+        for row in 0..table.len() {
+            if let Some(k) = table.row(row).iter().position(|v| !v.is_finite()) {
+                return Err(Error::Usage(format!(
+                    "{}: line {}, column {}: {} is not a finite number",
+                    path.display(),
+                    row + 2,
+                    k + 1,
+                    table.row(row)[k]
+                )));
+            }
+        }
+        Ok(InputTable {
+            table,
+            path: path.to_path_buf(),
+        })
     }
 
     pub fn from_results(table: Results) -> InputTable {
-        InputTable { table }
+        InputTable {
+            table,
+            path: PathBuf::from("(input table)"),
+        }
+    }
+
+    /// The file the table was read from (`(input table)` for one made in memory).
+    pub fn path(&self) -> &Path {
+        &self.path
     }
 
     pub fn names(&self) -> &[String] {

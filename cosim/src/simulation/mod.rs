@@ -89,7 +89,8 @@ impl Stop {
                 last_good_time,
                 message,
             } => format!(
-                "discarded by {component} at t = {last_good_time}{}",
+                "discarded by {component} at t = {}{}",
+                crate::algorithms::num(*last_good_time),
                 message
                     .as_ref()
                     .map(|m| format!(": {m}"))
@@ -98,9 +99,15 @@ impl Stop {
             Stop::Failed {
                 last_good_time,
                 error,
-            } => format!("failed at t = {last_good_time}: {error}"),
+            } => format!(
+                "failed at t = {}: {error}",
+                crate::algorithms::num(*last_good_time)
+            ),
             Stop::Interrupted { last_good_time } => {
-                format!("interrupted at t = {last_good_time}")
+                format!(
+                    "interrupted at t = {}",
+                    crate::algorithms::num(*last_good_time)
+                )
             }
         }
     }
@@ -169,9 +176,7 @@ pub struct Simulation {
     columns: Vec<Column>,
     sources: Vec<Source>,
     options: RunOptions,
-    start: f64,
-    stop: f64,
-    step: f64,
+    grid: Grid,
     time: f64,
     steps: u64,
     phase: Phase,
@@ -221,6 +226,57 @@ fn parameter_value(
     Ok((scalar.value_reference, value))
 }
 
+/// Every column of an input table must name an input that no connection feeds, once (issue 20,
+/// finding 1: a typo, another component's variable or a parameter was ignored and the run went on
+/// with the input's start value).
+fn check_input_columns(system: &System, fmus: &[Fmu], table: &InputTable) -> Result<()> {
+    let mut seen = std::collections::HashSet::new();
+    for (index, name) in table.names().iter().enumerate() {
+        let column = index + 2;
+        let bad = |reason: String| {
+            Error::Usage(format!(
+                "{}: column {column} `{name}`: {reason}",
+                table.path().display()
+            ))
+        };
+        if !seen.insert(name.as_str()) {
+            return Err(bad("appears twice".into()));
+        }
+        let Some((component, variable)) = name.split_once('.') else {
+            return Err(bad("is not `component.variable`".into()));
+        };
+        let Some(position) = system.components.iter().position(|c| c.name == component) else {
+            let names: Vec<&str> = system.components.iter().map(|c| c.name.as_str()).collect();
+            return Err(bad(format!(
+                "no component `{component}` (components: {})",
+                names.join(", ")
+            )));
+        };
+        let Some(scalar) = fmus[position].variable(variable) else {
+            return Err(bad(format!("`{component}` has no variable `{variable}`")));
+        };
+        if scalar.causality != Causality::Input {
+            return Err(bad(format!(
+                "`{variable}` is not an input (causality {:?})",
+                scalar.causality
+            )));
+        }
+        if system
+            .connections
+            .iter()
+            .any(|c| c.end_element.as_deref() == Some(component) && c.end_connector == variable)
+        {
+            return Err(bad(
+                "the input is connected; a connection and a table cannot both feed it".into(),
+            ));
+        }
+        if scalar.value.base_type() == BaseType::String {
+            return Err(bad("String inputs cannot be read from a table".into()));
+        }
+    }
+    Ok(())
+}
+
 fn unit_of(value: &VariableType) -> Option<String> {
     match value {
         VariableType::Real(real) => real.unit.clone(),
@@ -244,16 +300,7 @@ impl Simulation {
             .step_size
             .or(system.experiment.step_size)
             .unwrap_or(stop * 1e-2);
-        if step.is_nan() || step <= 0.0 || !step.is_finite() {
-            return Err(Error::Usage(format!(
-                "step size must be positive and finite, got {step}"
-            )));
-        }
-        if stop.is_nan() || stop < start || !start.is_finite() {
-            return Err(Error::Usage(format!(
-                "stop time {stop} is before start time {start}"
-            )));
-        }
+        let grid = Grid::new(start, stop, step)?;
         for (name, _) in &options.parameters {
             let (target, _) = name.split_once('.').ok_or_else(|| {
                 Error::Usage(format!("parameter `{name}` must be component.variable"))
@@ -273,6 +320,9 @@ impl Simulation {
             .iter()
             .map(|c| file.open_component(c))
             .collect::<fmi_import::Result<_>>()?;
+        if let Some(table) = &options.inputs {
+            check_input_columns(system, &fmus, table)?;
+        }
         // Slots: every numeric output of every component, in SSD and variable order.
         let mut slot_of = std::collections::HashMap::new();
         let mut columns = Vec::new();
@@ -424,9 +474,7 @@ impl Simulation {
             columns,
             sources,
             options,
-            start,
-            stop,
-            step,
+            grid,
             time: start,
             steps: 0,
             phase: Phase::Instantiated,
@@ -471,15 +519,20 @@ impl Simulation {
     }
 
     pub fn start_time(&self) -> f64 {
-        self.start
+        self.grid.start
     }
 
     pub fn stop_time(&self) -> f64 {
-        self.stop
+        self.grid.stop
     }
 
     pub fn step_size(&self) -> f64 {
-        self.step
+        self.grid.step
+    }
+
+    /// The time grid (`start + n h`, the last step ending at the stop time).
+    pub fn grid(&self) -> Grid {
+        self.grid
     }
 
     /// The current values of every column, as [`Observer::step`] sees them.
@@ -496,13 +549,6 @@ impl Simulation {
     pub fn value(&self, name: &str) -> Option<f64> {
         let index = self.columns.iter().position(|c| c.name == name)?;
         Some(self.row().get(index))
-    }
-
-    fn grid(&self) -> Grid {
-        Grid {
-            start: self.start,
-            step: self.step,
-        }
     }
 
     fn expect_phase(&self, phase: Phase, verb: &str) -> Result<()> {
@@ -525,7 +571,7 @@ impl Simulation {
     pub fn initialize(&mut self) -> Result<()> {
         self.expect_phase(Phase::Instantiated, "initialize")?;
         self.network.clear();
-        self.time = self.start;
+        self.time = self.grid.start;
         self.steps = 0;
         self.last_recorded = None;
         self.started = false;
@@ -545,16 +591,21 @@ impl Simulation {
     /// and leaves the values of the last good step.
     pub fn step(&mut self) -> Result<()> {
         self.expect_phase(Phase::StepMode, "step")?;
-        if let Err(error) = self.algorithm.step(&mut self.network, self.time, self.step) {
+        if self.steps >= self.grid.steps() {
+            return Err(Error::Usage(format!(
+                "Simulation::step at the stop time t = {}",
+                crate::algorithms::num(self.time)
+            )));
+        }
+        let size = self.grid.step_size(self.steps);
+        if let Err(error) = self.algorithm.step(&mut self.network, self.time, size) {
             if !error.is_discard() {
                 self.phase = Phase::Failed;
             }
             return Err(error);
         }
         self.steps += 1;
-        self.time = self
-            .algorithm
-            .time_after(self.grid(), self.time, self.steps);
+        self.time = self.grid.time(self.steps);
         Ok(())
     }
 
@@ -613,10 +664,9 @@ impl Simulation {
     pub fn step_until(&mut self, until: f64, observers: &mut [&mut dyn Observer]) -> Result<()> {
         self.expect_phase(Phase::StepMode, "step_until")?;
         self.observe_start(observers)?;
-        let until = until.min(self.stop);
+        let steps = self.grid.steps_until(until);
         let decimation = self.options.decimation.max(1) as u64;
-        let grid = self.grid();
-        while self.algorithm.continues(grid, self.time, self.steps, until) {
+        while self.steps < steps {
             if interrupt::requested() {
                 return Err(Error::Interrupted);
             }
@@ -642,7 +692,7 @@ impl Simulation {
             node.instance.reset()?;
         }
         self.phase = Phase::Instantiated;
-        self.time = self.start;
+        self.time = self.grid.start;
         self.steps = 0;
         self.columns_given = false;
         self.started = false;
@@ -675,7 +725,7 @@ impl Simulation {
             .and_then(|()| self.initialize())
             .and_then(|()| {
                 self.observe_start(observers)?;
-                self.step_until(self.stop, observers)
+                self.step_until(self.grid.stop, observers)
             }) {
             Ok(()) => Stop::Finished,
             Err(error) => Stop::from_error(error, self.time),
@@ -711,7 +761,8 @@ impl Simulation {
     pub fn run(mut self) -> RunResult {
         let mut recorder = MemoryRecorder::all();
         let mut ilc = IlcObserver::new();
-        let mut progress = ProgressObserver::new(self.start, self.stop, self.options.progress);
+        let mut progress =
+            ProgressObserver::new(self.grid.start, self.grid.stop, self.options.progress);
         let outcome = self.run_with(&mut [&mut recorder, &mut ilc, &mut progress]);
         let mut results = recorder.into_results();
         if results.names.is_empty() && results.values.is_empty() {

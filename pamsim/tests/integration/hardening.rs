@@ -11,15 +11,15 @@ use ssp::SspWriter;
 use crate::support::{out_dir, test_fmu, write_zip};
 
 /// What a `pamsim` run left: exit code (None: killed by a signal), stdout, stderr.
-struct Outcome {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
+pub(crate) struct Outcome {
+    pub code: Option<i32>,
+    pub stdout: String,
+    pub stderr: String,
 }
 
 /// Runs pamsim with TMPDIR set to `tmp` (when given), killing it after `limit` (a hang fails the
 /// test instead of hanging it).
-fn pamsim_within(args: &[&str], tmp: Option<&Path>, limit: Duration) -> Outcome {
+pub(crate) fn pamsim_within(args: &[&str], tmp: Option<&Path>, limit: Duration) -> Outcome {
     let mut command = Command::new(env!("CARGO_BIN_EXE_pamsim"));
     command
         .args(args)

@@ -11,6 +11,7 @@ mod dependencies;
 mod fmus;
 mod hardening;
 mod omsimulator;
+mod review2;
 mod simulation;
 mod ssp;
 mod support;
