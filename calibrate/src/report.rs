@@ -346,6 +346,7 @@ pub fn parameter_set_xml(parameters: &[FitParameter], values: &[f64]) -> String 
                     variable: variable.into(),
                     value_type: SspType::Real,
                     value: format!("{v:?}"),
+                    unit: None,
                 }
             })
             .collect(),

@@ -132,6 +132,45 @@ pub fn open_regular_file(path: &Path) -> Result<fs::File, Error> {
     Ok(file)
 }
 
+/// The one rule for every file a user names to be read (a parameter set, a calibration config or
+/// log, a shard summary, an input or measured CSV): a regular file (a FIFO, device, socket or folder
+/// is refused, never waited on; see [`open_regular_file`]) of at most `limit` bytes, read whole.
+/// The error names the path, the size and the limit.
+pub fn read_user_file(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
+    use std::io::Read;
+    let file = open_regular_file(path)?;
+    let mut bytes = Vec::new();
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| Error::io(path, e))?;
+    if bytes.len() as u64 > limit {
+        return Err(Error::io(
+            path,
+            std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                format!("is larger than the limit of {limit} bytes"),
+            ),
+        ));
+    }
+    Ok(bytes)
+}
+
+/// [`read_user_file`] as UTF-8 text.
+pub fn read_user_text(path: &Path, limit: u64) -> Result<String, Error> {
+    String::from_utf8(read_user_file(path, limit)?).map_err(|e| {
+        Error::io(
+            path,
+            std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!("is not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
+            ),
+        )
+    })
+}
+
+/// The size limit of a user's text file (parameter set, config, log, summary): 256 MiB.
+pub const USER_FILE_LIMIT: u64 = 256 << 20;
+
 /// Limits applied while extracting an archive.
 #[derive(Debug, Clone, Copy)]
 pub struct ExtractLimits {

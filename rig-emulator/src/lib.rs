@@ -413,54 +413,46 @@ pub fn apply_parameter_set(
     plant: &mut PlantParameters,
     path: &std::path::Path,
 ) -> Result<(), String> {
-    use quick_xml::events::Event;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("--parameter-set {}: {e}", path.display()))?;
     let bad = |what: String| format!("--parameter-set {}: {what}", path.display());
-    let mut reader = quick_xml::Reader::from_str(&text);
-    let mut name: Option<String> = None;
-    loop {
-        let event = reader.read_event().map_err(|e| bad(e.to_string()))?;
-        let element = match &event {
-            Event::Start(e) | Event::Empty(e) => e.clone(),
-            Event::Eof => break,
-            _ => continue,
-        };
-        let attribute = |key: &str| {
-            element
-                .attributes()
-                .filter_map(|a| a.ok())
-                .find(|a| a.key.local_name().as_ref() == key.as_bytes())
-                .and_then(|a| a.unescape_value().ok().map(|v| v.into_owned()))
-        };
-        let local = String::from_utf8_lossy(element.local_name().as_ref()).into_owned();
-        match local.as_str() {
-            "Parameter" => name = attribute("name"),
-            "Real" | "Integer" | "Boolean" | "Enumeration" => {
-                let Some(full) = name.take() else { continue };
-                let value = attribute("value")
-                    .ok_or_else(|| bad(format!("parameter `{full}` has no value")))?;
-                let number = match value.trim() {
-                    "true" => 1.0,
-                    "false" => 0.0,
-                    v => v
-                        .parse::<f64>()
-                        .map_err(|_| bad(format!("parameter `{full}`: `{v}` is not a number")))?,
-                };
-                let target = if PlantParameters::spec(&full).is_some() {
-                    full.clone()
-                } else {
-                    full.split_once('.')
-                        .map(|(_, rest)| rest.to_string())
-                        .filter(|rest| PlantParameters::spec(rest).is_some())
-                        .ok_or_else(|| bad(format!("`{full}` is not a plant parameter")))?
-                };
-                plant
-                    .set(&target, number)
-                    .map_err(|e| bad(format!("`{full}`: {e}")))?;
+    // The one rule for a user's file (a regular file under the size limit; a FIFO is refused, not
+    // waited on) and the strict SSV reader of pamsim run (issue 20 findings 2 and 10).
+    let text = fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)
+        .map_err(|e| e.to_string())?;
+    for parameter in ssp::read_ssv(&text).map_err(|e| bad(e.to_string()))? {
+        let full = &parameter.name;
+        let at = |what: String| bad(format!("line {}: {what}", parameter.line));
+        let number = match (parameter.value_type, parameter.value.trim()) {
+            (ssp::SspType::Boolean, "true" | "1") => 1.0,
+            (ssp::SspType::Boolean, "false" | "0") => 0.0,
+            (ssp::SspType::String, _) => {
+                return Err(at(format!(
+                    "parameter `{full}`: a String for a plant parameter"
+                )));
             }
-            _ => {}
+            (_, v) => v
+                .parse::<f64>()
+                .map_err(|_| at(format!("parameter `{full}`: `{v}` is not a number")))?,
+        };
+        let target = if PlantParameters::spec(full).is_some() {
+            full.clone()
+        } else {
+            full.split_once('.')
+                .map(|(_, rest)| rest.to_string())
+                .filter(|rest| PlantParameters::spec(rest).is_some())
+                .ok_or_else(|| at(format!("`{full}` is not a plant parameter")))?
+        };
+        let spec = PlantParameters::spec(&target).expect("looked up above");
+        if let Some(unit) = &parameter.unit
+            && unit.name != spec.unit
+        {
+            return Err(at(format!(
+                "parameter `{full}` in `{}`: the rig takes `{}` (give the value in `{}`)",
+                unit.name, spec.unit, spec.unit
+            )));
         }
+        plant
+            .set(&target, number)
+            .map_err(|e| at(format!("`{full}`: {e}")))?;
     }
     Ok(())
 }

@@ -9,11 +9,13 @@
 pub mod check;
 pub mod error;
 mod read;
+mod ssv;
 mod write;
 
 use std::path::{Path, PathBuf};
 
 pub use read::{read_ssd_text, read_ssd_text_with_problems, read_ssv_text};
+pub use ssv::{SsvParameter, convert_unit, read_ssv};
 pub use write::{SspWriter, identifier, ssd_xml, ssv_xml};
 
 pub use error::{Error, Result};
@@ -125,6 +127,8 @@ pub struct Parameter {
     pub variable: String,
     pub value_type: SspType,
     pub value: String,
+    /// A Real's SSV `unit`, resolved through its file's `Units` (None: the variable's own unit).
+    pub unit: Option<model_description::Unit>,
 }
 
 impl Parameter {
@@ -167,6 +171,18 @@ impl System {
         value_type: SspType,
         value: &str,
     ) {
+        self.set_parameter_in(component, variable, value_type, value, None);
+    }
+
+    /// [`set_parameter`](Self::set_parameter) of a value in an SSV `unit`.
+    pub fn set_parameter_in(
+        &mut self,
+        component: &str,
+        variable: &str,
+        value_type: SspType,
+        value: &str,
+        unit: Option<model_description::Unit>,
+    ) {
         self.parameters
             .retain(|p| !(p.component == component && p.variable == variable));
         self.parameters.push(Parameter {
@@ -174,6 +190,7 @@ impl System {
             variable: variable.into(),
             value_type,
             value: value.into(),
+            unit,
         });
     }
 }

@@ -21,38 +21,12 @@ fn local_name(element: &BytesStart) -> String {
     String::from_utf8_lossy(element.local_name().as_ref()).into_owned()
 }
 
-/// One parameter of an SSV parameter set: name, type, value text.
-type RawParameter = (String, SspType, String);
+/// One parameter of an SSV parameter set.
+type RawParameter = crate::ssv::SsvParameter;
 
-/// Parses an `.ssv` document (or an inline `ssv:ParameterSet`).
+/// Parses an `.ssv` document (or an inline `ssv:ParameterSet`), strictly (see [`crate::ssv`]).
 pub fn read_ssv_text(xml: &str) -> Result<Vec<RawParameter>> {
-    let mut reader = Reader::from_str(xml);
-    let mut parameters = Vec::new();
-    let mut current: Option<String> = None;
-    loop {
-        match reader
-            .read_event()
-            .map_err(|e| Error::System(format!("parameter set: {e}")))?
-        {
-            Event::Start(e) | Event::Empty(e) => {
-                let name = local_name(&e);
-                if name == "Parameter" {
-                    current = attribute(&e, "name");
-                } else if let (Some(value_type), Some(parameter)) =
-                    (SspType::parse(&name), current.as_ref())
-                {
-                    let value = attribute(&e, "value").ok_or_else(|| {
-                        Error::System(format!("parameter `{parameter}` has no value"))
-                    })?;
-                    parameters.push((parameter.clone(), value_type, value));
-                    current = None;
-                }
-            }
-            Event::Eof => break,
-            _ => {}
-        }
-    }
-    Ok(parameters)
+    crate::ssv::read_ssv(xml)
 }
 
 struct Binding {
@@ -222,7 +196,22 @@ pub fn read_ssd_text_with_problems(
                     })?;
                     let value = attribute(&element, "value")
                         .ok_or_else(|| bad(format!("parameter `{parameter}` has no value")))?;
-                    binding.inline.push((parameter.clone(), value_type, value));
+                    if let Some(unit) = attribute(&element, "unit") {
+                        // Not silently ignored (issue 20 finding 3): inline sets take no units here.
+                        return Err(bad(format!(
+                            "parameter `{parameter}`: unit `{unit}` on an inline parameter is not supported; put the set in an .ssv with its Units"
+                        )));
+                    }
+                    if binding.inline.iter().any(|p| &p.name == parameter) {
+                        return Err(bad(format!("parameter `{parameter}` is given twice")));
+                    }
+                    binding.inline.push(crate::ssv::SsvParameter {
+                        name: parameter.clone(),
+                        value_type,
+                        value,
+                        unit: None,
+                        line: 0,
+                    });
                 }
             }
             "ParameterBinding" => {
@@ -291,10 +280,20 @@ pub fn read_ssd_text_with_problems(
     for binding in bindings {
         let mut raw = Vec::new();
         if let Some(source) = &binding.source {
-            raw.extend(read_ssv_text(&read_source(source)?)?);
+            raw.extend(
+                read_ssv_text(&read_source(source)?)
+                    .map_err(|e| Error::System(format!("{source}: {e}")))?,
+            );
         }
         raw.extend(binding.inline);
-        for (name, value_type, value) in raw {
+        for crate::ssv::SsvParameter {
+            name,
+            value_type,
+            value,
+            unit,
+            ..
+        } in raw
+        {
             if let Some(problem) = typed_value_problem(value_type, &value) {
                 problems.push(format!(
                     "parameter `{name}`: {} value `{value}` {problem}",
@@ -320,7 +319,7 @@ pub fn read_ssd_text_with_problems(
                     "parameter `{name}`: no component `{component}`"
                 )));
             }
-            system.set_parameter(&component, &variable, value_type, &value);
+            system.set_parameter_in(&component, &variable, value_type, &value, unit);
         }
     }
     for connection in &system.connections {

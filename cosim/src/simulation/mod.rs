@@ -49,6 +49,9 @@ pub struct RunOptions {
     pub decimation: usize,
     /// Values for unconnected inputs, columns named `component.variable`.
     pub inputs: Option<InputTable>,
+    /// A parameter set (`--parameter-set`, an SSV read by `ssp::read_ssv`): typed values with
+    /// units, applied after the system's own parameters and before `parameters`.
+    pub parameter_set: Vec<ssp::SsvParameter>,
     /// Parameter overrides `component.variable` = value text, applied after the system's own.
     pub parameters: Vec<(String, String)>,
     /// fmi2Instantiate's loggingOn.
@@ -199,30 +202,60 @@ impl std::fmt::Debug for Simulation {
     }
 }
 
+/// Whether an SSV value of `value_type` may set a variable of `base_type` (SSP 1.0: Real for Real,
+/// Integer or Enumeration for Integer and Enumeration variables, Boolean, String; issue 20 finding 2:
+/// an Integer or String for a Real was applied as something arbitrary).
+fn types_agree(base_type: BaseType, value_type: SspType) -> bool {
+    matches!(
+        (base_type, value_type),
+        (BaseType::Real, SspType::Real)
+            | (BaseType::Integer, SspType::Integer | SspType::Enumeration)
+            | (BaseType::Boolean, SspType::Boolean)
+            | (BaseType::String, SspType::String)
+    )
+}
+
+/// The value reference and value of a parameter, its SSV type checked against the variable's and
+/// its SSV unit converted to the variable's unit (issue 20 finding 3).
 fn parameter_value(
     fmu: &Fmu,
     component: &str,
     variable: &str,
-    value_type: Option<SspType>,
+    typed: Option<(SspType, Option<&model_description::Unit>)>,
     text: &str,
 ) -> Result<(u32, Value)> {
+    let full = format!("{component}.{variable}");
     let scalar = fmu.variable(variable).ok_or_else(|| {
         Error::System(format!(
-            "parameter `{component}.{variable}`: `{component}` has no variable `{variable}`"
+            "parameter `{full}`: `{component}` has no variable `{variable}`"
         ))
     })?;
     let base_type = scalar.value.base_type();
-    let value = match (base_type, value_type) {
-        // SSV Enumeration values may be item names; pamsim writes them as Integers.
-        (BaseType::Integer, Some(SspType::Real)) => Value::Integer(
-            text.trim()
-                .parse::<f64>()
-                .map(|v| v as i32)
-                .map_err(|_| Error::System(format!("`{text}` is not a number")))?,
-        ),
-        _ => Value::parse(base_type, text)
-            .map_err(|e| Error::System(format!("parameter `{component}.{variable}`: {e}")))?,
-    };
+    if let Some((value_type, _)) = typed
+        && !types_agree(base_type, value_type)
+    {
+        return Err(Error::System(format!(
+            "parameter `{full}`: an SSV {} value `{text}` for a {base_type:?} variable",
+            value_type.as_str()
+        )));
+    }
+    let mut value = Value::parse(base_type, text)
+        .map_err(|e| Error::System(format!("parameter `{full}`: {e}")))?;
+    if let (Some((_, Some(unit))), Value::Real(v)) = (typed, &mut value) {
+        let to_name = unit_of(&scalar.value);
+        let to = to_name.as_deref().and_then(|name| {
+            fmu.description()
+                .unit_definitions
+                .iter()
+                .find(|u| u.name == name)
+        });
+        *v = ssp::convert_unit(*v, unit, to_name.as_deref(), to).map_err(|reason| {
+            Error::System(format!(
+                "parameter `{full}` = {text} {}: {reason}",
+                unit.name
+            ))
+        })?;
+    }
     Ok((scalar.value_reference, value))
 }
 
@@ -301,7 +334,13 @@ impl Simulation {
             .or(system.experiment.step_size)
             .unwrap_or(stop * 1e-2);
         let grid = Grid::new(start, stop, step)?;
-        for (name, _) in &options.parameters {
+        let set_names = options.parameter_set.iter().map(|p| &p.name);
+        for name in options
+            .parameters
+            .iter()
+            .map(|(name, _)| name)
+            .chain(set_names)
+        {
             let (target, _) = name.split_once('.').ok_or_else(|| {
                 Error::Usage(format!("parameter `{name}` must be component.variable"))
             })?;
@@ -426,9 +465,22 @@ impl Simulation {
                     fmu,
                     &component.name,
                     &parameter.variable,
-                    Some(parameter.value_type),
+                    Some((parameter.value_type, parameter.unit.as_ref())),
                     &parameter.value,
                 )?);
+            }
+            for parameter in &options.parameter_set {
+                if let Some((target, variable)) = parameter.name.split_once('.')
+                    && target == component.name
+                {
+                    values.push(parameter_value(
+                        fmu,
+                        target,
+                        variable,
+                        Some((parameter.value_type, parameter.unit.as_ref())),
+                        &parameter.value,
+                    )?);
+                }
             }
             for (name, text) in &options.parameters {
                 if let Some((target, variable)) = name.split_once('.')

@@ -14,32 +14,26 @@ impl RunArgs {
             step_size: self.step,
             decimation: self.decimate,
             inputs: self.input.as_deref().map(InputTable::read).transpose()?,
-            parameters: parameter_set_values(self.parameter_set.as_deref())?
-                .into_iter()
-                .chain(
-                    params
-                        .iter()
-                        .map(|p| key_value(p))
-                        .collect::<Result<Vec<_>>>()?,
-                )
-                .collect(),
+            parameter_set: parameter_set(self.parameter_set.as_deref())?,
+            parameters: params
+                .iter()
+                .map(|p| key_value(p))
+                .collect::<Result<Vec<_>>>()?,
             logging_on: self.fmu_logging,
             progress: !self.no_progress,
         })
     }
 }
 
-/// The `component.variable` = value pairs of an `.ssv` file (for `--parameter-set`).
-fn parameter_set_values(path: Option<&Path>) -> Result<Vec<(String, String)>> {
+/// The parameters of an `.ssv` file (for `--parameter-set`): a regular file under the size limit,
+/// read strictly (`ssp::read_ssv`; issue 20 findings 2, 3 and 10).
+fn parameter_set(path: Option<&Path>) -> Result<Vec<ssp::SsvParameter>> {
     let Some(path) = path else {
         return Ok(Vec::new());
     };
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    Ok(ssp::read_ssv_text(&text)
-        .map_err(|e| Error::Usage(format!("--parameter-set {}: {e}", path.display())))?
-        .into_iter()
-        .map(|(name, _, value)| (name, value))
-        .collect())
+    let text = fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
+    ssp::read_ssv(&text)
+        .map_err(|e| Error::Usage(format!("--parameter-set {}: {e}", path.display())))
 }
 
 pub(super) fn command(

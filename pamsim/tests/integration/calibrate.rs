@@ -105,8 +105,8 @@ fn the_loop_recovers_its_truth_and_writes_the_report() {
     // fitted.ssv runs as a parameter set: the same values as the truth.
     let ssv = std::fs::read_to_string(out.join("fitted.ssv")).unwrap();
     let values = ssp::read_ssv_text(&ssv).unwrap();
-    assert_eq!(values[0].0, "gain.k");
-    assert!((values[0].2.parse::<f64>().unwrap() - TRUTH_K).abs() < 1e-5);
+    assert_eq!(values[0].name, "gain.k");
+    assert!((values[0].value.parse::<f64>().unwrap() - TRUTH_K).abs() < 1e-5);
 }
 
 #[test]

@@ -214,3 +214,176 @@ fn bug1_an_input_column_that_feeds_no_input_is_refused() {
     ]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
 }
+
+fn ssv(body: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\"?>\n<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"p\">\n{body}\n</ssv:ParameterSet>\n"
+    )
+}
+
+/// Finding 2: a `--parameter-set` that is not an SSV, a Parameter without a value, the same name
+/// twice, two values in one Parameter, an Integer or String for a Real: accepted, nothing or
+/// something arbitrary applied. Each is refused naming the file and the line, exit 2 (4 for the
+/// type, found when the FMU is opened); `pamsim rig --parameter-set` reads with the same rule.
+#[test]
+fn bug2_a_parameter_set_that_is_not_what_it_says_is_refused() {
+    let fmu = test_fmu("integrator");
+    let out = unique("set.csv");
+    let one = |value: &str| {
+        ssv(&format!(
+            "<ssv:Parameters><ssv:Parameter name=\"integrator.x0\">{value}</ssv:Parameter></ssv:Parameters>"
+        ))
+    };
+    for (text, code, needle) in [
+        (String::new(), 2, "no `ParameterSet`"),
+        ("hello world".into(), 2, "text outside any element"),
+        ("<foo/>".into(), 2, "the root element is `foo`"),
+        (
+            one(""),
+            2,
+            "line 3, column 17: parameter `integrator.x0` has no value",
+        ),
+        (
+            one("<ssv:Real value=\"1\"/><ssv:Real value=\"2\"/>"),
+            2,
+            "has two values",
+        ),
+        (
+            ssv(
+                "<ssv:Parameters>\n<ssv:Parameter name=\"integrator.x0\"><ssv:Real value=\"1\"/></ssv:Parameter>\n<ssv:Parameter name=\"integrator.x0\"><ssv:Real value=\"2\"/></ssv:Parameter>\n</ssv:Parameters>",
+            ),
+            2,
+            "given twice",
+        ),
+        (
+            one("<ssv:Integer value=\"3\"/>"),
+            4,
+            "an SSV Integer value `3` for a Real variable",
+        ),
+        (
+            one("<ssv:String value=\"x\"/>"),
+            4,
+            "an SSV String value `x` for a Real variable",
+        ),
+        (
+            one("<ssv:Real value=\"1\" unit=\"deg\"/>"),
+            2,
+            "unit `deg` is not defined in the file's Units",
+        ),
+    ] {
+        let set = unique("set.ssv");
+        std::fs::write(&set, &text).unwrap();
+        let run = pamsim(&[
+            "run",
+            fmu.to_str().unwrap(),
+            "--parameter-set",
+            set.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--no-progress",
+        ]);
+        assert_eq!(run.code, Some(code), "{text:?}: {}", run.stderr);
+        assert!(run.stderr.contains(needle), "{text:?}: {}", run.stderr);
+        if code == 2 {
+            assert!(
+                run.stderr.contains(set.to_str().unwrap()),
+                "names the file: {}",
+                run.stderr
+            );
+            let rig = pamsim(&[
+                "rig",
+                "--parameter-set",
+                set.to_str().unwrap(),
+                "--bind",
+                "127.0.0.1:0",
+            ]);
+            assert_ne!(rig.code, Some(0), "rig accepted {text:?}: {}", rig.stderr);
+            assert!(rig.stderr.contains(needle), "rig, {text:?}: {}", rig.stderr);
+        }
+    }
+    // A good set is applied: x0 = 2.5 is the integrator's first output.
+    let set = unique("good.ssv");
+    std::fs::write(&set, one("<ssv:Real value=\"2.5\"/>")).unwrap();
+    let run = pamsim(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--parameter-set",
+        set.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--no-progress",
+    ]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let first = std::fs::read_to_string(&out)
+        .unwrap()
+        .lines()
+        .nth(1)
+        .unwrap()
+        .to_string();
+    assert!(
+        first.starts_with("0.0,2.5") || first.starts_with("0,2.5"),
+        "{first}"
+    );
+}
+
+/// Finding 3: `<ssv:Real value="1" unit="deg"/>` for `plant.axis[2].initial_angle` set 1 rad.
+/// Resolved through the file's Units and converted to the plant's rad; a unit of another dimension
+/// is refused. Needs dist/pam_arm_plant.fmu (skipped without).
+#[test]
+fn bug3_a_unit_in_a_parameter_set_is_converted_to_the_variable_unit() {
+    let plant = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist/pam_arm_plant.fmu");
+    if !plant.is_file() {
+        eprintln!("SKIPPED bug3: dist/pam_arm_plant.fmu not built (scripts/build-fmus)");
+        return;
+    }
+    let out = unique("deg.csv");
+    let set = |unit: &str, base: &str| {
+        let path = unique("deg.ssv");
+        std::fs::write(&path, ssv(&format!(
+            "<ssv:Parameters><ssv:Parameter name=\"pam_arm_plant.axis[2].initial_angle\"><ssv:Real value=\"30\" unit=\"{unit}\"/></ssv:Parameter></ssv:Parameters>\n<ssv:Units><ssv:Unit name=\"{unit}\"><ssv:BaseUnit {base}/></ssv:Unit></ssv:Units>"
+        ))).unwrap();
+        path
+    };
+    let good = set("deg", "rad=\"1\" factor=\"0.017453292519943295\"");
+    let run = pamsim(&[
+        "run",
+        plant.to_str().unwrap(),
+        "--parameter-set",
+        good.to_str().unwrap(),
+        "--stop-time",
+        "0.01",
+        "--step",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+        "--no-progress",
+    ]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let results = cosim::results::Results::read_csv(&out).unwrap();
+    let angle = results.column("pam_arm_plant.joint[2].angle").unwrap()[0];
+    assert!(
+        (angle - 30f64.to_radians()).abs() < 1e-9,
+        "30 deg set {angle} rad"
+    );
+    let wrong = set("mm", "m=\"1\" factor=\"0.001\"");
+    let run = pamsim(&[
+        "run",
+        plant.to_str().unwrap(),
+        "--parameter-set",
+        wrong.to_str().unwrap(),
+        "--stop-time",
+        "0.01",
+        "--step",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+        "--no-progress",
+    ]);
+    assert_eq!(run.code, Some(4), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("`mm` and the variable's `rad` are of different dimensions"),
+        "{}",
+        run.stderr
+    );
+}
