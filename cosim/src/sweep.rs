@@ -332,8 +332,9 @@ pub fn summary_line(run: &SweepRun) -> String {
             zmij::Buffer::new().format(outcome.end_time),
             quoted(&outcome.stop.describe()),
         ),
+        // A run that did not run has no CSV: the line names none (issue 20 finding 5).
         Err(error) => format!(
-            "{},{values},,,{},{csv}\n",
+            "{},{values},,,{},\n",
             run.number,
             quoted(&format!("not run: {error}"))
         ),
@@ -373,6 +374,13 @@ pub fn sweep_fingerprint(
         field("set", name.as_bytes());
         field("=", value.as_bytes());
     }
+    for parameter in &options.parameter_set {
+        field("parameter-set", parameter.name.as_bytes());
+        field(parameter.value_type.as_str(), parameter.value.as_bytes());
+        if let Some(unit) = &parameter.unit {
+            field("unit", format!("{unit:?}").as_bytes());
+        }
+    }
     for parameter in parameters {
         field("sweep", parameter.name.as_bytes());
         for value in &parameter.values {
@@ -409,8 +417,10 @@ fn parse_shard_line(line: &str) -> Option<(Shard, usize, String)> {
 
 /// Joins shard summaries (any order) into the summary of the unsharded sweep: checks that they
 /// are the shards 1..N of one sweep (same N, same number of runs, same header), that every run
-/// appears exactly once, and returns the header and the lines in run order.
-pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
+/// appears exactly once, and returns the header and the lines in run order. A run that did not
+/// finish (its `stop` is `interrupted…` or `not run…`) is refused, naming the file, the line and the
+/// run, unless `allow_incomplete` (issue 20 finding 5: an incomplete study looked complete).
+pub fn merge_summaries(summaries: &[PathBuf], allow_incomplete: bool) -> Result<String> {
     if summaries.is_empty() {
         return Err(Error::Usage("sweep merge: no shard summaries given".into()));
     }
@@ -420,7 +430,7 @@ pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
     let mut seen_shards = Vec::new();
     let mut lines: Vec<(usize, String, PathBuf)> = Vec::new();
     for path in summaries {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = read_summary(path)?;
         let bad = |reason: String| Error::Usage(format!("{}: {reason}", path.display()));
         let mut rows = text.split_inclusive('\n');
         let first = rows.next().unwrap_or("");
@@ -471,9 +481,17 @@ pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
             }
             Some(_) => {}
         }
-        for row in rows {
+        for (k, row) in rows.enumerate() {
             if row.trim().is_empty() {
                 continue;
+            }
+            if !allow_incomplete && let Some(stop) = unfinished(row) {
+                return Err(bad(format!(
+                    "line {}: run {} did not finish ({stop}); rerun its shard, or merge with \
+                     --allow-incomplete",
+                    k + 3,
+                    row.split(',').next().unwrap_or("?")
+                )));
             }
             let number: usize = row
                 .split(',')
@@ -536,6 +554,24 @@ pub fn merge_summaries(summaries: &[PathBuf]) -> Result<String> {
         merged.push_str(&line);
     }
     Ok(merged)
+}
+
+/// The `stop` field of a summary line (the last but one) when it says the run did not finish.
+fn unfinished(row: &str) -> Option<String> {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .from_reader(row.as_bytes());
+    let record = reader.records().next()?.ok()?;
+    let stop = record.get(record.len().checked_sub(2)?)?;
+    (stop.starts_with("interrupted") || stop.starts_with("not run")).then(|| stop.to_string())
+}
+
+/// A shard summary's text (the one rule of `read_user_file`).
+fn read_summary(path: &Path) -> Result<String> {
+    Ok(fmi_import::archive::read_user_text(
+        path,
+        fmi_import::archive::USER_FILE_LIMIT,
+    )?)
 }
 
 #[cfg(test)]

@@ -115,6 +115,10 @@ pub enum SweepSubcommand {
         /// The merged summary (e.g. DIR/summary.csv).
         #[arg(long)]
         out: PathBuf,
+        /// Merge even when runs did not finish (`interrupted`, `not run`); by default they are
+        /// refused and named.
+        #[arg(long)]
+        allow_incomplete: bool,
     },
 }
 

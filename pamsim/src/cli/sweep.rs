@@ -5,9 +5,13 @@ use run::{check_outputs, input_paths, stop_text};
 
 pub(super) fn command(command: SweepCommand) -> Result<i32> {
     match command.merge {
-        Some(SweepSubcommand::Merge { summaries, out }) => {
+        Some(SweepSubcommand::Merge {
+            summaries,
+            out,
+            allow_incomplete,
+        }) => {
             check_outputs(&[("--out", out.clone())], &summaries)?;
-            let merged = merge_summaries(&summaries)?;
+            let merged = merge_summaries(&summaries, allow_incomplete)?;
             std::fs::write(&out, merged).map_err(|e| Error::io(&out, e))?;
             println!("wrote {}", out.display());
             Ok(0)
