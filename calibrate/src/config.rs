@@ -42,6 +42,9 @@
 //! tolerance = 0.05          # residual = (value - target) / tolerance
 //! ```
 
+/// The longest time budget, in seconds (about 31 years; issue 20 finding 9: `inf` panicked).
+pub const MAX_TIME_BUDGET: f64 = 1e9;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -367,11 +370,11 @@ impl Config {
             ));
         }
         if let Some(budget) = o.time_budget
-            && (budget.is_nan() || budget <= 0.0)
+            && !(budget > 0.0 && budget <= MAX_TIME_BUDGET)
         {
             return Err(bad(
                 "optimizer.time_budget",
-                format!("expected seconds > 0, got {budget}"),
+                format!("expected 0 < seconds <= {MAX_TIME_BUDGET:e}, got {budget:e}"),
             ));
         }
         if !(o.difference_step > 0.0 && o.difference_step < 0.1) {
@@ -614,6 +617,16 @@ model = "plant.y"
             error.contains("newton") && error.contains("gauss-seidel"),
             "{error}"
         );
+    }
+
+    /// Issue 20 finding 9: `optimizer.time_budget = inf` (or 1e300) panicked converting to a Duration.
+    #[test]
+    fn bug9_a_time_budget_beyond_the_limit_is_refused() {
+        for budget in ["inf", "1e300", "nan", "0.0"] {
+            let error = error_of(&format!("{MINIMAL}\n[optimizer]\ntime_budget = {budget}\n"));
+            assert!(error.contains("optimizer.time_budget"), "{budget}: {error}");
+            assert!(error.contains("seconds <= 1e9"), "{budget}: {error}");
+        }
     }
 
     #[test]

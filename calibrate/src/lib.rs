@@ -77,9 +77,10 @@ fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
 pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
     let mut config = Config::read(&args.config)?;
     if let Some(budget) = args.time_budget {
-        if budget.is_nan() || budget <= 0.0 {
+        if !(budget > 0.0 && budget <= config::MAX_TIME_BUDGET) {
             return Err(Error::Usage(format!(
-                "--time-budget: expected seconds > 0, got {budget}"
+                "--time-budget: expected 0 < seconds <= {:e}, got {budget:e}",
+                config::MAX_TIME_BUDGET
             )));
         }
         config.optimizer.time_budget = Some(budget);
