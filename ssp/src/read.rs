@@ -126,6 +126,15 @@ pub fn read_ssd_text_with_problems(
             _ => continue,
         };
         let name = local_name(&element);
+        // As the modelDescription reader (issue 20 finding 12: 80k attributes took 13.5 s, the
+        // duplicate check of each lookup being linear).
+        let attributes = element.attributes().with_checks(false).count();
+        if attributes > model_description::MAX_ATTRIBUTES_PER_ELEMENT {
+            return Err(bad(format!(
+                "element `{name}` has {attributes} attributes, more than the limit of {}",
+                model_description::MAX_ATTRIBUTES_PER_ELEMENT
+            )));
+        }
         match name.as_str() {
             "SystemStructureDescription" => {
                 if let Some(version) = attribute(&element, "version")

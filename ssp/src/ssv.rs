@@ -83,6 +83,13 @@ pub fn read_ssv(xml: &str) -> Result<Vec<SsvParameter>> {
             _ => continue,
         };
         let name = String::from_utf8_lossy(element.local_name().as_ref()).into_owned();
+        let attributes = element.attributes().with_checks(false).count();
+        if attributes > model_description::MAX_ATTRIBUTES_PER_ELEMENT {
+            return Err(bad(format!(
+                "element `{name}` has {attributes} attributes, more than the limit of {}",
+                model_description::MAX_ATTRIBUTES_PER_ELEMENT
+            )));
+        }
         let parent = stack.last().map(String::as_str);
         match (parent, name.as_str()) {
             (None, "ParameterSet") => saw_root = true,
@@ -393,6 +400,18 @@ mod tests {
             let error = read_ssv(&text).unwrap_err().to_string();
             assert!(error.contains(needle), "{text:?}: {error}");
         }
+    }
+
+    /// Finding 12 of issue 20: no limit on attributes (quadratic); refused above 256.
+    #[test]
+    fn bug12_too_many_attributes_are_refused() {
+        let many: String = (0..300).map(|k| format!(" a{k}=\"1\"")).collect();
+        let text = set(&format!("<ssv:Parameters{many}/>"));
+        let error = read_ssv(&text).unwrap_err().to_string();
+        assert!(error.contains("has 300 attributes, more than the limit of 256"), "{error}");
+        let ssd = format!("<ssd:SystemStructureDescription{many} version=\"1.0\"/>");
+        let error = crate::read_ssd_text(&ssd, &|_| Ok(String::new())).unwrap_err().to_string();
+        assert!(error.contains("has 301 attributes, more than the limit of 256"), "{error}");
     }
 
     /// Finding 3 of issue 20: `unit="deg"` was ignored (1 deg set as 1 rad).
