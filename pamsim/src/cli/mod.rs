@@ -203,8 +203,8 @@ pub struct RunArgs {
     /// SSP parameter set (`.ssv`, names `component.variable`) applied before the `--param`s.
     #[arg(long)]
     pub parameter_set: Option<PathBuf>,
-    /// Record every N-th step.
-    #[arg(long, default_value_t = 1)]
+    /// Record every N-th step (N >= 1; issue 20 finding 18: 0 acted as 1).
+    #[arg(long, default_value_t = 1, value_parser = parse_decimate)]
     pub decimate: usize,
     /// Turn on the FMUs' own logging (fmi2Instantiate loggingOn).
     #[arg(long)]
@@ -257,9 +257,10 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
     };
     let _ = log::set_logger(Box::leak(Box::new(StderrLogger { level })))
         .map(|_| log::set_max_level(level));
-    if !(cli.call_timeout.is_finite() && cli.call_timeout >= 0.0) {
+    // At most 1e9 s (issue 20 finding 9: 1e20 panicked converting to a Duration).
+    if !(cli.call_timeout.is_finite() && (0.0..=1e9).contains(&cli.call_timeout)) {
         eprintln!(
-            "error: --call-timeout {} must be a number of seconds >= 0 (0: no limit)",
+            "error: --call-timeout {:e} must be a number of seconds from 0 to 1e9 (0: no limit)",
             cli.call_timeout
         );
         return 2;
@@ -305,5 +306,14 @@ fn run_command(command: Command) -> Result<i32> {
         ),
         Command::Calibrate(args) => calibrate_cmd::command(args),
         Command::Ssp { command } => ssp_cmd::command(command),
+    }
+}
+
+/// `--decimate N`: a whole number of steps, at least 1.
+fn parse_decimate(text: &str) -> std::result::Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("0: record every N-th step needs N >= 1".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!("`{text}` is not a whole number >= 1")),
     }
 }

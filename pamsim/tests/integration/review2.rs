@@ -387,3 +387,44 @@ fn bug3_a_unit_in_a_parameter_set_is_converted_to_the_variable_unit() {
         run.stderr
     );
 }
+
+/// Finding 9: `--call-timeout 1e20` panicked ("cannot convert float seconds to Duration", exit
+/// 101). Refused with the limit, exit 2. (`--time-budget` / `optimizer.time_budget` get the same
+/// limit, `calibrate::config::MAX_TIME_BUDGET`.)
+#[test]
+fn bug9_huge_durations_are_refused_not_a_panic() {
+    let fmu = test_fmu("integrator");
+    let run = pamsim(&["--call-timeout", "1e20", "info", fmu.to_str().unwrap()]);
+    assert_eq!(run.code, Some(2), "{}", run.stderr);
+    assert!(run.stderr.contains("--call-timeout 1e20 must be a number of seconds from 0 to 1e9"), "{}", run.stderr);
+}
+
+/// Finding 5: `sweep merge` joined shards with `interrupted` and `not run: interrupted` runs, exit 0.
+/// Refused naming the file, the line and the run, unless `--allow-incomplete`.
+#[test]
+fn bug5_merge_refuses_shards_with_unfinished_runs() {
+    let dir = unique("merge");
+    std::fs::create_dir_all(&dir).unwrap();
+    let fingerprint = "0123456789abcdef";
+    let one = dir.join("summary-1-of-2.csv");
+    let two = dir.join("summary-2-of-2.csv");
+    std::fs::write(&one, format!("# pamsim sweep shard 1/2 of 2 runs, sweep {fingerprint}\nrun,\"g.k\",steps,end_time,stop,csv\n1,\"1\",100,1.0,\"finished\",run-001.csv\n")).unwrap();
+    std::fs::write(&two, format!("# pamsim sweep shard 2/2 of 2 runs, sweep {fingerprint}\nrun,\"g.k\",steps,end_time,stop,csv\n2,\"2\",,,\"not run: interrupted\",\n")).unwrap();
+    let out = dir.join("summary.csv");
+    let merge = pamsim(&["sweep", "merge", one.to_str().unwrap(), two.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert_eq!(merge.code, Some(2), "{}", merge.stderr);
+    assert!(merge.stderr.contains("summary-2-of-2.csv: line 3: run 2 did not finish (not run: interrupted)"), "{}", merge.stderr);
+    assert!(!out.exists());
+    let merge = pamsim(&["sweep", "merge", one.to_str().unwrap(), two.to_str().unwrap(), "--out", out.to_str().unwrap(), "--allow-incomplete"]);
+    assert_eq!(merge.code, Some(0), "{}", merge.stderr);
+}
+
+/// Finding 18 (part): `--decimate 0` acted as 1. Refused, exit 2.
+#[test]
+fn bug18_decimate_zero_is_refused() {
+    let fmu = test_fmu("integrator");
+    let out = unique("dec.csv");
+    let run = pamsim(&["run", fmu.to_str().unwrap(), "--decimate", "0", "--out", out.to_str().unwrap()]);
+    assert_eq!(run.code, Some(2), "{}", run.stderr);
+    assert!(run.stderr.contains("needs N >= 1"), "{}", run.stderr);
+}
