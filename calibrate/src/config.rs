@@ -336,7 +336,8 @@ impl Config {
     }
 
     pub fn read(path: &Path) -> Result<Config> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        // The one rule for a user's file: regular (a FIFO is refused, not waited on), size-limited.
+        let text = fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
         let base = path
             .parent()
             .map(Path::to_path_buf)

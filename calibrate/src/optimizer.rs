@@ -67,7 +67,8 @@ impl EvaluationLog {
         let header = log_header(names);
         let mut rows = Vec::new();
         if resume && path.exists() {
-            let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+            // The one rule for a user's file: regular (a FIFO is refused, not waited on), size-limited.
+            let text = fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
             let mut lines = text.lines();
             let found = lines.next().unwrap_or("");
             if found != header {

@@ -428,3 +428,25 @@ fn bug18_decimate_zero_is_refused() {
     assert_eq!(run.code, Some(2), "{}", run.stderr);
     assert!(run.stderr.contains("needs N >= 1"), "{}", run.stderr);
 }
+
+/// Finding 10: a FIFO as `--parameter-set` (run and rig) or as the calibrate config blocked
+/// forever. Every path a user gives is read by one rule (`fmi_import::archive::read_user_file`):
+/// refused at once, saying what it is.
+#[test]
+fn bug10_a_fifo_given_as_any_input_file_is_refused_at_once() {
+    let fifo = unique("fifo");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let fmu = test_fmu("integrator");
+    let out = unique("fifo.csv");
+    let f = fifo.to_str().unwrap();
+    for args in [
+        vec!["run", fmu.to_str().unwrap(), "--parameter-set", f, "--out", out.to_str().unwrap()],
+        vec!["rig", "--parameter-set", f, "--bind", "127.0.0.1:0"],
+        vec!["calibrate", f],
+    ] {
+        let run = pamsim_within(&args, None, Duration::from_secs(20));
+        assert_ne!(run.code, Some(0), "{args:?}");
+        assert!(run.stderr.contains("FIFO"), "{args:?}: {}", run.stderr);
+    }
+}
