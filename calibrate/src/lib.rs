@@ -60,6 +60,44 @@ pub struct Calibration {
     pub written: Vec<PathBuf>,
 }
 
+/// What makes a log belong to a calibration problem (issue 20 finding 4: `--resume` after narrowing
+/// the bounds or with another `--data` reused the old costs): a SHA-256 (first 16 bytes, hex) of the
+/// config file's bytes (parameters, bounds, targets) and of every experiment's measured and input
+/// data as used (`--data` included).
+fn problem_fingerprint(
+    config_path: &std::path::Path,
+    config: &Config,
+    data: &BTreeMap<String, PathBuf>,
+) -> Result<String> {
+    use sha2::{Digest, Sha256};
+    let read = |path: &std::path::Path| {
+        fmi_import::archive::read_user_file(path, fmi_import::archive::USER_FILE_LIMIT)
+    };
+    let mut hash = Sha256::new();
+    let mut field = |name: &str, bytes: &[u8]| {
+        hash.update((name.len() as u64).to_le_bytes());
+        hash.update(name.as_bytes());
+        hash.update((bytes.len() as u64).to_le_bytes());
+        hash.update(bytes);
+    };
+    field("config", &read(config_path)?);
+    for experiment in &config.experiments {
+        let measured = data
+            .get(&experiment.name)
+            .cloned()
+            .or_else(|| experiment.measured.as_ref().map(|m| config.resolve(m)));
+        for (what, path) in [
+            ("measured", measured),
+            ("input", experiment.input.as_ref().map(|i| config.resolve(i))),
+        ] {
+            if let Some(path) = path {
+                field(what, &read(&path)?);
+            }
+        }
+    }
+    Ok(hash.finalize()[..16].iter().map(|b| format!("{b:02x}")).collect())
+}
+
 fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
     let mut map = BTreeMap::new();
     for item in data {
@@ -114,7 +152,8 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
     std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
     let names = config.parameter_names();
     let log_path = out_dir.join("evaluations.csv");
-    let (log, logged) = EvaluationLog::open(&log_path, &names, args.resume)?;
+    let problem = problem_fingerprint(&args.config, &config, &data)?;
+    let (log, logged) = EvaluationLog::open(&log_path, &names, args.resume, &problem)?;
     use std::io::IsTerminal;
     let evaluator = Evaluator::new(
         &objective,

@@ -63,13 +63,23 @@ impl EvaluationLog {
         path: &Path,
         names: &[String],
         resume: bool,
+        problem: &str,
     ) -> Result<(EvaluationLog, Vec<LoggedEvaluation>)> {
         let header = log_header(names);
+        let first_line = format!("# pamsim calibrate log, problem {problem}");
         let mut rows = Vec::new();
         if resume && path.exists() {
             // The one rule for a user's file: regular (a FIFO is refused, not waited on), size-limited.
             let text = fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
             let mut lines = text.lines();
+            let stamp = lines.next().unwrap_or("");
+            if stamp != first_line {
+                return Err(Error::Usage(format!(
+                    "--resume: {} is the log of another problem (line 1 `{}`, this one's is `{first_line}`): the config, its bounds or the measured data differ; start without --resume or in another --out-dir",
+                    path.display(),
+                    stamp.chars().take(80).collect::<String>()
+                )));
+            }
             let found = lines.next().unwrap_or("");
             if found != header {
                 return Err(Error::Usage(format!(
@@ -81,14 +91,24 @@ impl EvaluationLog {
                 if line.trim().is_empty() {
                     continue;
                 }
-                rows.push(parse_row(line, names.len()).ok_or_else(|| {
+                let row = parse_row(line, names.len()).ok_or_else(|| {
                     Error::Usage(format!(
                         "--resume: {} line {}: expected {} comma-separated fields",
                         path.display(),
-                        number + 2,
+                        number + 3,
                         names.len() + 5
                     ))
-                })?);
+                })?;
+                // A cost is a sum of squares (inf: a failed run): NaN or negative is not one we wrote.
+                if !(row.cost >= 0.0) {
+                    return Err(Error::Usage(format!(
+                        "--resume: {} line {}: cost {} is not a cost (>= 0, inf for a failed run)",
+                        path.display(),
+                        number + 3,
+                        row.cost
+                    )));
+                }
+                rows.push(row);
             }
             let file = std::fs::OpenOptions::new()
                 .append(true)
@@ -103,7 +123,7 @@ impl EvaluationLog {
             ));
         }
         let mut file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
-        writeln!(file, "{header}").map_err(|e| Error::io(path, e))?;
+        writeln!(file, "{first_line}\n{header}").map_err(|e| Error::io(path, e))?;
         Ok((
             EvaluationLog {
                 path: path.to_path_buf(),
@@ -613,13 +633,16 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("log.csv");
         let names = vec!["a.b".to_string(), "a.c".to_string()];
-        let (mut log, rows) = EvaluationLog::open(&path, &names, false).unwrap();
+        let (mut log, rows) = EvaluationLog::open(&path, &names, false, "p1").unwrap();
         assert!(rows.is_empty());
         log.append(&row).unwrap();
         drop(log);
-        let (_, rows) = EvaluationLog::open(&path, &names, true).unwrap();
+        let (_, rows) = EvaluationLog::open(&path, &names, true, "p1").unwrap();
+        // Issue 20 finding 4: a log of another problem (bounds, config or data changed) is refused.
+        let other = EvaluationLog::open(&path, &names, true, "p2").err().unwrap().to_string();
+        assert!(other.contains("the log of another problem"), "{other}");
         assert_eq!(rows, vec![row]);
-        let error = EvaluationLog::open(&path, &names[..1], true)
+        let error = EvaluationLog::open(&path, &names[..1], true, "p1")
             .err()
             .unwrap()
             .to_string();
