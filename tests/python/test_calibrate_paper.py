@@ -47,6 +47,7 @@ def test_quick_calibration_writes_a_set_and_a_system_that_pamsim_runs(tmp_path):
     config = tomllib.loads(CONFIG.read_text())
     assert names == {p["name"] for p in config["parameters"]}
     with open(tmp_path / "evaluations.csv", newline="") as f:
+        assert f.readline().startswith("# pamsim calibrate log, problem ")  # issue 20 finding 4
         rows = list(csv.DictReader(f))
     assert [r["phase"] for r in rows][0] == "start" and all(r["note"] == "" for r in rows if r["phase"] == "start")
     report = (tmp_path / "report.md").read_text()

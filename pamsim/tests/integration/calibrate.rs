@@ -123,7 +123,7 @@ fn a_stopped_calibration_resumes_from_its_log() {
     );
     let logged = std::fs::read_to_string(out.join("evaluations.csv")).unwrap();
     // 7 limited evaluations + the 4 of the final Jacobian.
-    assert_eq!(logged.lines().count(), 1 + 7 + 4);
+    assert_eq!(logged.lines().count(), 2 + 7 + 4); // the fingerprint line and the header
     let mut resumed = args(&config, &out);
     resumed.resume = true;
     let finished = calibrate(&resumed).unwrap();
@@ -131,7 +131,7 @@ fn a_stopped_calibration_resumes_from_its_log() {
     let log = std::fs::read_to_string(out.join("evaluations.csv")).unwrap();
     let mut numbers: Vec<usize> = log
         .lines()
-        .skip(1)
+        .skip(2)
         .map(|l| l.split(',').next().unwrap().parse().unwrap())
         .collect();
     // Parallel runs finish out of order; the numbers go on from the first log without a gap.
