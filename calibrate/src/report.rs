@@ -873,6 +873,10 @@ mod tests {
         }];
         let xml = parameter_set_xml(&parameters, &[0.125]);
         let read = ssp::read_ssv_text(&xml).unwrap();
+        let read: Vec<_> = read
+            .into_iter()
+            .map(|p| (p.name, p.value_type, p.value))
+            .collect();
         assert_eq!(
             read,
             vec![(

@@ -59,6 +59,7 @@ fn written_system() -> System {
             variable: "mode".into(),
             value_type: SspType::Integer,
             value: "3".into(),
+            unit: None,
         }],
         experiment: Experiment {
             start_time: Some(0.0),
