@@ -88,14 +88,20 @@ fn problem_fingerprint(
             .or_else(|| experiment.measured.as_ref().map(|m| config.resolve(m)));
         for (what, path) in [
             ("measured", measured),
-            ("input", experiment.input.as_ref().map(|i| config.resolve(i))),
+            (
+                "input",
+                experiment.input.as_ref().map(|i| config.resolve(i)),
+            ),
         ] {
             if let Some(path) = path {
                 field(what, &read(&path)?);
             }
         }
     }
-    Ok(hash.finalize()[..16].iter().map(|b| format!("{b:02x}")).collect())
+    Ok(hash.finalize()[..16]
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect())
 }
 
 fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {

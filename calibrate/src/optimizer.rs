@@ -70,7 +70,8 @@ impl EvaluationLog {
         let mut rows = Vec::new();
         if resume && path.exists() {
             // The one rule for a user's file: regular (a FIFO is refused, not waited on), size-limited.
-            let text = fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
+            let text =
+                fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
             let mut lines = text.lines();
             let stamp = lines.next().unwrap_or("");
             if stamp != first_line {
@@ -639,7 +640,10 @@ mod tests {
         drop(log);
         let (_, rows) = EvaluationLog::open(&path, &names, true, "p1").unwrap();
         // Issue 20 finding 4: a log of another problem (bounds, config or data changed) is refused.
-        let other = EvaluationLog::open(&path, &names, true, "p2").err().unwrap().to_string();
+        let other = EvaluationLog::open(&path, &names, true, "p2")
+            .err()
+            .unwrap()
+            .to_string();
         assert!(other.contains("the log of another problem"), "{other}");
         assert_eq!(rows, vec![row]);
         let error = EvaluationLog::open(&path, &names[..1], true, "p1")

@@ -408,10 +408,18 @@ mod tests {
         let many: String = (0..300).map(|k| format!(" a{k}=\"1\"")).collect();
         let text = set(&format!("<ssv:Parameters{many}/>"));
         let error = read_ssv(&text).unwrap_err().to_string();
-        assert!(error.contains("has 300 attributes, more than the limit of 256"), "{error}");
+        assert!(
+            error.contains("has 300 attributes, more than the limit of 256"),
+            "{error}"
+        );
         let ssd = format!("<ssd:SystemStructureDescription{many} version=\"1.0\"/>");
-        let error = crate::read_ssd_text(&ssd, &|_| Ok(String::new())).unwrap_err().to_string();
-        assert!(error.contains("has 301 attributes, more than the limit of 256"), "{error}");
+        let error = crate::read_ssd_text(&ssd, &|_| Ok(String::new()))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.contains("has 301 attributes, more than the limit of 256"),
+            "{error}"
+        );
     }
 
     /// Finding 3 of issue 20: `unit="deg"` was ignored (1 deg set as 1 rad).

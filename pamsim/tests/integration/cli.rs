@@ -277,13 +277,13 @@ fn a_signal_stops_the_run_keeps_a_readable_csv_and_removes_the_temporary_folder(
         std::fs::create_dir_all(&tmp).unwrap();
         let csv = out_dir().join(format!("cli-signal-{signal}.csv"));
         let _ = std::fs::remove_file(&csv);
-        // 1e10 steps: it only ends by the signal.
+        // 1e9 steps (the limit per run): it only ends by the signal.
         let mut child = Command::new(env!("CARGO_BIN_EXE_pamsim"))
             .args([
                 "run",
                 test_fmu("integrator").to_str().unwrap(),
                 "--stop-time",
-                "1e7",
+                "1e6",
                 "--step",
                 "1e-3",
                 "--out",

@@ -132,8 +132,8 @@ fn sweep_over_three_learning_rates_equals_three_single_runs() {
         assert!(matches!(outcome.stop, Stop::Finished), "{:?}", outcome.stop);
         assert_eq!(
             outcome.results.len(),
-            6002,
-            "60 s at 0.01 s, FMPy's accumulated time: 6001 steps + the start row"
+            6001,
+            "60 s at 0.01 s on start + n h: 6000 steps + the start row (issue 20 finding 6)"
         );
         assert_eq!(
             outcome.results, single.results,
@@ -183,7 +183,7 @@ fn cli_run_of_the_demo_prints_the_rmse_table_and_writes_csv_and_plots() {
         })
         .collect();
     assert_eq!(rows.len(), 2, "two finished trials in 60 s:\n{stdout}");
-    assert!(stdout.contains("6001 steps"), "{stdout}");
+    assert!(stdout.contains("6000 steps"), "{stdout}");
     let header = std::fs::read_to_string(&csv)
         .unwrap()
         .lines()

@@ -312,7 +312,7 @@ fn fmu_warnings_are_shown_and_counted() {
         run.stderr
     );
     assert!(
-        run.stderr.contains("the FMUs reported 11 warning(s)"),
+        run.stderr.contains("the FMUs reported 10 warning(s)"),
         "{}",
         run.stderr
     );

@@ -396,7 +396,12 @@ fn bug9_huge_durations_are_refused_not_a_panic() {
     let fmu = test_fmu("integrator");
     let run = pamsim(&["--call-timeout", "1e20", "info", fmu.to_str().unwrap()]);
     assert_eq!(run.code, Some(2), "{}", run.stderr);
-    assert!(run.stderr.contains("--call-timeout 1e20 must be a number of seconds from 0 to 1e9"), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("--call-timeout 1e20 must be a number of seconds from 0 to 1e9"),
+        "{}",
+        run.stderr
+    );
 }
 
 /// Finding 5: `sweep merge` joined shards with `interrupted` and `not run: interrupted` runs, exit 0.
@@ -411,11 +416,32 @@ fn bug5_merge_refuses_shards_with_unfinished_runs() {
     std::fs::write(&one, format!("# pamsim sweep shard 1/2 of 2 runs, sweep {fingerprint}\nrun,\"g.k\",steps,end_time,stop,csv\n1,\"1\",100,1.0,\"finished\",run-001.csv\n")).unwrap();
     std::fs::write(&two, format!("# pamsim sweep shard 2/2 of 2 runs, sweep {fingerprint}\nrun,\"g.k\",steps,end_time,stop,csv\n2,\"2\",,,\"not run: interrupted\",\n")).unwrap();
     let out = dir.join("summary.csv");
-    let merge = pamsim(&["sweep", "merge", one.to_str().unwrap(), two.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    let merge = pamsim(&[
+        "sweep",
+        "merge",
+        one.to_str().unwrap(),
+        two.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(merge.code, Some(2), "{}", merge.stderr);
-    assert!(merge.stderr.contains("summary-2-of-2.csv: line 3: run 2 did not finish (not run: interrupted)"), "{}", merge.stderr);
+    assert!(
+        merge
+            .stderr
+            .contains("summary-2-of-2.csv: line 3: run 2 did not finish (not run: interrupted)"),
+        "{}",
+        merge.stderr
+    );
     assert!(!out.exists());
-    let merge = pamsim(&["sweep", "merge", one.to_str().unwrap(), two.to_str().unwrap(), "--out", out.to_str().unwrap(), "--allow-incomplete"]);
+    let merge = pamsim(&[
+        "sweep",
+        "merge",
+        one.to_str().unwrap(),
+        two.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--allow-incomplete",
+    ]);
     assert_eq!(merge.code, Some(0), "{}", merge.stderr);
 }
 
@@ -424,7 +450,14 @@ fn bug5_merge_refuses_shards_with_unfinished_runs() {
 fn bug18_decimate_zero_is_refused() {
     let fmu = test_fmu("integrator");
     let out = unique("dec.csv");
-    let run = pamsim(&["run", fmu.to_str().unwrap(), "--decimate", "0", "--out", out.to_str().unwrap()]);
+    let run = pamsim(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--decimate",
+        "0",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(run.code, Some(2), "{}", run.stderr);
     assert!(run.stderr.contains("needs N >= 1"), "{}", run.stderr);
 }
@@ -435,13 +468,23 @@ fn bug18_decimate_zero_is_refused() {
 #[test]
 fn bug10_a_fifo_given_as_any_input_file_is_refused_at_once() {
     let fifo = unique("fifo");
-    let made = std::process::Command::new("mkfifo").arg(&fifo).status().unwrap();
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap();
     assert!(made.success());
     let fmu = test_fmu("integrator");
     let out = unique("fifo.csv");
     let f = fifo.to_str().unwrap();
     for args in [
-        vec!["run", fmu.to_str().unwrap(), "--parameter-set", f, "--out", out.to_str().unwrap()],
+        vec![
+            "run",
+            fmu.to_str().unwrap(),
+            "--parameter-set",
+            f,
+            "--out",
+            out.to_str().unwrap(),
+        ],
         vec!["rig", "--parameter-set", f, "--bind", "127.0.0.1:0"],
         vec!["calibrate", f],
     ] {
