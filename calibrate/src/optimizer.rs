@@ -101,7 +101,7 @@ impl EvaluationLog {
                     ))
                 })?;
                 // A cost is a sum of squares (inf: a failed run): NaN or negative is not one we wrote.
-                if !(row.cost >= 0.0) {
+                if row.cost.is_nan() || row.cost < 0.0 {
                     return Err(Error::Usage(format!(
                         "--resume: {} line {}: cost {} is not a cost (>= 0, inf for a failed run)",
                         path.display(),

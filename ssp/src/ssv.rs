@@ -147,7 +147,7 @@ pub fn read_ssv(xml: &str) -> Result<Vec<SsvParameter>> {
             }
             (Some("Unit"), "BaseUnit") => {
                 let unit = units.last_mut().expect("inside a Unit");
-                unit.base_unit = Some(base_unit(&element).map_err(|e| bad(e))?);
+                unit.base_unit = Some(base_unit(&element).map_err(&bad)?);
             }
             (Some(_), "Annotations" | "Annotation") => {}
             (Some(parent), other) => {
