@@ -13,6 +13,7 @@ mod fmus;
 mod hardening;
 mod model_exchange;
 mod omsimulator;
+mod review2;
 mod simulation;
 mod ssp;
 mod support;
