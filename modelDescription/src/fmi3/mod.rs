@@ -494,13 +494,27 @@ fn unit(u: &crate::Unit) -> Unit {
     }
 }
 
-/// ModelStructure: FMI 2.0 indices are FMI 3.0 value references (see the module documentation).
+/// ModelStructure: FMI 2.0 indices are FMI 3.0 value references (see the module documentation). The
+/// FMI 3.0 FMUs declare Co-Simulation only, so the state derivatives of the FMI 2.0 Model Exchange
+/// interface are not `ContinuousStateDerivative`s here, and InitialUnknowns are the outputs and
+/// calculated parameters of FMI 2.0's list (FMI 3.0 section 2.4.8 without continuous states).
 fn structure(md: &ModelDescription) -> schema::ModelStructure {
     let unknown = |u: &crate::Unknown| schema::Fmi3Unknown {
         annotations: None,
         value_reference: u.index,
         dependencies: u.dependencies.clone().map(AttrList),
         dependencies_kind: None,
+    };
+    let output_or_calculated = |u: &&crate::Unknown| {
+        (u.index as usize)
+            .checked_sub(1)
+            .and_then(|i| md.model_variables.get(i))
+            .is_some_and(|v| {
+                matches!(
+                    v.causality,
+                    crate::Causality::Output | crate::Causality::CalculatedParameter
+                )
+            })
     };
     let mut unknowns: Vec<schema::VariableDependency> = md
         .model_structure
@@ -509,15 +523,8 @@ fn structure(md: &ModelDescription) -> schema::ModelStructure {
         .map(|u| schema::VariableDependency::Output(unknown(u)))
         .collect();
     unknowns.extend(
-        md.model_structure
-            .derivatives
-            .iter()
-            .map(|u| schema::VariableDependency::ContinuousStateDerivative(unknown(u))),
-    );
-    unknowns.extend(
-        md.model_structure
-            .initial_unknowns
-            .iter()
+        (md.model_structure.initial_unknowns.iter())
+            .filter(output_or_calculated)
             .map(|u| schema::VariableDependency::InitialUnknown(unknown(u))),
     );
     schema::ModelStructure { unknowns }
