@@ -24,8 +24,8 @@ use std::path::{Path, PathBuf};
 use nalgebra::{DMatrix, SymmetricEigen};
 use rayon::prelude::*;
 
-use super::config::{Config, FitParameter, TargetConfig, parameter_text};
-use super::objective::target_value;
+use super::config::{Config, FitParameter, TargetConfig};
+use super::objective::{experiment_options, target_value};
 use crate::{Error, Result};
 use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
 use cosim::results::{InputTable, Results};
@@ -79,30 +79,7 @@ impl Probe {
         let mut experiments = Vec::new();
         for e in &config.experiments {
             let key = format!("experiments `{}`", e.name);
-            let inputs = e
-                .input
-                .as_ref()
-                .map(|p| InputTable::read(&config.resolve(p)))
-                .transpose()?;
-            let mut parameters = Vec::new();
-            for (name, value) in &e.parameters {
-                let text = parameter_text(value).map_err(|what| {
-                    Error::Usage(format!(
-                        "calibration config: {key}.parameters.{name}: {what}"
-                    ))
-                })?;
-                parameters.push((name.clone(), text));
-            }
-            let options = RunOptions {
-                start_time: e.start_time,
-                stop_time: e.stop_time,
-                step_size: e.step,
-                decimation: 1,
-                inputs,
-                parameters,
-                algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
-                ..RunOptions::default()
-            };
+            let options = experiment_options(config, e, &key)?;
             let measured = data
                 .get(&e.name)
                 .cloned()

@@ -134,30 +134,7 @@ impl Objective {
         let mut experiments = Vec::new();
         for e in &config.experiments {
             let key = format!("experiments `{}`", e.name);
-            let inputs = e
-                .input
-                .as_ref()
-                .map(|p| InputTable::read(&config.resolve(p)))
-                .transpose()?;
-            let mut parameters = Vec::new();
-            for (name, value) in &e.parameters {
-                let text = parameter_text(value).map_err(|what| {
-                    Error::Usage(format!(
-                        "calibration config: {key}.parameters.{name}: {what}"
-                    ))
-                })?;
-                parameters.push((name.clone(), text));
-            }
-            let options = RunOptions {
-                start_time: e.start_time,
-                stop_time: e.stop_time,
-                step_size: e.step,
-                decimation: 1,
-                inputs,
-                parameters,
-                algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
-                ..RunOptions::default()
-            };
+            let options = experiment_options(config, e, &key)?;
             let measured_path = data
                 .get(&e.name)
                 .cloned()
@@ -576,6 +553,37 @@ fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The run options of one configured experiment (its inputs, parameters, grid and algorithm), shared
+/// by the fit and by `--check`; `key` names the experiment in messages.
+pub(crate) fn experiment_options(
+    config: &Config,
+    e: &super::config::ExperimentConfig,
+    key: &str,
+) -> Result<RunOptions> {
+    let inputs = (e.input.as_ref())
+        .map(|p| InputTable::read(&config.resolve(p)))
+        .transpose()?;
+    let mut parameters = Vec::new();
+    for (name, value) in &e.parameters {
+        let text = parameter_text(value).map_err(|what| {
+            Error::Usage(format!(
+                "calibration config: {key}.parameters.{name}: {what}"
+            ))
+        })?;
+        parameters.push((name.clone(), text));
+    }
+    Ok(RunOptions {
+        start_time: e.start_time,
+        stop_time: e.stop_time,
+        step_size: e.step,
+        decimation: 1,
+        inputs,
+        parameters,
+        algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
+        ..RunOptions::default()
+    })
 }
 
 #[cfg(test)]
