@@ -23,21 +23,21 @@ pub mod fmi3;
 pub mod glue;
 pub mod glue_me;
 mod instance;
-mod interface;
-pub mod parameters;
 mod snapshot;
 pub mod state;
 
+// The variable table, the model traits and the parameter glue live in `fmu-interface` (standard-
+// and ABI-neutral, issue 18); re-exported so FMU crates name them from here, and aliased so the
+// glue's `crate::interface::...` paths read as before.
 pub use fmi_sys::fmi2 as sys;
 pub use fmi_sys::fmi3 as sys3;
-pub use interface::{
-    BoolVar, Context, EventUpdate, IntVar, Interface, InterfaceBuilder, LogCategory, ModelError,
-    ModelExchange, ModelStatus, RealAttributes, RealVar, StrVar, Values, WARNING_CATEGORY,
+use fmu_interface as interface;
+pub use fmu_interface::{
+    BoolVar, CoSimModel, Context, DEFAULT_MAX_COMMUNICATION_STEP, EventUpdate, IntVar, Interface,
+    InterfaceBuilder, LogCategory, ModelError, ModelExchange, ModelStatus, RealAttributes, RealVar,
+    StrVar, Values, WARNING_CATEGORY, parameters,
 };
 pub use model_description;
-
-/// The default [`CoSimModel::max_communication_step`]: 10 s per fmi2DoStep.
-pub const DEFAULT_MAX_COMMUNICATION_STEP: f64 = 10.0;
 
 /// What a `<modelIdentifier>-description` binary prints for its arguments: the FMI 2.0
 /// modelDescription.xml with none, the FMI 3.0 one with `--fmi3`; anything else is refused by name.
@@ -103,57 +103,6 @@ pub fn compact_numbers(message: &str) -> String {
         }
     }
     out
-}
-
-/// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
-///
-/// The glue owns the variable values ([`Values`]); the model reads its parameters and inputs from them and
-/// writes its outputs into them. The model object itself exists from the end of initialization on (it is
-/// built from the parameters by [`CoSimModel::initialize`]) and holds the internal state: everything it
-/// holds must be serializable, so that FMU states can be saved, restored and serialized exactly.
-pub trait CoSimModel:
-    Clone + Send + serde::Serialize + serde::de::DeserializeOwned + 'static
-{
-    /// The variable table and the model's description. Built once.
-    fn interface() -> &'static Interface;
-
-    /// Builds the model from the parameter (and input) values, at the start time. Writes the initial
-    /// outputs into `values`. Called when initialization mode ends, and in initialization mode when a
-    /// tool reads a calculated variable.
-    fn initialize(values: &mut Values, context: &Context) -> Result<Self, ModelError>;
-
-    /// The longest communication step one fmi2DoStep may take, in seconds. A longer step is refused
-    /// with fmi2Error naming the step and this limit, before the model sees it: the cost of a step
-    /// grows with its length and an FMU call cannot be interrupted (issue 9, item 5). Default
-    /// [`DEFAULT_MAX_COMMUNICATION_STEP`]; a model whose step costs little may allow more.
-    fn max_communication_step() -> f64 {
-        DEFAULT_MAX_COMMUNICATION_STEP
-    }
-
-    /// Advances the model from `time` to `time + step` with the inputs in `values`, then writes the
-    /// outputs at `time + step`. An `Err` is returned with its [`ModelStatus`]: a
-    /// [`ModelError::discard`] leaves the instance usable (state StepFailed); a warning is
-    /// [`Context::warn`] and `Ok`.
-    fn do_step(
-        &mut self,
-        values: &mut Values,
-        time: f64,
-        step: f64,
-        context: &Context,
-    ) -> Result<(), ModelError>;
-
-    /// A tunable parameter changed between steps; the model takes the new value or refuses it (then the
-    /// glue restores the previous values).
-    fn tunable_changed(&mut self, _values: &Values) -> Result<(), ModelError> {
-        Ok(())
-    }
-
-    /// fmi2Terminate: the model releases what it holds outside the process (a link to hardware, a
-    /// file). The instance is Terminated afterwards whether or not this succeeds; an `Err` is logged and
-    /// returned as fmi2Error. Default: nothing.
-    fn terminate(&mut self) -> Result<(), ModelError> {
-        Ok(())
-    }
 }
 
 /// Emits every `fmi2*` and every `fmi3*` function of a Co-Simulation FMU for the model type, as

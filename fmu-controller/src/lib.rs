@@ -22,9 +22,9 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use fmi2_export::model_description::{Causality, Variability};
-use fmi2_export::parameters::{ParameterVar, declare_table, numeric_value, text_value};
-use fmi2_export::{
+use fmu_interface::model_description::{Causality, Variability};
+use fmu_interface::parameters::{ParameterVar, declare_table, numeric_value, text_value};
+use fmu_interface::{
     CoSimModel, Context, EventUpdate, IntVar, Interface, InterfaceBuilder, ModelError,
     ModelExchange, RealAttributes, RealVar, Values,
 };

@@ -8,8 +8,8 @@
 //! locals `der(...)`, declared after the parameters so that every value reference of the
 //! Co-Simulation interface stays as it was.
 
-use fmi2_export::model_description::{Causality, Variability};
-use fmi2_export::{
+use fmu_interface::model_description::{Causality, Variability};
+use fmu_interface::{
     Context, EventUpdate, InterfaceBuilder, ModelError, ModelExchange, RealAttributes, RealVar,
     Values,
 };
@@ -236,7 +236,7 @@ impl ModelExchange for PlantModel {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> Result<(), ModelError> {
-        let states = <PlantModel as fmi2_export::CoSimModel>::interface().states();
+        let states = <PlantModel as fmu_interface::CoSimModel>::interface().states();
         let vars = interface().vars;
         let nominal = Plant::state_nominals();
         let (mut dx, mut du) = ([0.0; CONTINUOUS_STATES], [0.0; AXES]);

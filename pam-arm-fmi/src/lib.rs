@@ -6,7 +6,7 @@
 //! `muscle[i].a.pressure`, `muscle[i].b.pressure` (axis 1 has only `a`), `muscle[i].a.force`,
 //! `muscle[i].b.force`, `sensor[i].angle`, `tip.x/y/z`; parameters from the typed table
 //! [`PlantParameters::table`] (Reals, the switches `hysteresis`, `sensor_noise` and the Integer
-//! `noise_seed`), declared by [`fmi2_export::parameters::declare_table`].
+//! `noise_seed`), declared by [`fmu_interface::parameters::declare_table`].
 //!
 //! [`rig`] holds the rig contract (UUID, port, time resolution, valve range, the DCP exchange list) that
 //! `fmu-rig` and `rig-emulator` both read.
@@ -19,9 +19,9 @@ pub use exchange::StateVariables;
 
 use std::sync::OnceLock;
 
-use fmi2_export::model_description::{Causality, Variability};
-use fmi2_export::parameters::{self as table, ParameterVar, numeric_value};
-use fmi2_export::{
+use fmu_interface::model_description::{Causality, Variability};
+use fmu_interface::parameters::{self as table, ParameterVar, numeric_value};
+use fmu_interface::{
     CoSimModel, Context, Interface, InterfaceBuilder, ModelError, RealAttributes, RealVar, Values,
 };
 use pam_arm::{AXES, Plant, PlantOutputs, PlantParameters};

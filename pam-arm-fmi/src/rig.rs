@@ -11,8 +11,8 @@
 
 use std::sync::OnceLock;
 
-use fmi2_export::model_description::Causality;
-use fmi2_export::{Interface, InterfaceBuilder};
+use fmu_interface::model_description::Causality;
+use fmu_interface::{Interface, InterfaceBuilder};
 
 use crate::{PlantVariables, declare_plant_variables};
 

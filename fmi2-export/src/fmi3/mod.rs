@@ -15,41 +15,8 @@ pub mod glue;
 pub mod state;
 pub mod values;
 
-use model_description::ModelDescription;
-use model_description::fmi3::{Fmi3ModelDescription, Fmi3ValueReferences, from_fmi2};
-
-use crate::interface::Interface;
-
-/// What an [`Interface`] keeps for the FMI 3.0 glue, computed once with the table.
-#[derive(Clone, Debug)]
-pub(crate) struct Fmi3Parts {
-    instantiation_token: String,
-    references: Fmi3ValueReferences,
-}
-
-impl Fmi3Parts {
-    pub(crate) fn new(description: &ModelDescription, model_identifier: &str) -> Fmi3Parts {
-        Fmi3Parts {
-            instantiation_token: from_fmi2(description, model_identifier).instantiation_token,
-            references: Fmi3ValueReferences::new(description),
-        }
-    }
-}
-
-impl Interface {
-    /// The FMI 3.0 modelDescription of the FMU (with its instantiation token).
-    pub fn fmi3_model_description(&self) -> Fmi3ModelDescription {
-        from_fmi2(&self.model_description(), self.model_identifier)
-    }
-    /// The FMI 3.0 instantiationToken (the GUID scheme over the FMI 3.0 description).
-    pub fn instantiation_token(&self) -> &str {
-        &self.fmi3.instantiation_token
-    }
-    /// FMI 3.0 value references mapped to the table's FMI 2.0 ones.
-    pub fn fmi3_value_references(&self) -> &Fmi3ValueReferences {
-        &self.fmi3.references
-    }
-}
+// `Interface::fmi3_model_description`, `instantiation_token` and `fmi3_value_references` are
+// computed with the table, in `fmu-interface`.
 
 /// Emits the `fmi3*` functions that take an instance and refuse, for capabilities the FMU does not
 /// declare. Each: `name(instance, other arguments...)`.

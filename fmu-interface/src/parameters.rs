@@ -2,12 +2,10 @@
 //! (Real, Integer, Boolean, Enumeration, String), with its unit, display unit, range, start value,
 //! variability and the tagged description (`[E; fittable] ...`, see `parameter_table`). Generic over
 //! the table: used by the plant and rig FMUs (through `pam_arm_fmi::declare_plant_variables`) and by the
-//! controller FMU, which both reach the exporter; it lived in the plant's interface crate before (issue
-//! 18), from where the controller had to import it.
+//! controller FMU. It lived in the plant's interface crate, then in the exporter (issue 18): here
+//! every user reaches it without linking the FMU glue.
 
-use crate::interface::{
-    BoolVar, IntVar, InterfaceBuilder, RealAttributes, RealVar, StrVar, Values,
-};
+use crate::{BoolVar, IntVar, InterfaceBuilder, RealAttributes, RealVar, StrVar, Values};
 use model_description::{Causality, Variability as FmiVariability};
 use parameter_table::{Kind, ParameterSpec, ParameterTable, Variability};
 
