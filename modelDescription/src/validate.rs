@@ -178,36 +178,33 @@ fn check_definitions(md: &ModelDescription, f: &mut Findings) {
 }
 
 fn check_default_experiment(md: &ModelDescription, f: &mut Findings) {
-    let Some(e) = &md.default_experiment else {
-        return;
-    };
+    if let Some(e) = &md.default_experiment {
+        let times = [e.start_time, e.stop_time, e.step_size, e.tolerance];
+        check_experiment(times, S225, f);
+    }
+}
+
+/// The default experiment `[startTime, stopTime, stepSize, tolerance]`, by the rule both
+/// standards state alike (FMI 2.0 section 2.2.5, FMI 3.0 section 2.4.6): stopTime is not before
+/// startTime, stepSize and tolerance are positive numbers; warnings citing `section`.
+pub(crate) fn check_experiment(times: [Option<f64>; 4], section: &'static str, f: &mut Findings) {
     let at = "DefaultExperiment";
-    if let (Some(start), Some(stop)) = (e.start_time, e.stop_time)
+    let [start, stop, step_size, tolerance] = times;
+    if let (Some(start), Some(stop)) = (start, stop)
         && (stop < start || stop.is_nan() || start.is_nan())
     {
         f.warn(
-            S225,
+            section,
             at,
             format!("stopTime {stop} is before startTime {start}"),
         );
     }
-    if let Some(step) = e.step_size
-        && !(step > 0.0 && step.is_finite())
-    {
-        f.warn(
-            S225,
-            at,
-            format!("stepSize {step} is not a positive number"),
-        );
-    }
-    if let Some(tolerance) = e.tolerance
-        && !(tolerance > 0.0 && tolerance.is_finite())
-    {
-        f.warn(
-            S225,
-            at,
-            format!("tolerance {tolerance} is not a positive number"),
-        );
+    for (name, value) in [("stepSize", step_size), ("tolerance", tolerance)] {
+        if let Some(x) = value
+            && !(x > 0.0 && x.is_finite())
+        {
+            f.warn(section, at, format!("{name} {x} is not a positive number"));
+        }
     }
 }
 
@@ -218,25 +215,45 @@ fn check_unit(
     at: &str,
     f: &mut Findings,
 ) {
+    let display_units = |name: &str| {
+        (md.unit_definitions.iter().find(|u| u.name == name))
+            .map(|u| u.display_units.iter().map(|d| d.name.as_str()).collect())
+    };
+    check_unit_reference(unit, display_unit, display_units, (S227, S222), at, f);
+}
+
+/// The unit references of a variable or type, by the rule both standards state alike (FMI 2.0
+/// sections 2.2.2 and 2.2.7, FMI 3.0 sections 2.4.3 and 2.4.4): a `displayUnit` needs a `unit`
+/// (a warning citing `no_unit`), the unit is one of UnitDefinitions and the display unit one of
+/// its own (warnings citing `undefined`). `display_units` gives the display units of a defined
+/// unit, None for a unit that is not defined.
+pub(crate) fn check_unit_reference<'a>(
+    unit: Option<&str>,
+    display_unit: Option<&str>,
+    display_units: impl Fn(&str) -> Option<Vec<&'a str>>,
+    (no_unit, undefined): (&'static str, &'static str),
+    at: &str,
+    f: &mut Findings,
+) {
     let Some(unit) = unit else {
         if display_unit.is_some() {
-            f.warn(S227, at, "displayUnit without unit");
+            f.warn(no_unit, at, "displayUnit without unit");
         }
         return;
     };
-    let Some(definition) = md.unit_definitions.iter().find(|u| u.name == unit) else {
+    let Some(defined) = display_units(unit) else {
         f.warn(
-            S222,
+            undefined,
             at,
             format!("unit \"{unit}\" is not in UnitDefinitions"),
         );
         return;
     };
     if let Some(du) = display_unit
-        && !definition.display_units.iter().any(|d| d.name == du)
+        && !defined.contains(&du)
     {
         f.warn(
-            S222,
+            undefined,
             at,
             format!("displayUnit \"{du}\" is not defined for unit \"{unit}\""),
         );

@@ -4,6 +4,8 @@
 use model_description::fmi3_import::Fmi3Description;
 use model_description::{Description, Error, Interface, Problem, Severity};
 
+mod common;
+
 /// A valid ME + CS description: time, a state `x` (vr 1) with `der(x)` (2), an input `u` (3), a
 /// tunable parameter `k` (4), a structural parameter `n` (5) sizing the array `a` (6), an Int32
 /// output (7), an Enumeration (8) and an event indicator (9).
@@ -61,7 +63,7 @@ fn the_base_description_is_valid_for_either_mode() {
 }
 
 /// (what to replace, with what, severity, section, a part of the message).
-const CASES: &[(&str, &str, Severity, &str, &str)] = &[
+const CASES: &[common::Case] = &[
     (
         r#"<ModelExchange modelIdentifier="crafted" canGetAndSetFMUState="true" canSerializeFMUState="true"/>
   <CoSimulation modelIdentifier="crafted" canHandleVariableCommunicationStepSize="true"/>"#,
@@ -424,17 +426,7 @@ const CASES: &[(&str, &str, Severity, &str, &str)] = &[
 
 #[test]
 fn every_rule_fires_with_its_severity_and_section() {
-    for (from, to, severity, section, part) in CASES {
-        assert!(BASE.contains(from), "not in the base: {from}");
-        let xml = BASE.replacen(from, to, 1);
-        let found = problems(&xml, None);
-        let hit = found.iter().find(|p| p.to_string().contains(part));
-        let Some(hit) = hit else {
-            panic!("{part:?} not found for {to:?}: {found:#?}");
-        };
-        assert_eq!(hit.severity, *severity, "{hit}");
-        assert_eq!(hit.section, format!("FMI 3.0 section {section}"), "{hit}");
-    }
+    common::every_case_fires(BASE, CASES, "FMI 3.0", |xml| problems(xml, None));
 }
 
 #[test]

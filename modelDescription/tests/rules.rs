@@ -3,6 +3,8 @@
 
 use model_description::{Interface, ModelDescription, Problem, Severity};
 
+mod common;
+
 /// A valid ME + CS description: a state `x` with `der(x)`, an input, a tunable parameter, an
 /// Integer output and an Enumeration.
 const BASE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
@@ -48,7 +50,7 @@ fn the_base_description_is_valid_for_either_mode() {
 }
 
 /// (what to replace, with what, severity, section, a part of the message).
-const CASES: &[(&str, &str, Severity, &str, &str)] = &[
+const CASES: &[common::Case] = &[
     (
         r#"<ModelExchange modelIdentifier="crafted"/>
   <CoSimulation modelIdentifier="crafted" canHandleVariableCommunicationStepSize="true"/>"#,
@@ -271,22 +273,7 @@ const CASES: &[(&str, &str, Severity, &str, &str)] = &[
 
 #[test]
 fn every_rule_fires_with_its_severity_and_section() {
-    for (from, to, severity, section, part) in CASES {
-        assert!(BASE.contains(from), "not in the base: {from}");
-        let xml = BASE.replacen(from, to, 1);
-        let found = problems(&xml, None);
-        let hit = found.iter().find(|p| p.to_string().contains(part));
-        let Some(hit) = hit else {
-            panic!("{part:?} not found for {to:?}: {found:#?}");
-        };
-        assert_eq!(hit.severity, *severity, "{hit}");
-        assert_eq!(hit.section, format!("FMI 2.0 section {section}"), "{hit}");
-        assert!(
-            hit.to_string()
-                .ends_with(&format!("(FMI 2.0 section {section})")),
-            "{hit}"
-        );
-    }
+    common::every_case_fires(BASE, CASES, "FMI 2.0", |xml| problems(xml, None));
 }
 
 #[test]

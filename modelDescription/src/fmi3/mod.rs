@@ -4,12 +4,11 @@
 //! What is taken from `fmi-schema` 0.8 (rust-fmi): the interface types (`CoSimulation`, `ModelExchange`),
 //! the `Float64`, `Int32`, `Boolean` and `String` variables, `TypeDefinitions` (`Float64Type`,
 //! `EnumerationType`), `LogCategories`, `DefaultExperiment`, `DisplayUnit` and `ModelStructure`.
-//! What is written here, because `fmi-schema` 0.8 cannot express it:
-//! * the `Enumeration` variable: its `Variable` enum has no such element, and its `ModelVariables` reads
-//!   non-strictly, so an `<Enumeration>` variable is silently dropped when read;
-//! * `BaseUnit`: it names the ampere and kelvin exponents `a` and `k`, the XSD says `A` and `K`, so it
-//!   writes an invalid volt (`A="-1"`) and kelvin, and refuses a correct one (strict attributes);
-//! * hence the root element and `ModelVariables`, which hold those two.
+//! What `fmi-schema` 0.8 cannot express (the `Enumeration` and float variables, `BaseUnit`, hence
+//! the root element and `ModelVariables`; the reasons are in [`crate::fmi3_import`]) is written
+//! once, in `fmi3_import`, and serves both directions: the importer reads any exporter's
+//! description with those types and this module writes ours with them ([`Fmi3ModelDescription`]
+//! is the importer's [`crate::fmi3_import::Fmi3Description`]).
 //!
 //! Its `Float64` variable has no `unit`, `displayUnit` or `nominal` attribute; units are therefore given
 //! the way the Modelica Association's Reference FMUs give them: one `Float64Type` per (unit, display
@@ -26,7 +25,7 @@
 //! * Real → Float64, Integer → Int32, Enumeration → Enumeration, Boolean, String;
 //! * `instantiationToken`: the GUID scheme of FMI 2.0 ([`crate::guid_for`]) over the FMI 3.0 text.
 
-use hard_xml::{XmlRead, XmlWrite};
+use hard_xml::XmlWrite;
 
 pub use fmi_schema::fmi3 as schema;
 use fmi_schema::utils::AttrList;
@@ -38,31 +37,16 @@ use crate::{
 /// The value reference of the independent variable `time`.
 pub const TIME_VALUE_REFERENCE: u32 = 0;
 
-mod types;
-pub use types::*;
+pub use crate::fmi3_import::{
+    BaseUnit, EnumerationVariable as Enumeration, Float64Variable, ModelVariables, Unit,
+    UnitDefinitions, Variable,
+};
 
-impl Variable {
-    /// The variable's name.
-    pub fn name(&self) -> &str {
-        match self {
-            Variable::Float64(v) => &v.name,
-            Variable::Int32(v) => &v.name,
-            Variable::Boolean(v) => &v.name,
-            Variable::String(v) => &v.name,
-            Variable::Enumeration(v) => &v.name,
-        }
-    }
-    /// Its value reference.
-    pub fn value_reference(&self) -> u32 {
-        match self {
-            Variable::Float64(v) => v.value_reference,
-            Variable::Int32(v) => v.value_reference,
-            Variable::Boolean(v) => v.value_reference,
-            Variable::String(v) => v.value_reference,
-            Variable::Enumeration(v) => v.value_reference,
-        }
-    }
-}
+/// `fmiModelDescription` of FMI 3.0 as this toolkit writes it: the importer's type.
+pub type Fmi3ModelDescription = crate::fmi3_import::Fmi3Description;
+
+/// Errors of reading an FMI 3.0 description: the crate's [`crate::Error`].
+pub type Fmi3Error = crate::Error;
 
 /// The FMI 3.0 C type through which a variable is read and written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -149,28 +133,7 @@ fn fmi3_type(value: &VariableType) -> Fmi3Type {
     }
 }
 
-/// Errors of reading an FMI 3.0 description.
-#[derive(Debug, thiserror::Error)]
-pub enum Fmi3Error {
-    /// Not well-formed, or an element or attribute this reader does not know.
-    #[error("the FMI 3.0 modelDescription does not parse: {0}")]
-    Parse(String),
-    /// Not FMI 3.0.
-    #[error("fmiVersion is {0}, not 3.0")]
-    Version(String),
-}
-
 impl Fmi3ModelDescription {
-    /// Reads an FMI 3.0 modelDescription.xml written by this toolkit.
-    pub fn from_xml(xml: &str) -> Result<Fmi3ModelDescription, Fmi3Error> {
-        let md = Fmi3ModelDescription::from_str(xml.trim_start_matches('\u{feff}'))
-            .map_err(|e| Fmi3Error::Parse(e.to_string()))?;
-        if !md.fmi_version.starts_with("3.") {
-            return Err(Fmi3Error::Version(md.fmi_version));
-        }
-        Ok(md)
-    }
-
     /// Writes the modelDescription.xml (UTF-8, with XML declaration, one element per line).
     pub fn to_xml(&self) -> String {
         let body = XmlWrite::to_string(self).expect("an FMI 3.0 description always serializes");
@@ -215,7 +178,7 @@ fn indent(xml: &str) -> String {
 /// The FMI 3.0 description of the same interface as the FMI 2.0 `md`, with its instantiation token.
 pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDescription {
     let mut types = FloatTypes::default();
-    let mut variables = vec![Variable::Float64(schema::FmiFloat64 {
+    let mut variables = vec![Variable::Float64(Float64Variable {
         name: "time".into(),
         value_reference: TIME_VALUE_REFERENCE,
         description: Some("Simulation time".into()),
@@ -270,6 +233,7 @@ pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDesc
             }),
         model_variables: ModelVariables { variables },
         model_structure: structure(md),
+        ..Default::default()
     };
     fmi3.instantiation_token = instantiation_token(model_identifier, &fmi3);
     fmi3
@@ -412,7 +376,7 @@ fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTy
     let (c, var) = (Some(cause), Some(vary));
     let init = initial(v.initial);
     match &v.value {
-        VariableType::Real(r) => Variable::Float64(schema::FmiFloat64 {
+        VariableType::Real(r) => Variable::Float64(Float64Variable {
             name,
             value_reference,
             description,
@@ -448,6 +412,7 @@ fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTy
             min: e.min.map(i64::from),
             max: e.max.map(i64::from),
             start: e.start.map(|s| AttrList(vec![i64::from(s)])),
+            ..Default::default()
         }),
         VariableType::Boolean(b) => Variable::Boolean(schema::FmiBoolean {
             start: b.start.map(|s| AttrList(vec![s])),

@@ -10,7 +10,7 @@ use fmi_schema::fmi3::{Causality, Dimension, Initial, TypeDefinition, Variabilit
 
 use super::{Fmi3Description, Variable, VariableKind};
 use crate::problem::{Findings, Interface, Problem, Severity};
-use crate::validate::{is_c_identifier, names_a_file};
+use crate::validate::{check_experiment, check_unit_reference, is_c_identifier, names_a_file};
 
 const S241: &str = "FMI 3.0 section 2.4.1";
 const S242: &str = "FMI 3.0 section 2.4.2";
@@ -251,56 +251,18 @@ fn check_unit(
     at: &str,
     f: &mut Findings,
 ) {
-    let Some(unit) = unit else {
-        if display_unit.is_some() {
-            f.warn(S244, at, "displayUnit without unit");
-        }
-        return;
+    let units = (md.unit_definitions.as_ref()).map_or(&[][..], |u| &u.units[..]);
+    let display_units = |name: &str| {
+        (units.iter().find(|u| u.name == name))
+            .map(|u| u.display_units.iter().map(|d| d.name.as_str()).collect())
     };
-    let units = md
-        .unit_definitions
-        .as_ref()
-        .map(|u| &u.units[..])
-        .unwrap_or(&[]);
-    let Some(definition) = units.iter().find(|u| u.name == unit) else {
-        f.warn(
-            S243,
-            at,
-            format!("unit \"{unit}\" is not in UnitDefinitions"),
-        );
-        return;
-    };
-    if let Some(du) = display_unit
-        && !definition.display_units.iter().any(|d| d.name == du)
-    {
-        f.warn(
-            S243,
-            at,
-            format!("displayUnit \"{du}\" is not defined for unit \"{unit}\""),
-        );
-    }
+    check_unit_reference(unit, display_unit, display_units, (S244, S243), at, f);
 }
 
 fn check_default_experiment(md: &Fmi3Description, f: &mut Findings) {
-    let Some(e) = &md.default_experiment else {
-        return;
-    };
-    let at = "DefaultExperiment";
-    if let (Some(start), Some(stop)) = (e.start_time, e.stop_time)
-        && (stop < start || stop.is_nan() || start.is_nan())
-    {
-        f.warn(
-            S246,
-            at,
-            format!("stopTime {stop} is before startTime {start}"),
-        );
-    }
-    for (name, value) in [("stepSize", e.step_size), ("tolerance", e.tolerance)] {
-        if let Some(x) = value
-            && (x.is_nan() || x <= 0.0 || x.is_infinite())
-        {
-            f.warn(S246, at, format!("{name} {x} is not a positive number"));
-        }
+    if let Some(e) = &md.default_experiment {
+        let times = [e.start_time, e.stop_time, e.step_size, e.tolerance];
+        check_experiment(times, S246, f);
     }
 }
 

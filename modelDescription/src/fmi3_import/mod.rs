@@ -27,7 +27,7 @@ mod checks;
 mod structure;
 mod variables;
 
-use hard_xml::XmlRead;
+use hard_xml::{XmlRead, XmlWrite};
 
 pub use fmi_schema::fmi3 as schema;
 pub use variables::{
@@ -36,8 +36,10 @@ pub use variables::{
 
 use crate::problem::{Interface, Validation};
 
-/// `fmiModelDescription` of FMI 3.0, as read from any exporter.
-#[derive(Debug, Default, PartialEq, XmlRead)]
+/// `fmiModelDescription` of FMI 3.0, as read from any exporter and as this toolkit writes it
+/// ([`crate::fmi3::from_fmi2`], also named [`crate::fmi3::Fmi3ModelDescription`]): one set of
+/// types for both directions, the attributes in the order they are written.
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
 #[xml(tag = "fmiModelDescription")]
 pub struct Fmi3Description {
     /// "3.0" (or a 3.0 development tag such as "3.0-beta.2").
@@ -103,7 +105,7 @@ pub struct Fmi3Description {
 }
 
 /// `UnitDefinitions`.
-#[derive(Debug, Default, PartialEq, XmlRead)]
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
 #[xml(tag = "UnitDefinitions")]
 pub struct UnitDefinitions {
     /// The units, each named uniquely.
@@ -112,7 +114,7 @@ pub struct UnitDefinitions {
 }
 
 /// `Unit`: a unit with its SI base unit exponents and display units.
-#[derive(Debug, Default, PartialEq, XmlRead)]
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
 #[xml(tag = "Unit")]
 pub struct Unit {
     /// Name of the unit, as referenced by `unit` attributes.
@@ -128,7 +130,7 @@ pub struct Unit {
 
 /// `BaseUnit`: exponents of the seven SI base units plus rad, and factor/offset (FMI 3.0 section
 /// 2.4.3; the attribute names of the schema, `A` and `K` included).
-#[derive(Debug, Default, PartialEq, XmlRead)]
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
 #[xml(tag = "BaseUnit")]
 pub struct BaseUnit {
     /// Exponent of kilogram.

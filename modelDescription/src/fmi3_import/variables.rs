@@ -8,13 +8,15 @@ use fmi_schema::fmi3::{
     Initial, InitializableVariableTrait, TypedVariableTrait, Variability, VariableAlias,
 };
 use fmi_schema::utils::AttrList;
-use hard_xml::XmlRead;
+use hard_xml::{XmlRead, XmlWrite};
 
-macro_rules! float_variable {
-    ($name:ident, $tag:literal, $type:ty) => {
-        #[doc = concat!("`", $tag, "`: a floating point variable, scalar or array, with the ")]
-        #[doc = "attributes of FMI 3.0 section 2.4.7."]
-        #[derive(Debug, Default, PartialEq, XmlRead)]
+/// A variable element of FMI 3.0 written here: the attributes every variable has (section 2.4.7),
+/// then `$rest`. Read from any exporter and written by [`crate::fmi3::from_fmi2`]; the fields are
+/// in the order the writer puts the attributes (an absent one is not written).
+macro_rules! variable_element {
+    ($(#[$meta:meta])* $name:ident, $tag:literal, { $($rest:tt)* }) => {
+        $(#[$meta])*
+        #[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
         #[xml(tag = $tag)]
         pub struct $name {
             /// The unique name.
@@ -29,7 +31,7 @@ macro_rules! float_variable {
             /// Causality (default local).
             #[xml(attr = "causality")]
             pub causality: Option<Causality>,
-            /// Variability (default continuous).
+            /// Variability (default continuous for floats, discrete otherwise).
             #[xml(attr = "variability")]
             pub variability: Option<Variability>,
             /// Inputs only: several sets per time instant allowed (default true).
@@ -38,9 +40,6 @@ macro_rules! float_variable {
             /// The clocks of a clocked variable.
             #[xml(attr = "clocks")]
             pub clocks: Option<AttrList<u32>>,
-            /// A type of TypeDefinitions.
-            #[xml(attr = "declaredType")]
-            pub declared_type: Option<String>,
             /// The dimensions of an array.
             #[xml(child = "Dimension")]
             pub dimensions: Vec<Dimension>,
@@ -50,6 +49,41 @@ macro_rules! float_variable {
             /// The value reference of the previous value of a clocked state.
             #[xml(attr = "previous")]
             pub previous: Option<u32>,
+            /// Annotations.
+            #[xml(child = "Annotations")]
+            pub annotations: Option<Annotations>,
+            $($rest)*
+        }
+    };
+}
+
+macro_rules! float_variable {
+    ($name:ident, $tag:literal, $type:ty) => {
+        variable_element!(
+            #[doc = concat!("`", $tag, "`: a floating point variable, scalar or array, with the ")]
+            #[doc = "attributes of FMI 3.0 section 2.4.7."]
+            $name, $tag, {
+            /// A type of TypeDefinitions.
+            #[xml(attr = "declaredType")]
+            pub declared_type: Option<String>,
+            /// Initial or guess values, one per element.
+            #[xml(attr = "start")]
+            pub start: Option<AttrList<$type>>,
+            /// Initial (default by causality and variability).
+            #[xml(attr = "initial")]
+            pub initial: Option<Initial>,
+            /// Minimum value.
+            #[xml(attr = "min")]
+            pub min: Option<$type>,
+            /// Maximum value.
+            #[xml(attr = "max")]
+            pub max: Option<$type>,
+            /// The value reference of the variable this is the derivative of.
+            #[xml(attr = "derivative")]
+            pub derivative: Option<u32>,
+            /// The state may be re-initialised at an event.
+            #[xml(attr = "reinit")]
+            pub reinit: Option<bool>,
             /// Physical quantity.
             #[xml(attr = "quantity")]
             pub quantity: Option<String>,
@@ -65,80 +99,29 @@ macro_rules! float_variable {
             /// The value grows far beyond the nominal value.
             #[xml(attr = "unbounded")]
             pub unbounded: Option<bool>,
-            /// Minimum value.
-            #[xml(attr = "min")]
-            pub min: Option<$type>,
-            /// Maximum value.
-            #[xml(attr = "max")]
-            pub max: Option<$type>,
             /// Nominal value.
             #[xml(attr = "nominal")]
             pub nominal: Option<$type>,
-            /// Initial or guess values, one per element.
-            #[xml(attr = "start")]
-            pub start: Option<AttrList<$type>>,
-            /// Initial (default by causality and variability).
-            #[xml(attr = "initial")]
-            pub initial: Option<Initial>,
-            /// The value reference of the variable this is the derivative of.
-            #[xml(attr = "derivative")]
-            pub derivative: Option<u32>,
-            /// The state may be re-initialised at an event.
-            #[xml(attr = "reinit")]
-            pub reinit: Option<bool>,
-            /// Annotations.
-            #[xml(child = "Annotations")]
-            pub annotations: Option<Annotations>,
             /// Aliases.
             #[xml(child = "Alias")]
             pub aliases: Vec<FloatVariableAlias>,
-        }
+        });
     };
 }
 
 float_variable!(Float32Variable, "Float32", f32);
 float_variable!(Float64Variable, "Float64", f64);
 
-/// `Enumeration`: an Int64 variable whose values are the items of its declared type.
-#[derive(Debug, Default, PartialEq, XmlRead)]
-#[xml(tag = "Enumeration")]
-pub struct EnumerationVariable {
-    /// The unique name.
-    #[xml(attr = "name")]
-    pub name: String,
-    /// The handle of the C API (fmi3GetInt64), unique among all variables.
-    #[xml(attr = "valueReference")]
-    pub value_reference: u32,
-    /// A description.
-    #[xml(attr = "description")]
-    pub description: Option<String>,
-    /// Causality (default local).
-    #[xml(attr = "causality")]
-    pub causality: Option<Causality>,
-    /// Variability (default discrete).
-    #[xml(attr = "variability")]
-    pub variability: Option<Variability>,
-    /// Inputs only: several sets per time instant allowed (default true).
-    #[xml(attr = "canHandleMultipleSetPerTimeInstant")]
-    pub can_handle_multiple_set_per_time_instant: Option<bool>,
-    /// The clocks of a clocked variable.
-    #[xml(attr = "clocks")]
-    pub clocks: Option<AttrList<u32>>,
+variable_element!(
+    /// `Enumeration`: an Int64 variable (fmi3GetInt64) whose values are the items of its
+    /// declared type.
+    EnumerationVariable, "Enumeration", {
     /// The EnumerationType (required).
     #[xml(attr = "declaredType")]
     pub declared_type: String,
-    /// The dimensions of an array.
-    #[xml(child = "Dimension")]
-    pub dimensions: Vec<Dimension>,
-    /// Accessible in Intermediate Update Mode.
-    #[xml(attr = "intermediateUpdate")]
-    pub intermediate_update: Option<bool>,
-    /// The value reference of the previous value of a clocked state.
-    #[xml(attr = "previous")]
-    pub previous: Option<u32>,
-    /// Physical quantity.
-    #[xml(attr = "quantity")]
-    pub quantity: Option<String>,
+    /// Initial (default by causality and variability).
+    #[xml(attr = "initial")]
+    pub initial: Option<Initial>,
     /// Minimum value.
     #[xml(attr = "min")]
     pub min: Option<i64>,
@@ -148,19 +131,16 @@ pub struct EnumerationVariable {
     /// Initial or guess values, one per element.
     #[xml(attr = "start")]
     pub start: Option<AttrList<i64>>,
-    /// Initial (default by causality and variability).
-    #[xml(attr = "initial")]
-    pub initial: Option<Initial>,
-    /// Annotations.
-    #[xml(child = "Annotations")]
-    pub annotations: Option<Annotations>,
+    /// Physical quantity.
+    #[xml(attr = "quantity")]
+    pub quantity: Option<String>,
     /// Aliases.
     #[xml(child = "Alias")]
     pub aliases: Vec<VariableAlias>,
-}
+});
 
 /// One variable of `ModelVariables`.
-#[derive(Debug, PartialEq, XmlRead)]
+#[derive(Debug, PartialEq, XmlRead, XmlWrite)]
 pub enum Variable {
     /// `Float32`.
     #[xml(tag = "Float32")]
@@ -210,7 +190,7 @@ pub enum Variable {
 }
 
 /// `ModelVariables`: refuses an element that is no variable of FMI 3.0 rather than drop it.
-#[derive(Debug, Default, PartialEq, XmlRead)]
+#[derive(Debug, Default, PartialEq, XmlRead, XmlWrite)]
 #[xml(tag = "ModelVariables", strict(unknown_element))]
 pub struct ModelVariables {
     /// The variables, in the order of the file.
