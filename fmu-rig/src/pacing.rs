@@ -213,24 +213,30 @@ mod tests {
         }
     }
 
+    /// A fake clock, a rig of period 10 ms and 300 us latency that skips the ticks `skipped`, and
+    /// the pacing of 10 ms steps from the clock's start.
+    fn fake_rig(skipped: Vec<u64>) -> (FakeClock, FakeRig, Pacing) {
+        let clock = FakeClock(Rc::new(Cell::new(Instant::now())));
+        let period = Duration::from_millis(10);
+        let start = clock.now();
+        let rig = FakeRig {
+            clock: clock.clone(),
+            start,
+            period,
+            latency: Duration::from_micros(300),
+            skipped,
+            taken: 0,
+        };
+        (clock, rig, Pacing::new(start, 0.0, period))
+    }
+
     /// 300 steps of 10 ms against a rig of period 10 ms that skips two ticks, with an importer
     /// that takes 50 us between steps and stalls 35 ms once (an ILC update at a trial's end):
     /// the lateness comes back to the overhead within a few steps and never exceeds the stall;
     /// only the steps around the skipped ticks and the stall keep a measurement.
     #[test]
     fn lateness_stays_bounded_after_skipped_ticks_and_a_slow_step() {
-        let clock = FakeClock(Rc::new(Cell::new(Instant::now())));
-        let period = Duration::from_millis(10);
-        let start = clock.now();
-        let mut rig = FakeRig {
-            clock: clock.clone(),
-            start,
-            period,
-            latency: Duration::from_micros(300),
-            skipped: vec![40, 41, 150],
-            taken: 0,
-        };
-        let mut pacing = Pacing::new(start, 0.0, period);
+        let (clock, mut rig, mut pacing) = fake_rig(vec![40, 41, 150]);
         let h = 0.01;
         let mut lateness = Vec::new();
         let mut values = Vec::new();
@@ -277,18 +283,7 @@ mod tests {
 
     #[test]
     fn no_fresh_measurement_for_the_timeout_is_a_lost_link() {
-        let clock = FakeClock(Rc::new(Cell::new(Instant::now())));
-        let period = Duration::from_millis(10);
-        let start = clock.now();
-        let mut rig = FakeRig {
-            clock: clock.clone(),
-            start,
-            period,
-            latency: Duration::from_micros(300),
-            skipped: (5..1000).collect(),
-            taken: 0,
-        };
-        let mut pacing = Pacing::new(start, 0.0, period);
+        let (clock, mut rig, mut pacing) = fake_rig((5..1000).collect());
         let timeout = Duration::from_millis(100);
         let mut k = 0;
         let error = loop {

@@ -27,8 +27,7 @@ fn lock_step_ilc_trial_through_the_rig_equals_the_simulated_plant() {
         transition: Duration::from_micros(200),
         ..Default::default()
     });
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     let mut reference = ReferencePlant::new();
     let outputs = output_vrs();
     assert_eq!(
@@ -71,12 +70,7 @@ fn lock_step_ilc_trial_through_the_rig_equals_the_simulated_plant() {
     assert!(worst <= 1e-9, "largest difference {worst}");
     assert_eq!(worst, 0.0, "lock-step is bit for bit");
     assert_eq!(simulated.trial(), 2, "the trial finished and learned");
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     let status = emu.status();
     assert_eq!(status.steps, samples as u64);
     assert_eq!(status.valve_u, [5.0; 4], "stop centres the valves");
@@ -87,8 +81,7 @@ fn lock_step_ilc_trial_through_the_rig_equals_the_simulated_plant() {
 #[test]
 fn emulator_killed_mid_run_is_an_error_within_the_timeout_and_the_run_ends_cleanly() {
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     let h = 0.01;
     for k in 0..20 {
         set_valves(&inst, test_input(k));
@@ -120,8 +113,7 @@ fn hold_last_on_a_lost_link_freezes_the_outputs_and_says_so() {
     let mut setup = Setup::nrt(emu.local_addr());
     setup.on_link_loss = 2;
     setup.timeout_s = 0.2;
-    let (inst, status) = start(&setup);
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&setup);
     for k in 0..5 {
         set_valves(&inst, test_input(k));
         assert_eq!(inst.step(k as f64 * 0.01, 0.01), fmi2Status_fmi2OK);
@@ -231,8 +223,7 @@ fn five_percent_loss_and_reordering_complete_with_fresh_data_only() {
         ..EmulatorOptions::default()
     };
     let mut emu = emulator(options);
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     let mut reference = ReferencePlant::new();
     let outputs = output_vrs();
     let h = 0.01;
@@ -252,12 +243,7 @@ fn five_percent_loss_and_reordering_complete_with_fresh_data_only() {
             "step {k}"
         );
     }
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     let stats = emu.stats().unwrap();
     assert!(
         stats.replayed > 0,
@@ -271,8 +257,7 @@ fn five_percent_loss_and_reordering_complete_with_fresh_data_only() {
 #[test]
 fn datagrams_from_a_foreign_address_or_another_registration_are_ignored_and_counted() {
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     let mut reference = ReferencePlant::new();
     let outputs = output_vrs();
     let intruder = UdpSocket::bind("127.0.0.1:0").unwrap();
@@ -327,8 +312,7 @@ fn the_emulator_centres_the_valves_when_the_master_falls_silent() {
         ..EmulatorOptions::default()
     };
     let mut emu = emulator(options);
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     for k in 0..5 {
         set_valves(&inst, [8.0, 2.0, 7.0, 3.0]);
         assert_eq!(inst.step(k as f64 * 0.01, 0.01), fmi2Status_fmi2OK);
@@ -370,8 +354,7 @@ fn no_rig_at_the_address_is_a_clear_error_within_the_timeout() {
 #[test]
 fn commands_outside_the_valve_range_are_refused_before_they_are_sent() {
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     assert_eq!(inst.set_real(valve_vrs()[1], 10.5), fmi2Status_fmi2Error);
     assert!(
         inst.recorder.text().contains("valve[2].u = 10.5 refused"),
@@ -386,8 +369,7 @@ fn commands_outside_the_valve_range_are_refused_before_they_are_sent() {
 #[test]
 fn fmu_state_is_refused_because_the_arm_cannot_be_rewound() {
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     let mut state: fmi2FMUstate = std::ptr::null_mut();
     // SAFETY: live instance, valid out pointer.
     assert_eq!(
@@ -413,8 +395,7 @@ fn soft_real_time_is_paced_to_wall_time_and_reports_lateness() {
     let mut emu = emulator(EmulatorOptions::default());
     let mut setup = Setup::nrt(emu.local_addr());
     setup.mode = 2;
-    let (inst, status) = start(&setup);
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&setup);
     let h = 0.01;
     let t = Instant::now();
     for k in 0..40 {
@@ -438,12 +419,7 @@ fn soft_real_time_is_paced_to_wall_time_and_reports_lateness() {
     );
     let stats = emu.stats().unwrap();
     assert!(stats.srt_ticks >= 30, "{stats:?}");
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     let _ = OpMode::SRT;
     emu.stop().unwrap();
 }
@@ -485,8 +461,7 @@ fn a_master_that_vanished_in_stopped_or_error_resolved_does_not_lock_the_rig() {
         assert!(!log.contains("running?"), "{log}");
         drop(inst);
         std::thread::sleep(2 * watchdog + Duration::from_millis(100));
-        let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-        assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+        let inst = started_ok(&Setup::nrt(emu.local_addr()));
         set_valves(&inst, [5.0; 4]);
         assert_eq!(inst.step(0.0, 0.01), fmi2Status_fmi2OK);
         assert_eq!(terminate(&inst), fmi2Status_fmi2OK);

@@ -52,8 +52,7 @@ fn a_sum_of_steps_and_a_last_step_below_one_tick_are_on_the_grid_in_lock_step() 
         "the double's last step is {last:e}"
     );
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     step_all(&inst, &steps);
     let mut plant = ReferencePlant::new();
     for k in 0..500 {
@@ -65,12 +64,7 @@ fn a_sum_of_steps_and_a_last_step_below_one_tick_are_on_the_grid_in_lock_step() 
         500,
         "the zero-tick step reached the rig"
     );
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     emu.stop().unwrap();
 }
 
@@ -82,15 +76,9 @@ fn a_last_step_below_one_tick_is_a_step_of_zero_ticks_in_soft_real_time() {
     let mut emu = emulator(EmulatorOptions::default());
     let mut setup = Setup::nrt(emu.local_addr());
     setup.mode = 2;
-    let (inst, status) = start(&setup);
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&setup);
     step_all(&inst, &steps);
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     emu.stop().unwrap();
 }
 
@@ -98,8 +86,7 @@ fn a_last_step_below_one_tick_is_a_step_of_zero_ticks_in_soft_real_time() {
 #[test]
 fn a_step_below_one_tick_is_zero_ticks_with_a_warning() {
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     assert_eq!(inst.step(0.0, 0.0004), fmi2Status_fmi2Warning);
     let text = inst.recorder.text();
     assert!(
@@ -109,12 +96,7 @@ fn a_step_below_one_tick_is_zero_ticks_with_a_warning() {
     assert_eq!(emu.stats().unwrap().steps, 0);
     assert_eq!(inst.step(0.0004, 0.01), fmi2Status_fmi2OK);
     assert_eq!(emu.stats().unwrap().steps, 1);
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     emu.stop().unwrap();
 }
 
@@ -122,8 +104,7 @@ fn a_step_below_one_tick_is_zero_ticks_with_a_warning() {
 #[test]
 fn a_step_off_the_grid_is_refused_with_its_size() {
     let mut emu = emulator(EmulatorOptions::default());
-    let (inst, status) = start(&Setup::nrt(emu.local_addr()));
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&Setup::nrt(emu.local_addr()));
     assert_eq!(inst.step(0.0, 0.0105), fmi2Status_fmi2Error);
     let text = inst.recorder.text();
     assert!(
@@ -152,8 +133,7 @@ fn soft_real_time_lateness_stays_bounded_and_the_rigs_clock_starts_at_the_first_
     let mut setup = Setup::nrt(emu.local_addr());
     setup.mode = 2;
     setup.timeout_s = 2.0;
-    let (inst, status) = start(&setup);
-    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    let inst = started_ok(&setup);
     std::thread::sleep(Duration::from_millis(300));
     let h = 0.01;
     let mut lateness = Vec::new();
@@ -203,11 +183,6 @@ fn soft_real_time_lateness_stays_bounded_and_the_rigs_clock_starts_at_the_first_
         1,
         "{text}"
     );
-    assert_eq!(
-        terminate(&inst),
-        fmi2Status_fmi2OK,
-        "{}",
-        inst.recorder.text()
-    );
+    terminate_ok(&inst);
     emu.stop().unwrap();
 }

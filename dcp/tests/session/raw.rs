@@ -20,6 +20,20 @@ impl Raw {
     fn send(&self, bytes: &[u8]) {
         self.socket.send_to(bytes, self.slave).unwrap();
     }
+    /// Sends `pdu`; the slave answers RSP_nack with `(exp_seq_id, error_code)`.
+    fn expect_nack(&self, pdu: Pdu, expected: (u16, ErrorCode)) {
+        self.send(&pdu.encode());
+        assert_eq!(nack_code(self.response()), expected, "{pdu:?}");
+    }
+    /// Sends `pdu`; the slave answers RSP_ack of sequence id `resp_seq_id`.
+    fn expect_ack(&self, pdu: Pdu, resp_seq_id: u16) {
+        self.send(&pdu.encode());
+        let ack = Pdu::RspAck {
+            resp_seq_id,
+            sender: 1,
+        };
+        assert_eq!(self.response(), Some(ack), "{pdu:?}");
+    }
     /// The next RSP (NTFs skipped); `None` after 200 ms of silence.
     fn response(&self) -> Option<Pdu> {
         let mut buf = [0u8; 1500];
@@ -98,16 +112,12 @@ fn register_and_sequence_checks(rig: &Rig, raw: &Raw) {
         })
     );
     // Sequence id jumps: INVALID_SEQUENCE_ID with exp_seq_id = last + 1.
-    raw.send(
-        &Pdu::InfState {
+    raw.expect_nack(
+        Pdu::InfState {
             pdu_seq_id: 5,
             receiver: 1,
-        }
-        .encode(),
-    );
-    assert_eq!(
-        nack_code(raw.response()),
-        (1, ErrorCode::INVALID_SEQUENCE_ID)
+        },
+        (1, ErrorCode::INVALID_SEQUENCE_ID),
     );
     raw.send(
         &Pdu::InfState {
@@ -148,153 +158,109 @@ fn length_and_state_checks(raw: &Raw) {
     raw.send(&long);
     assert_eq!(nack_code(raw.response()), (4, ErrorCode::INVALID_LENGTH));
     // Not allowed in CONFIGURATION: STC_stop, STC_run, INF_error.
-    raw.send(
-        &Pdu::StcStop {
+    raw.expect_nack(
+        Pdu::StcStop {
             pdu_seq_id: 4,
             receiver: 1,
             state_id: StateId::CONFIGURATION,
-        }
-        .encode(),
+        },
+        (5, ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE),
     );
-    assert_eq!(
-        nack_code(raw.response()),
-        (5, ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE)
-    );
-    raw.send(
-        &Pdu::StcRun {
+    raw.expect_nack(
+        Pdu::StcRun {
             pdu_seq_id: 5,
             receiver: 1,
             state_id: StateId::CONFIGURATION,
             start_time: 0,
-        }
-        .encode(),
+        },
+        (6, ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE),
     );
-    assert_eq!(
-        nack_code(raw.response()),
-        (6, ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE)
-    );
-    raw.send(
-        &Pdu::InfError {
+    raw.expect_nack(
+        Pdu::InfError {
             pdu_seq_id: 6,
             receiver: 1,
-        }
-        .encode(),
-    );
-    assert_eq!(
-        nack_code(raw.response()),
-        (7, ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE)
+        },
+        (7, ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE),
     );
     // Allowed PDU, wrong state_id.
-    raw.send(
-        &Pdu::StcPrepare {
+    raw.expect_nack(
+        Pdu::StcPrepare {
             pdu_seq_id: 7,
             receiver: 1,
             state_id: StateId::PREPARED,
-        }
-        .encode(),
+        },
+        (8, ErrorCode::INVALID_STATE_ID),
     );
-    assert_eq!(nack_code(raw.response()), (8, ErrorCode::INVALID_STATE_ID));
 }
 
 fn incomplete_configuration_checks(raw: &Raw) {
     // Incomplete configuration: the first missing piece is named.
-    raw.send(
-        &Pdu::CfgInput {
+    raw.expect_ack(
+        Pdu::CfgInput {
             pdu_seq_id: 8,
             receiver: 1,
             data_id: 1,
             pos: 1,
             target_vr: 1,
             source_data_type: dcp::DataType::float64,
-        }
-        .encode(),
+        },
+        8,
     );
-    assert_eq!(
-        raw.response(),
-        Some(Pdu::RspAck {
-            resp_seq_id: 8,
-            sender: 1
-        })
-    );
-    raw.send(
-        &Pdu::StcPrepare {
+    raw.expect_nack(
+        Pdu::StcPrepare {
             pdu_seq_id: 9,
             receiver: 1,
             state_id: StateId::CONFIGURATION,
-        }
-        .encode(),
+        },
+        (10, ErrorCode::INCOMPLETE_CONFIG_GAP_INPUT_POS),
     );
-    assert_eq!(
-        nack_code(raw.response()),
-        (10, ErrorCode::INCOMPLETE_CONFIG_GAP_INPUT_POS)
-    );
-    raw.send(
-        &Pdu::CfgClear {
+    raw.expect_ack(
+        Pdu::CfgClear {
             pdu_seq_id: 10,
             receiver: 1,
-        }
-        .encode(),
+        },
+        10,
     );
-    assert_eq!(
-        raw.response(),
-        Some(Pdu::RspAck {
-            resp_seq_id: 10,
-            sender: 1
-        })
-    );
-    raw.send(
-        &Pdu::StcPrepare {
+    raw.expect_nack(
+        Pdu::StcPrepare {
             pdu_seq_id: 11,
             receiver: 1,
             state_id: StateId::CONFIGURATION,
-        }
-        .encode(),
-    );
-    assert_eq!(
-        nack_code(raw.response()),
-        (12, ErrorCode::INCOMPLETE_CONFIG_TIME_RESOLUTION)
+        },
+        (12, ErrorCode::INCOMPLETE_CONFIG_TIME_RESOLUTION),
     );
 }
 
 fn cfg_semantic_checks(rig: &Rig, raw: &Raw) {
     // Semantic checks of CFG PDUs.
-    raw.send(
-        &Pdu::CfgTimeRes {
+    raw.expect_nack(
+        Pdu::CfgTimeRes {
             pdu_seq_id: 12,
             receiver: 1,
             numerator: 1,
             denominator: 100,
-        }
-        .encode(),
+        },
+        (13, ErrorCode::INVALID_TIME_RESOLUTION),
     );
-    assert_eq!(
-        nack_code(raw.response()),
-        (13, ErrorCode::INVALID_TIME_RESOLUTION)
-    );
-    raw.send(
-        &Pdu::CfgOutput {
+    raw.expect_nack(
+        Pdu::CfgOutput {
             pdu_seq_id: 13,
             receiver: 1,
             data_id: 2,
             pos: 0,
             source_vr: 4242,
-        }
-        .encode(),
+        },
+        (14, ErrorCode::INVALID_VALUE_REFERENCE),
     );
-    assert_eq!(
-        nack_code(raw.response()),
-        (14, ErrorCode::INVALID_VALUE_REFERENCE)
-    );
-    raw.send(
-        &Pdu::CfgSteps {
+    raw.expect_nack(
+        Pdu::CfgSteps {
             pdu_seq_id: 14,
             receiver: 1,
             steps: 0,
             data_id: 2,
-        }
-        .encode(),
+        },
+        (15, ErrorCode::INVALID_STEPS),
     );
-    assert_eq!(nack_code(raw.response()), (15, ErrorCode::INVALID_STEPS));
     let far_port = Pdu::CfgSourceNetworkInformation {
         pdu_seq_id: 15,
         receiver: 1,
@@ -322,18 +288,14 @@ fn cfg_semantic_checks(rig: &Rig, raw: &Raw) {
         nack_code(raw.response()),
         (17, ErrorCode::NOT_SUPPORTED_TRANSPORT_PROTOCOL)
     );
-    raw.send(
-        &Pdu::InfLog {
+    raw.expect_nack(
+        Pdu::InfLog {
             pdu_seq_id: 17,
             receiver: 1,
             log_category: 1,
             log_max_num: 1,
-        }
-        .encode(),
-    );
-    assert_eq!(
-        nack_code(raw.response()),
-        (18, ErrorCode::NOT_SUPPORTED_LOG_ON_REQUEST)
+        },
+        (18, ErrorCode::NOT_SUPPORTED_LOG_ON_REQUEST),
     );
 }
 
@@ -359,36 +321,22 @@ fn dropped_datagrams_and_deregister(rig: &Rig, raw: &Raw) {
     assert_eq!(raw.response(), None);
     assert_eq!(rig.slave.stats().dropped_invalid, dropped_before + 4);
     // Nothing of that consumed a sequence id.
-    raw.send(
-        &Pdu::StcDeregister {
+    raw.expect_ack(
+        Pdu::StcDeregister {
             pdu_seq_id: 18,
             receiver: 1,
             state_id: StateId::CONFIGURATION,
-        }
-        .encode(),
-    );
-    assert_eq!(
-        raw.response(),
-        Some(Pdu::RspAck {
-            resp_seq_id: 18,
-            sender: 1
-        })
+        },
+        18,
     );
     // A lost RSP to STC_deregister can be asked again.
-    raw.send(
-        &Pdu::StcDeregister {
+    raw.expect_ack(
+        Pdu::StcDeregister {
             pdu_seq_id: 18,
             receiver: 1,
             state_id: StateId::CONFIGURATION,
-        }
-        .encode(),
-    );
-    assert_eq!(
-        raw.response(),
-        Some(Pdu::RspAck {
-            resp_seq_id: 18,
-            sender: 1
-        })
+        },
+        18,
     );
     assert_eq!(rig.slave.state(), StateId::ALIVE);
 }

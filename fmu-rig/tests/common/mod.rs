@@ -86,6 +86,23 @@ pub fn terminate(inst: &Instance) -> fmi2Status {
     unsafe { fmi2Terminate(inst.c) }
 }
 
+/// [`start`], which must end in fmi2OK (the log is the message otherwise).
+pub fn started_ok(setup: &Setup) -> Instance {
+    let (inst, status) = start(setup);
+    assert_eq!(status, fmi2Status_fmi2OK, "{}", inst.recorder.text());
+    inst
+}
+
+/// [`terminate`], which must return fmi2OK (the log is the message otherwise).
+pub fn terminate_ok(inst: &Instance) {
+    assert_eq!(
+        terminate(inst),
+        fmi2Status_fmi2OK,
+        "{}",
+        inst.recorder.text()
+    );
+}
+
 /// The simulated plant, exactly as pam_arm_plant.fmu runs it (its CoSimModel, without the C layer:
 /// two FMU crates cannot be linked into one test binary).
 pub struct ReferencePlant {

@@ -16,6 +16,18 @@ pub(crate) fn pamsim(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// `pamsim run SSP --algorithm gauss-seidel --out CSV`.
+fn run_gauss_seidel(ssp: &std::path::Path, csv: &std::path::Path) -> (i32, String, String) {
+    pamsim(&[
+        "run",
+        ssp.to_str().unwrap(),
+        "--algorithm",
+        "gauss-seidel",
+        "--out",
+        csv.to_str().unwrap(),
+    ])
+}
+
 /// `pamsim ssp create SSP --fmu NAME=<test FMU MODEL>... REST...`, for `(NAME, MODEL)` pairs.
 pub(crate) fn ssp_create(
     ssp: &std::path::Path,
@@ -82,14 +94,7 @@ fn ssp_create_then_run_writes_a_csv() {
         ],
     );
     assert_eq!(code, 0, "{err}");
-    let (code, out, err) = pamsim(&[
-        "run",
-        ssp.to_str().unwrap(),
-        "--algorithm",
-        "gauss-seidel",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
+    let (code, out, err) = run_gauss_seidel(&ssp, &csv);
     assert_eq!(code, 0, "{out}{err}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -242,14 +247,7 @@ fn cleanup_does_not_terminate_instances_in_initialization_mode() {
     assert_eq!(code, 0, "{err}");
     // Gauss-Seidel enters initialisation mode on both, then `error` fails to exit it first.
     let csv = out_dir().join("cli-init-failure.csv");
-    let (code, out, err) = pamsim(&[
-        "run",
-        ssp.to_str().unwrap(),
-        "--algorithm",
-        "gauss-seidel",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
+    let (code, out, err) = run_gauss_seidel(&ssp, &csv);
     assert_eq!(code, 1, "{out}{err}");
     // The streamed CSV has its header even though no row could be recorded.
     assert_eq!(

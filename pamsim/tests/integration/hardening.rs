@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use ssp::SspWriter;
 
-use crate::support::{out_dir, test_fmu, write_zip};
+use crate::support::{out_dir, test_fmu, unique_path, write_zip};
 
 /// What a `pamsim` run left: exit code (None: killed by a signal), stdout, stderr.
 pub(crate) struct Outcome {
@@ -63,14 +63,13 @@ pub(crate) fn pamsim_within(args: &[&str], tmp: Option<&Path>, limit: Duration) 
     }
 }
 
-fn pamsim(args: &[&str]) -> Outcome {
+/// `pamsim ARGS` with a minute to finish.
+pub(crate) fn pamsim(args: &[&str]) -> Outcome {
     pamsim_within(args, None, Duration::from_secs(60))
 }
 
 fn unique(name: &str) -> PathBuf {
-    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let serial = COUNTER.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-    out_dir().join(format!("hardening-{}-{serial}-{name}", std::process::id()))
+    unique_path("hardening", name)
 }
 
 /// The entries of a zip as (name, bytes).

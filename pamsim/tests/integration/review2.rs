@@ -4,17 +4,11 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use crate::hardening::{Outcome, pamsim_within};
-use crate::support::{out_dir, test_fmu};
-
-fn pamsim(args: &[&str]) -> Outcome {
-    pamsim_within(args, None, Duration::from_secs(60))
-}
+use crate::hardening::{pamsim, pamsim_within};
+use crate::support::{test_fmu, unique_path};
 
 fn unique(name: &str) -> PathBuf {
-    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let serial = COUNTER.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-    out_dir().join(format!("review2-{}-{serial}-{name}", std::process::id()))
+    unique_path("review2", name)
 }
 
 fn csv_times(path: &std::path::Path) -> Vec<String> {
@@ -33,21 +27,24 @@ fn bug6_the_master_never_steps_past_the_stop_time() {
     let fmu = test_fmu("integrator");
     for algorithm in ["jacobi", "gauss-seidel"] {
         let out = unique(&format!("{algorithm}.csv"));
-        let run = pamsim(&[
-            "run",
-            fmu.to_str().unwrap(),
-            "--stop-time",
-            "1",
-            "--step",
-            "0.1",
-            "--algorithm",
-            algorithm,
-            "--out",
-            out.to_str().unwrap(),
-            "--no-progress",
-        ]);
-        assert_eq!(run.code, Some(0), "{}", run.stderr);
-        let times = csv_times(&out);
+        let times_to = |stop: &str| {
+            let run = pamsim(&[
+                "run",
+                fmu.to_str().unwrap(),
+                "--stop-time",
+                stop,
+                "--step",
+                "0.1",
+                "--algorithm",
+                algorithm,
+                "--out",
+                out.to_str().unwrap(),
+                "--no-progress",
+            ]);
+            assert_eq!(run.code, Some(0), "{}", run.stderr);
+            csv_times(&out)
+        };
+        let times = times_to("1");
         assert_eq!(times.len(), 11, "{algorithm}: {times:?}");
         assert_eq!(
             times[3].parse::<f64>().unwrap(),
@@ -60,21 +57,7 @@ fn bug6_the_master_never_steps_past_the_stop_time() {
             "{algorithm}"
         );
         // A grid that does not divide the interval: a shorter last step, ending at the stop time.
-        let run = pamsim(&[
-            "run",
-            fmu.to_str().unwrap(),
-            "--stop-time",
-            "1.05",
-            "--step",
-            "0.1",
-            "--algorithm",
-            algorithm,
-            "--out",
-            out.to_str().unwrap(),
-            "--no-progress",
-        ]);
-        assert_eq!(run.code, Some(0), "{}", run.stderr);
-        let times = csv_times(&out);
+        let times = times_to("1.05");
         assert_eq!(times.len(), 12, "{algorithm}: {times:?}");
         assert_eq!(
             times.last().unwrap().parse::<f64>().unwrap(),

@@ -12,6 +12,14 @@ pub fn out_dir() -> PathBuf {
     dir
 }
 
+/// A fresh path in [`out_dir`] for a test file: `PREFIX-PID-SERIAL-NAME`, unique across the tests
+/// of this binary.
+pub fn unique_path(prefix: &str, name: &str) -> PathBuf {
+    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let serial = COUNTER.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    out_dir().join(format!("{prefix}-{}-{serial}-{name}", std::process::id()))
+}
+
 fn source_dir() -> PathBuf {
     // From pamsim's tests and from cosim's benches (both top-level folders of the workspace).
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../pamsim/tests/c")
