@@ -253,9 +253,6 @@ static TABLE: LazyLock<ParameterTable<ControllerConfig>> = LazyLock::new(build_t
 
 /// The parameter table, in the order of the FMU's parameters.
 fn build_table() -> ParameterTable<ControllerConfig> {
-    let real = Columns::real;
-    let fixed_setting = |row: Columns| row.source(Source::Setting);
-    let tunable_setting = |row: Columns| row.tunable().source(Source::Setting);
     let mut b = TableBuilder::new(ControllerConfig::default(), JOINTS);
     b.text(
         "trajectory_file",
@@ -307,6 +304,16 @@ fn build_table() -> ParameterTable<ControllerConfig> {
     for axis in 0..JOINTS {
         axis_rows(&mut b, axis);
     }
+    ilc_and_valve_rows(&mut b);
+    pid_lms_and_sine_rows(&mut b);
+    // Axis 1's K_p and K_i defaults are not Table 9's (see DEFAULT_KP).
+    b.override_source("axis[1].kp", Source::Estimate);
+    b.override_source("axis[1].ki", Source::Estimate);
+    b.build()
+}
+
+/// The learning (`ilc.*`) and valve (`valve.*`) rows, in table order.
+fn ilc_and_valve_rows(b: &mut TableBuilder<ControllerConfig>) {
     b.scalar(
         "ilc.robust",
         tunable_setting(Columns::boolean()),
@@ -370,6 +377,10 @@ fn build_table() -> ParameterTable<ControllerConfig> {
         |c| c.u_max_v,
         |c, v| c.u_max_v = v,
     );
+}
+
+/// The PID (`pid.*`), LMS (`lms.*`) and sine-trajectory (`sine.*`) rows, in table order.
+fn pid_lms_and_sine_rows(b: &mut TableBuilder<ControllerConfig>) {
     b.scalar(
         "pid.derivative_per_sample",
         fixed_setting(Columns::boolean()),
@@ -440,10 +451,20 @@ fn build_table() -> ParameterTable<ControllerConfig> {
         |c| c.sine_offset_rad,
         |c, v| c.sine_offset_rad = v,
     );
-    // Axis 1's K_p and K_i defaults are not Table 9's (see DEFAULT_KP).
-    b.override_source("axis[1].kp", Source::Estimate);
-    b.override_source("axis[1].ki", Source::Estimate);
-    b.build()
+}
+
+fn real(unit: &'static str, min: f64, max: f64) -> Columns {
+    Columns::real(unit, min, max)
+}
+
+/// A fixed row whose source is a setting of the controller.
+fn fixed_setting(row: Columns) -> Columns {
+    row.source(Source::Setting)
+}
+
+/// A tunable row whose source is a setting of the controller.
+fn tunable_setting(row: Columns) -> Columns {
+    row.tunable().source(Source::Setting)
 }
 
 /// The rows of one axis (0-based `axis`): gains, LMS factors, learning rate, LMS switch, hold angle.
