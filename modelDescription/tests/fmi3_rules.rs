@@ -2,9 +2,11 @@
 //! severity and the section of FMI 3.0 it names (issue 16, items 1 and 4).
 
 use model_description::fmi3_import::Fmi3Description;
-use model_description::{Description, Error, Interface, Problem, Severity};
+use model_description::{Description, Error, Interface, Severity};
 
 mod common;
+
+use common::problems;
 
 /// A valid ME + CS description: time, a state `x` (vr 1) with `der(x)` (2), an input `u` (3), a
 /// tunable parameter `k` (4), a structural parameter `n` (5) sizing the array `a` (6), an Int32
@@ -42,20 +44,9 @@ const BASE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
   </ModelStructure>
 </fmiModelDescription>"#;
 
-fn problems(xml: &str, mode: Option<Interface>) -> Vec<Problem> {
-    let md = Fmi3Description::from_xml(xml).unwrap_or_else(|e| panic!("{e}\n{xml}"));
-    md.validation(mode).problems
-}
-
 #[test]
 fn the_base_description_is_valid_for_either_mode() {
-    for mode in [
-        None,
-        Some(Interface::ModelExchange),
-        Some(Interface::CoSimulation),
-    ] {
-        assert_eq!(problems(BASE, mode), vec![], "{mode:?}");
-    }
+    common::valid_for_every_mode(BASE);
     let md = Fmi3Description::from_xml(BASE).unwrap();
     assert_eq!(md.model_variables.variables.len(), 10);
     let volt = &md.unit_definitions.as_ref().unwrap().units[1];

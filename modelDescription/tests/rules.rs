@@ -1,9 +1,11 @@
 //! Each rule of the FMI 2.0 validator fires on a crafted description that breaks it, with
 //! its severity and the section of the standard it names (issue 16, item 1).
 
-use model_description::{Interface, ModelDescription, Problem, Severity};
+use model_description::{Interface, ModelDescription, Severity};
 
 mod common;
+
+use common::problems;
 
 /// A valid ME + CS description: a state `x` with `der(x)`, an input, a tunable parameter, an
 /// Integer output and an Enumeration.
@@ -33,20 +35,9 @@ const BASE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
   </ModelStructure>
 </fmiModelDescription>"#;
 
-fn problems(xml: &str, mode: Option<Interface>) -> Vec<Problem> {
-    let md = ModelDescription::from_xml(xml).unwrap_or_else(|e| panic!("{e}\n{xml}"));
-    md.validation(mode).problems
-}
-
 #[test]
 fn the_base_description_is_valid_for_either_mode() {
-    for mode in [
-        None,
-        Some(Interface::ModelExchange),
-        Some(Interface::CoSimulation),
-    ] {
-        assert_eq!(problems(BASE, mode), vec![], "{mode:?}");
-    }
+    common::valid_for_every_mode(BASE);
 }
 
 /// (what to replace, with what, severity, section, a part of the message).

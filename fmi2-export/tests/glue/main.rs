@@ -136,11 +136,7 @@ fn nan_out_of_range_unknown_and_fixed_after_init_are_refused_and_change_nothing(
     ] {
         let g = Fixture::initialized();
         assert_eq!(g.set_real(vr, value), fmi2Status_fmi2Error);
-        assert!(
-            g.recorder.text().contains(expected),
-            "{expected}: {}",
-            g.recorder.text()
-        );
+        g.assert_logged(expected);
     }
     let g = Fixture::initialized();
     let bad_item = 7;
@@ -250,11 +246,7 @@ fn do_step_refuses_bad_steps_and_time_is_counted() {
     ] {
         let f = Fixture::initialized();
         assert_eq!(f.step(t, h), fmi2Status_fmi2Error);
-        assert!(
-            f.recorder.text().contains(expected),
-            "{expected}: {}",
-            f.recorder.text()
-        );
+        f.assert_logged(expected);
     }
     let f = Fixture::initialized();
     assert_eq!(f.step(0.0, 9.0), fmi2Status_fmi2OK);
@@ -362,11 +354,7 @@ fn fmu_state_restores_bit_for_bit_and_serializes() {
             fmi2Status_fmi2Error
         );
         assert!(out.is_null());
-        assert!(
-            h.recorder.text().contains(expected),
-            "{expected}: {}",
-            h.recorder.text()
-        );
+        h.assert_logged(expected);
         // The instance's variables are untouched.
         assert_eq!(h.get_real(vars().x.0), *before.last().unwrap());
     }

@@ -1,7 +1,7 @@
 //! What the rule tests of both standards share: one case per rule (a replacement in a valid base
 //! description and the problem it must raise), checked the same way.
 
-use model_description::{Problem, Severity};
+use model_description::{Interface, Problem, Severity, read};
 
 /// `(from, to, severity, section, part)`: replacing `from` by `to` in the base raises a problem
 /// of `severity`, citing `section` of the standard, whose text contains `part`.
@@ -33,5 +33,22 @@ pub fn every_case_fires(
         assert_eq!(hit.severity, *severity, "{hit}");
         assert_eq!(hit.section, cited, "{hit}");
         assert!(hit.to_string().ends_with(&format!("({cited})")), "{hit}");
+    }
+}
+
+/// The problems the validator of the description's own standard finds for an importer of `mode`.
+pub fn problems(xml: &str, mode: Option<Interface>) -> Vec<Problem> {
+    let md = read(xml).unwrap_or_else(|e| panic!("{e}\n{xml}"));
+    md.validation(mode).problems
+}
+
+/// `xml` is valid whichever interface an importer means to use.
+pub fn valid_for_every_mode(xml: &str) {
+    for mode in [
+        None,
+        Some(Interface::ModelExchange),
+        Some(Interface::CoSimulation),
+    ] {
+        assert_eq!(problems(xml, mode), vec![], "{mode:?}");
     }
 }

@@ -118,6 +118,17 @@ fn bug11_a_step_that_cannot_advance_time_is_refused_before_the_run() {
 fn bug1_an_input_column_that_feeds_no_input_is_refused() {
     let fmu = test_fmu("integrator");
     let out = unique("inputs.csv");
+    let run_with = |table: &std::path::Path| {
+        pamsim(&[
+            "run",
+            fmu.to_str().unwrap(),
+            "--input",
+            table.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--no-progress",
+        ])
+    };
     for (header, reason) in [
         (
             "time,integrator.uu",
@@ -149,15 +160,7 @@ fn bug1_an_input_column_that_feeds_no_input_is_refused() {
                 .join(",")
         };
         std::fs::write(&table, format!("{header}\n{}\n{}\n", row("0"), row("1"))).unwrap();
-        let run = pamsim(&[
-            "run",
-            fmu.to_str().unwrap(),
-            "--input",
-            table.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--no-progress",
-        ]);
+        let run = run_with(&table);
         assert_eq!(run.code, Some(2), "{header}: {}", run.stderr);
         assert!(run.stderr.contains(reason), "{header}: {}", run.stderr);
         assert!(
@@ -169,14 +172,7 @@ fn bug1_an_input_column_that_feeds_no_input_is_refused() {
     // A table that decreases in time or holds NaN: refused with the line.
     let table = unique("nan.csv");
     std::fs::write(&table, "time,integrator.u\n0,1\n1,NaN\n").unwrap();
-    let run = pamsim(&[
-        "run",
-        fmu.to_str().unwrap(),
-        "--input",
-        table.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let run = run_with(&table);
     assert_eq!(run.code, Some(2), "{}", run.stderr);
     assert!(
         run.stderr
@@ -186,15 +182,7 @@ fn bug1_an_input_column_that_feeds_no_input_is_refused() {
     );
     // The good table still runs.
     std::fs::write(&table, "time,integrator.u\n0,1\n1,1\n").unwrap();
-    let run = pamsim(&[
-        "run",
-        fmu.to_str().unwrap(),
-        "--input",
-        table.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--no-progress",
-    ]);
+    let run = run_with(&table);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
 }
 
@@ -328,19 +316,22 @@ fn bug3_a_unit_in_a_parameter_set_is_converted_to_the_variable_unit() {
         path
     };
     let good = set("deg", "rad=\"1\" factor=\"0.017453292519943295\"");
-    let run = pamsim(&[
-        "run",
-        plant.to_str().unwrap(),
-        "--parameter-set",
-        good.to_str().unwrap(),
-        "--stop-time",
-        "0.01",
-        "--step",
-        "0.01",
-        "--out",
-        out.to_str().unwrap(),
-        "--no-progress",
-    ]);
+    let run_with = |set: &std::path::Path| {
+        pamsim(&[
+            "run",
+            plant.to_str().unwrap(),
+            "--parameter-set",
+            set.to_str().unwrap(),
+            "--stop-time",
+            "0.01",
+            "--step",
+            "0.01",
+            "--out",
+            out.to_str().unwrap(),
+            "--no-progress",
+        ])
+    };
+    let run = run_with(&good);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     let results = cosim::results::Results::read_csv(&out).unwrap();
     let angle = results.column("pam_arm_plant.joint[2].angle").unwrap()[0];
@@ -349,19 +340,7 @@ fn bug3_a_unit_in_a_parameter_set_is_converted_to_the_variable_unit() {
         "30 deg set {angle} rad"
     );
     let wrong = set("mm", "m=\"1\" factor=\"0.001\"");
-    let run = pamsim(&[
-        "run",
-        plant.to_str().unwrap(),
-        "--parameter-set",
-        wrong.to_str().unwrap(),
-        "--stop-time",
-        "0.01",
-        "--step",
-        "0.01",
-        "--out",
-        out.to_str().unwrap(),
-        "--no-progress",
-    ]);
+    let run = run_with(&wrong);
     assert_eq!(run.code, Some(4), "{}", run.stderr);
     assert!(
         run.stderr
