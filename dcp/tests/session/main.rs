@@ -100,6 +100,13 @@ fn spawn(setup: SlaveSetup, fail_at_step: Option<u64>) -> Rig {
 }
 
 /// The master configured from the slave's own `.dcpx`, by variable name.
+/// A master of `rig` for `outputs` outputs, started with zero inputs.
+fn started_master(rig: &Rig, outputs: usize) -> DcpMaster {
+    let mut master = DcpMaster::new(master_config(rig, outputs)).unwrap();
+    master.start(&[0.0; INPUTS]).unwrap();
+    master
+}
+
 fn master_config(rig: &Rig, outputs: usize) -> MasterConfig {
     let xml = rig.description.to_xml().unwrap();
     let d = DcpSlaveDescription::from_xml(&xml).unwrap();
@@ -172,8 +179,7 @@ fn nrt_session_100_steps_of_an_integrator() {
     assert_eq!(master.stats().retransmissions, 0);
     assert_eq!(master.stats().steps, 100);
     // The slave is free again: a second session on the same slave.
-    let mut again = DcpMaster::new(master_config(&rig, outputs)).unwrap();
-    again.start(&[0.0; INPUTS]).unwrap();
+    let mut again = started_master(&rig, outputs);
     again.do_step(&[1.0; INPUTS]).unwrap();
     again.shutdown().unwrap();
 }
@@ -356,8 +362,7 @@ fn do_step_without_its_inputs_is_refused() {
 fn foreign_datagrams_are_ignored_and_counted() {
     let outputs = 4;
     let rig = spawn(setup(outputs, 6), None);
-    let mut master = DcpMaster::new(master_config(&rig, outputs)).unwrap();
-    master.start(&[0.0; INPUTS]).unwrap();
+    let mut master = started_master(&rig, outputs);
     let intruder = UdpSocket::bind("127.0.0.1:0").unwrap();
     intruder
         .set_read_timeout(Some(Duration::from_millis(50)))
@@ -397,8 +402,7 @@ fn watchdog_puts_the_model_in_its_safe_state_when_the_master_falls_silent() {
     let mut s = setup(outputs, 7);
     s.watchdog = Some(Duration::from_millis(200));
     let rig = spawn(s, None);
-    let mut master = DcpMaster::new(master_config(&rig, outputs)).unwrap();
-    master.start(&[0.0; INPUTS]).unwrap();
+    let mut master = started_master(&rig, outputs);
     run_and_check(&mut master, outputs, 5).unwrap();
     let before = rig.safe_states.load(Ordering::SeqCst);
     let silent_since = Instant::now();

@@ -321,22 +321,13 @@ fn dropped_datagrams_and_deregister(rig: &Rig, raw: &Raw) {
     assert_eq!(raw.response(), None);
     assert_eq!(rig.slave.stats().dropped_invalid, dropped_before + 4);
     // Nothing of that consumed a sequence id.
-    raw.expect_ack(
-        Pdu::StcDeregister {
-            pdu_seq_id: 18,
-            receiver: 1,
-            state_id: StateId::CONFIGURATION,
-        },
-        18,
-    );
+    let deregister = Pdu::StcDeregister {
+        pdu_seq_id: 18,
+        receiver: 1,
+        state_id: StateId::CONFIGURATION,
+    };
+    raw.expect_ack(deregister.clone(), 18);
     // A lost RSP to STC_deregister can be asked again.
-    raw.expect_ack(
-        Pdu::StcDeregister {
-            pdu_seq_id: 18,
-            receiver: 1,
-            state_id: StateId::CONFIGURATION,
-        },
-        18,
-    );
+    raw.expect_ack(deregister, 18);
     assert_eq!(rig.slave.state(), StateId::ALIVE);
 }
