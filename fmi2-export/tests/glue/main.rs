@@ -263,6 +263,11 @@ fn do_step_refuses_bad_steps_and_time_is_counted() {
     assert_eq!(last, 10.0);
 }
 
+/// The bit patterns of `values`: equal means equal to the last bit.
+fn bits(values: &[f64]) -> Vec<u64> {
+    values.iter().map(|x| x.to_bits()).collect()
+}
+
 fn run(f: &Fixture, from: usize, n: usize) -> Vec<f64> {
     let v = vars();
     (from..from + n)
@@ -289,10 +294,7 @@ fn fmu_state_restores_bit_for_bit_and_serializes() {
         fmi2Status_fmi2OK
     );
     let again = run(&f, 10, 20);
-    assert_eq!(
-        first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-        again.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
-    );
+    assert_eq!(bits(&first), bits(&again));
 
     // Serialize, corrupt, truncate, deserialize.
     let mut size = 0usize;
@@ -316,10 +318,7 @@ fn fmu_state_restores_bit_for_bit_and_serializes() {
         fmi2Status_fmi2OK
     );
     let from_bytes = run(&g, 10, 20);
-    assert_eq!(
-        first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-        from_bytes.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
-    );
+    assert_eq!(bits(&first), bits(&from_bytes));
 
     for (damage, expected) in [
         (
