@@ -4,12 +4,12 @@
 use fmu_interface::model_description::{BaseType, Causality, Variability};
 use fmu_interface::parameters::{ParameterVar, declare_table, numeric_value, text_value};
 use fmu_interface::{InterfaceBuilder, ModelError, ModelStatus, RealAttributes};
-use parameter_table::{Columns, EnumerationType, Source, TableBuilder, flag};
+use parameter_table::{Columns, EnumerationType, Source, TableBuilder};
 
 #[derive(Clone, Default)]
 struct Config {
     gain: f64,
-    on: bool,
+    repeats: u8,
     mode: f64,
     label: String,
 }
@@ -104,11 +104,11 @@ fn a_parameter_table_becomes_one_variable_per_row() {
         |c, v| c.gain = v,
     )
     .scalar(
-        "on",
-        Columns::boolean(),
-        "switch",
-        |c| flag(c.on),
-        |c, v| c.on = v != 0.0,
+        "repeats",
+        Columns::integer(0.0, 9.0),
+        "how often",
+        |c| f64::from(c.repeats),
+        |c, v| c.repeats = v as u8,
     )
     .scalar(
         "mode",
@@ -129,7 +129,8 @@ fn a_parameter_table_becomes_one_variable_per_row() {
     let vars = declare_table(&mut b, &table);
     let interface = b.build();
     let names: Vec<&str> = vars.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(names, ["gain", "on", "mode", "label"]);
+    assert_eq!(names, ["gain", "repeats", "mode", "label"]);
+    assert!(matches!(vars[1].1, ParameterVar::Integer(_)));
     assert!(matches!(vars[2].1, ParameterVar::Enumeration(_)));
     assert_eq!(interface.enumeration_items("Mode").len(), 2);
     let start = interface.start_values();
