@@ -26,6 +26,7 @@
 //! stop_time = 60.0                        # optional: the system's own otherwise
 //! step = 0.01
 //! parameters = { "pam_arm_plant.sensor_noise" = false }   # fixed overrides of this experiment
+//! replay = { "pam_arm_plant.valve[1].u" = "controller.valve[1].u" }  # inputs from measured columns
 //! algorithm = "gauss-seidel"              # optional: jacobi (default) or gauss-seidel
 //!
 //! [[experiments.signals]]                 # time-series residuals on the communication grid
@@ -51,6 +52,8 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::{Error, Result};
+
+mod check;
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -177,6 +180,10 @@ pub struct ExperimentConfig {
     pub input: Option<PathBuf>,
     #[serde(default)]
     pub measured: Option<PathBuf>,
+    /// Inputs of the system driven by columns of the measured file (`input = "measured column"`):
+    /// a logged closed-loop run replayed open loop (the model driven by the recorded commands).
+    #[serde(default)]
+    pub replay: BTreeMap<String, String>,
     #[serde(default)]
     pub start_time: Option<f64>,
     #[serde(default)]
@@ -315,22 +322,6 @@ impl TargetConfig {
     }
 }
 
-fn bad(key: &str, what: String) -> Error {
-    Error::Usage(format!("calibration config: `{key}`: {what}"))
-}
-
-fn check_window(key: &str, window: Option<[f64; 2]>) -> Result<()> {
-    if let Some([from, to]) = window
-        && !(from.is_finite() && to.is_finite() && from < to)
-    {
-        return Err(bad(
-            key,
-            format!("expected [from, to] with from < to (s), got [{from}, {to}]"),
-        ));
-    }
-    Ok(())
-}
-
 impl Config {
     /// Parses TOML text; relative paths are resolved against `base`.
     pub fn parse(text: &str, base: &Path) -> Result<Config> {
@@ -366,192 +357,6 @@ impl Config {
     /// Names of the fitted parameters in config order.
     pub fn parameter_names(&self) -> Vec<String> {
         self.parameters.iter().map(|p| p.name.clone()).collect()
-    }
-
-    fn check(&self) -> Result<()> {
-        self.intervals
-            .check()
-            .map_err(|(key, what)| bad(key, what))?;
-        let o = &self.optimizer;
-        if o.max_evaluations == 0 {
-            return Err(bad(
-                "optimizer.max_evaluations",
-                "expected at least 1".into(),
-            ));
-        }
-        if let Some(budget) = o.time_budget
-            && !(budget > 0.0 && budget <= MAX_TIME_BUDGET)
-        {
-            return Err(bad(
-                "optimizer.time_budget",
-                format!("expected 0 < seconds <= {MAX_TIME_BUDGET:e}, got {budget:e}"),
-            ));
-        }
-        if !(o.difference_step > 0.0 && o.difference_step < 0.1) {
-            return Err(bad(
-                "optimizer.difference_step",
-                format!("expected 0 < step < 0.1, got {}", o.difference_step),
-            ));
-        }
-        if o.tolerance.is_nan() || o.tolerance <= 0.0 {
-            return Err(bad(
-                "optimizer.tolerance",
-                format!("expected > 0, got {}", o.tolerance),
-            ));
-        }
-        if self.parameters.is_empty() {
-            return Err(bad(
-                "parameters",
-                "expected at least one [[parameters]] entry".into(),
-            ));
-        }
-        for (index, p) in self.parameters.iter().enumerate() {
-            let key = format!("parameters[{index}] ({})", p.name);
-            if !p.name.contains('.') {
-                return Err(bad(
-                    &format!("parameters[{index}].name"),
-                    format!("expected component.variable, got `{}`", p.name),
-                ));
-            }
-            if self.parameters[..index].iter().any(|q| q.name == p.name) {
-                return Err(bad(&key, "is listed twice".into()));
-            }
-            if !(p.lower.is_finite() && p.upper.is_finite() && p.lower < p.upper) {
-                return Err(bad(
-                    &format!("{key}.lower/upper"),
-                    format!(
-                        "expected finite lower < upper, got {} and {}",
-                        p.lower, p.upper
-                    ),
-                ));
-            }
-            if p.log && p.lower <= 0.0 {
-                return Err(bad(
-                    &format!("{key}.lower"),
-                    format!("log = true needs lower > 0, got {}", p.lower),
-                ));
-            }
-            let start = p.start_value();
-            if !(start >= p.lower && start <= p.upper) {
-                return Err(bad(
-                    &format!("{key}.start"),
-                    format!(
-                        "expected a value in [{}, {}], got {start}",
-                        p.lower, p.upper
-                    ),
-                ));
-            }
-        }
-        if self.experiments.is_empty() {
-            return Err(bad(
-                "experiments",
-                "expected at least one [[experiments]] entry".into(),
-            ));
-        }
-        for (index, e) in self.experiments.iter().enumerate() {
-            let key = format!("experiments[{index}] ({})", e.name);
-            if self.experiments[..index].iter().any(|f| f.name == e.name) {
-                return Err(bad(&key, "the name is used twice".into()));
-            }
-            if e.signals.is_empty() && e.targets.is_empty() {
-                return Err(bad(
-                    &key,
-                    "expected at least one [[experiments.signals]] or [[experiments.targets]]"
-                        .into(),
-                ));
-            }
-            if !e.signals.is_empty() && e.measured.is_none() {
-                return Err(bad(
-                    &format!("{key}.measured"),
-                    "signals need a measured CSV file (or --data NAME=FILE)".into(),
-                ));
-            }
-            if let Some(step) = e.step
-                && (step.is_nan() || step <= 0.0)
-            {
-                return Err(bad(
-                    &format!("{key}.step"),
-                    format!("expected > 0, got {step}"),
-                ));
-            }
-            for name in e.parameters.keys() {
-                if self.parameters.iter().any(|p| &p.name == name) {
-                    return Err(bad(
-                        &format!("{key}.parameters.{name}"),
-                        "is also a fitted parameter".into(),
-                    ));
-                }
-                parameter_text(&e.parameters[name])
-                    .map_err(|what| bad(&format!("{key}.parameters.\"{name}\""), what))?;
-            }
-            for (number, s) in e.signals.iter().enumerate() {
-                let key = format!("{key}.signals[{number}] ({})", s.model);
-                if !(s.scale > 0.0 && s.scale.is_finite()) {
-                    return Err(bad(
-                        &format!("{key}.scale"),
-                        format!("expected > 0, got {}", s.scale),
-                    ));
-                }
-                if !(s.weight >= 0.0 && s.weight.is_finite()) {
-                    return Err(bad(
-                        &format!("{key}.weight"),
-                        format!("expected >= 0, got {}", s.weight),
-                    ));
-                }
-                check_window(&format!("{key}.window"), s.window)?;
-            }
-            for (number, t) in e.targets.iter().enumerate() {
-                let key = format!("{key}.targets[{number}] ({})", t.kind.as_str());
-                if !(t.tolerance > 0.0 && t.tolerance.is_finite()) {
-                    return Err(bad(
-                        &format!("{key}.tolerance"),
-                        format!("expected > 0, got {}", t.tolerance),
-                    ));
-                }
-                check_window(&format!("{key}.window"), t.window)?;
-                match t.kind {
-                    TargetKind::IlcRmse | TargetKind::IlcMinRmse | TargetKind::IlcBestTrial => {
-                        if t.axis.is_none_or(|a| a == 0) {
-                            return Err(bad(
-                                &format!("{key}.axis"),
-                                "expected an axis number 1, 2, ...".into(),
-                            ));
-                        }
-                        if t.kind == TargetKind::IlcRmse && t.trial.is_none_or(|n| n < 1) {
-                            return Err(bad(
-                                &format!("{key}.trial"),
-                                "expected a trial number 1, 2, ...".into(),
-                            ));
-                        }
-                    }
-                    TargetKind::Rmse | TargetKind::MaxError => {
-                        if t.reference.is_none() || t.actual.is_none() {
-                            return Err(bad(
-                                &key,
-                                "expected `reference` and `actual` column names".into(),
-                            ));
-                        }
-                    }
-                    TargetKind::RiseTime => {
-                        if t.actual.is_none() {
-                            return Err(bad(
-                                &format!("{key}.actual"),
-                                "expected the column whose rise time is measured".into(),
-                            ));
-                        }
-                        if let Some(f) = t.fraction
-                            && !(f > 0.0 && f < 1.0)
-                        {
-                            return Err(bad(
-                                &format!("{key}.fraction"),
-                                format!("expected 0 < fraction < 1, got {f}"),
-                            ));
-                        }
-                    }
-                }
-            }
-        }
-        Ok(())
     }
 }
 

@@ -52,7 +52,7 @@ use serde::Deserialize;
 
 use super::config::{Config, FitParameter};
 use super::identifiability::{Assessment, Probe, difference_points, sensitivity_of};
-use crate::{Error, Result};
+use crate::{Error, Result, limits};
 use cosim::algorithms::RunResult;
 use cosim::results::{InputTable, Results};
 
@@ -210,6 +210,17 @@ impl DesignConfig {
         }
         if self.max_evaluations == 0 {
             return Err(bad("max_evaluations", "expected at least 1".into()));
+        }
+        for (key, value, limit) in [
+            (
+                "max_evaluations",
+                self.max_evaluations,
+                limits::MAX_EVALUATIONS,
+            ),
+            ("harmonics", self.harmonics, limits::MAX_POINTS),
+            ("inputs", self.inputs.len(), limits::MAX_POINTS),
+        ] {
+            limits::count(key, value, limit).map_err(|(key, what)| bad(&key, what))?;
         }
         for (index, limit) in self.limits.iter().enumerate() {
             let width = limit.upper - limit.lower;

@@ -19,16 +19,17 @@
 //! it, and it is named by the parameters with the largest shares of `v`.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use rayon::prelude::*;
 
 use super::config::{Config, FitParameter, TargetConfig};
-use super::objective::{experiment_options, target_value};
+use super::experiment::{check_bounds, prepare};
+use super::objective::target_value;
 use crate::{Error, Result};
 use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
-use cosim::results::{InputTable, Results};
+use cosim::results::InputTable;
 use ssp::SystemFile;
 
 /// The two-sided 95 % normal quantile used for the expected intervals.
@@ -63,37 +64,22 @@ impl std::fmt::Debug for Probe {
     }
 }
 
-fn span_of(path: &Path) -> Result<Option<(f64, f64)>> {
-    if !path.exists() {
-        return Ok(None);
-    }
-    let time = Results::read_csv(path)?.time();
-    Ok(time.first().copied().zip(time.last().copied()))
-}
-
 impl Probe {
     /// Prepares the experiments of `config` (`data` replaces measured files by experiment name;
-    /// a measured file only limits the compared time span).
+    /// a measured file only limits the compared time span, and gives the replayed inputs).
     pub fn new(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<Probe> {
         let system = SystemFile::open_any(config.resolve(&config.system))?;
         let mut experiments = Vec::new();
+        let mut prepared = Vec::new();
         for e in &config.experiments {
-            let key = format!("experiments `{}`", e.name);
-            let options = experiment_options(config, e, &key)?;
-            let measured = data
-                .get(&e.name)
-                .cloned()
-                .or_else(|| e.measured.as_ref().map(|p| config.resolve(p)));
-            let span = measured.as_deref().map(span_of).transpose()?.flatten();
-            let columns = Simulation::new(&system, options.clone())
-                .map_err(|error| Error::Usage(format!("{key}: {error}")))?
-                .column_names();
+            let ready = prepare(config, e, data, &system, false)?;
+            let span = ready.measured_span();
             let mut signals = Vec::new();
             for s in &e.signals {
-                if !columns.contains(&s.model) {
+                if !ready.columns.contains(&s.model) {
                     return Err(Error::Usage(format!(
-                        "{key}: signal model = `{}` is not a recorded column of the system",
-                        s.model
+                        "{}: signal model = `{}` is not a recorded column of the system",
+                        ready.key, s.model
                     )));
                 }
                 signals.push(ProbeSignal {
@@ -105,11 +91,19 @@ impl Probe {
             }
             experiments.push(ProbeExperiment {
                 name: e.name.clone(),
-                options,
+                options: ready.options.clone(),
                 signals,
                 targets: e.targets.clone(),
             });
+            prepared.push(ready);
         }
+        // A probe keeps every column of its runs: bounded by the steps of each run.
+        let bounds: Vec<_> = prepared
+            .iter()
+            .zip(&config.experiments)
+            .map(|(p, e)| (p, e.signals.iter().map(|s| s.window).collect(), true))
+            .collect();
+        check_bounds(&bounds, config.parameters.len())?;
         Ok(Probe {
             system,
             names: config.parameter_names(),

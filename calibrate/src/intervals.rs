@@ -105,6 +105,16 @@ impl IntervalConfig {
                 "expected at least 1 point per side".into(),
             ));
         }
+        for (key, value, limit) in [
+            ("intervals.points", self.points, crate::limits::MAX_POINTS),
+            (
+                "intervals.max_evaluations",
+                self.max_evaluations.unwrap_or(0),
+                crate::limits::MAX_EVALUATIONS,
+            ),
+        ] {
+            crate::limits::count(key, value, limit).map_err(|(_, what)| (key, what))?;
+        }
         Ok(())
     }
 }

@@ -16,10 +16,13 @@ pub mod config;
 pub mod design;
 pub mod design_report;
 pub mod error;
+mod experiment;
 pub mod identifiability;
 pub mod intervals;
+pub mod limits;
 pub mod objective;
 pub mod optimizer;
+mod paths;
 pub mod report;
 
 use std::collections::BTreeMap;
@@ -147,19 +150,23 @@ pub fn run_check(
     points: usize,
     tolerance: f64,
 ) -> Result<(check::Check, Vec<PathBuf>)> {
-    let mut config = Config::read(&args.config)?;
-    if let Some(jobs) = args.jobs {
-        config.optimizer.jobs = jobs;
-    }
-    let data = parse_data(&args.data)?;
+    limits::count("--check-points", points, limits::MAX_POINTS)
+        .map_err(|(key, what)| Error::Usage(format!("{key}: {what}")))?;
+    let (config, data) = read_with_overrides(args)?;
+    let out = out_dir_of(args, &config);
+    paths::refuse_overwrite(
+        &paths::outputs(&out, &config),
+        &paths::inputs(&args.config, &config, &data),
+    )?;
     let found = check::check(&config, &data, points, tolerance)?;
-    let written = check::write(&found, &out_dir_of(args, &config))?;
+    let written = check::write(&found, &out)?;
     Ok((found, written))
 }
 
-/// Runs a calibration as the arguments say.
-pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
+/// The config with the command line's overrides (each within its limit) and the `--data` files.
+fn read_with_overrides(args: &CalibrateOptions) -> Result<(Config, BTreeMap<String, PathBuf>)> {
     let mut config = Config::read(&args.config)?;
+    let usage = |(key, what): (String, String)| Error::Usage(format!("{key}: {what}"));
     if let Some(budget) = args.time_budget {
         if !(budget > 0.0 && budget <= config::MAX_TIME_BUDGET) {
             return Err(Error::Usage(format!(
@@ -175,13 +182,26 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
                 "--max-evaluations: expected at least 1, got 0".into(),
             ));
         }
+        limits::count("--max-evaluations", max, limits::MAX_EVALUATIONS).map_err(usage)?;
         config.optimizer.max_evaluations = max;
     }
     if let Some(jobs) = args.jobs {
+        limits::count("--jobs", jobs, limits::MAX_JOBS).map_err(usage)?;
         config.optimizer.jobs = jobs;
     }
-    let out_dir = out_dir_of(args, &config);
     let data = parse_data(&args.data)?;
+    Ok((config, data))
+}
+
+/// Runs a calibration as the arguments say.
+pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
+    let (config, data) = read_with_overrides(args)?;
+    let out_dir = out_dir_of(args, &config);
+    // Before anything is written: no output is one of the inputs.
+    paths::refuse_overwrite(
+        &paths::outputs(&out_dir, &config),
+        &paths::inputs(&args.config, &config, &data),
+    )?;
     let objective = Objective::new(&config, &data)?;
     std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
     let names = config.parameter_names();

@@ -7,10 +7,12 @@ use std::path::PathBuf;
 
 use model_description::{BaseType, Causality};
 
-use super::config::{Config, TargetConfig, TargetKind, parameter_text};
+use super::config::{Config, ExperimentConfig, TargetConfig, TargetKind};
+use super::experiment::{Prepared, check_bounds, prepare};
 use crate::{Error, Result};
-use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
+use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop, num};
 use cosim::results::{InputTable, Results};
+use cosim::simulation::{Column, IlcObserver, MemoryRecorder, Observer};
 use fmi_import::read_model_description_from_fmu;
 use ssp::SystemFile;
 
@@ -32,6 +34,8 @@ struct Experiment {
     measured_span: (f64, f64),
     signals: Vec<Signal>,
     targets: Vec<TargetConfig>,
+    /// The columns the targets read (recorded alone; the signals are compared as the run goes).
+    target_columns: Vec<String>,
 }
 
 /// One signal of one experiment after a run: the grid points it compares and their residuals.
@@ -114,106 +118,27 @@ fn listing(names: &[String]) -> String {
 impl Objective {
     /// Prepares the config's experiments; `data` replaces measured files by experiment name.
     pub fn new(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<Objective> {
-        for name in data.keys() {
-            if !config.experiments.iter().any(|e| &e.name == name) {
-                return Err(Error::Usage(format!(
-                    "--data {name}=...: no experiment `{name}` (experiments: {})",
-                    config
-                        .experiments
-                        .iter()
-                        .map(|e| e.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )));
-            }
-        }
+        check_data_names(config, data)?;
         let system_path = config.resolve(&config.system);
         let system = SystemFile::open_any(&system_path)?;
         check_fitted_parameters(config, &system)?;
         let names = config.parameter_names();
         let mut experiments = Vec::new();
+        let mut prepared = Vec::new();
         for e in &config.experiments {
-            let key = format!("experiments `{}`", e.name);
-            let options = experiment_options(config, e, &key)?;
-            let measured_path = data
-                .get(&e.name)
-                .cloned()
-                .or_else(|| e.measured.as_ref().map(|p| config.resolve(p)));
-            let measured = measured_path
-                .as_ref()
-                .map(|p| Results::read_csv(p))
-                .transpose()?;
-            let measured_span = measured
-                .as_ref()
-                .map(|m| {
-                    let time = m.time();
-                    (
-                        time.first().copied().unwrap_or(0.0),
-                        time.last().copied().unwrap_or(0.0),
-                    )
-                })
-                .unwrap_or((0.0, 0.0));
-            // The recorded columns of this experiment's run (instantiated, not run).
-            let columns = Simulation::new(&system, options.clone())
-                .map_err(|error| Error::Usage(format!("{key}: {error}")))?
-                .column_names();
-            let mut signals = Vec::new();
-            for s in &e.signals {
-                if !columns.contains(&s.model) {
-                    return Err(Error::Usage(format!(
-                        "{key}: signal model = `{}` is not a recorded column of {} (columns: {})",
-                        s.model,
-                        system_path.display(),
-                        listing(&columns)
-                    )));
-                }
-                let table = measured.as_ref().expect("checked: signals need measured");
-                let path = measured_path.as_ref().expect("with the table");
-                let measured_name = s.measured_column();
-                let measured_column = table.column_index(measured_name).ok_or_else(|| {
-                    Error::Usage(format!(
-                        "{key}: measured file {} has no column `{measured_name}` (columns: {})",
-                        path.display(),
-                        listing(&table.names)
-                    ))
-                })?;
-                if table.len() < 2 {
-                    return Err(Error::Usage(format!(
-                        "{key}: measured file {} has {} rows, expected at least 2",
-                        path.display(),
-                        table.len()
-                    )));
-                }
-                signals.push(Signal {
-                    model: s.model.clone(),
-                    measured: measured_name.to_string(),
-                    measured_column,
-                    weight: s.weight,
-                    scale: s.scale,
-                    window: s.window,
-                });
-            }
-            for t in &e.targets {
-                for column in [&t.reference, &t.actual].into_iter().flatten() {
-                    if !columns.contains(column) {
-                        return Err(Error::Usage(format!(
-                            "{key}: target `{}`: `{column}` is not a recorded column (columns: {})",
-                            t.label(),
-                            listing(&columns)
-                        )));
-                    }
-                }
-            }
-            experiments.push(Experiment {
-                name: e.name.clone(),
-                options,
-                measured_path,
-                measured: measured.map(InputTable::from_results),
-                measured_span,
-                signals,
-                targets: e.targets.clone(),
-            });
+            let ready = prepare(config, e, data, &system, !e.signals.is_empty())?;
+            experiments.push(experiment_of(e, &ready, &system_path)?);
+            prepared.push(ready);
         }
+        let bounds: Vec<_> = prepared
+            .iter()
+            .zip(&config.experiments)
+            .map(|(p, e)| {
+                let windows = e.signals.iter().map(|s| s.window).collect();
+                (p, windows, e.targets.iter().any(records_columns))
+            })
+            .collect();
+        check_bounds(&bounds, names.len())?;
         Ok(Objective {
             system,
             names,
@@ -250,6 +175,8 @@ impl Objective {
         Ok(flatten(&self.outcomes(values)?))
     }
 
+    /// One run of `experiment`, compared as it runs: the signals' residuals are taken at every
+    /// recorded step (no run is kept in memory), the targets' columns recorded alone.
     fn run_experiment(&self, experiment: &Experiment, values: &[f64]) -> Result<ExperimentOutcome> {
         let mut options = experiment.options.clone();
         options.progress = false;
@@ -272,29 +199,39 @@ impl Objective {
                 experiment.name
             ))
         };
-        let run = Simulation::new(&self.system, options)
-            .map_err(|error| context(error.into()))?
-            .run();
+        let mut simulation =
+            Simulation::new(&self.system, options).map_err(|error| context(error.into()))?;
+        let mut comparison = Comparison::new(experiment);
+        let mut recorder = MemoryRecorder::columns(&experiment.target_columns);
+        let mut ilc = IlcObserver::new();
+        let outcome = simulation.run_with(&mut [&mut comparison, &mut recorder, &mut ilc]);
+        let run = RunResult {
+            results: recorder.into_results(),
+            stop: outcome.stop,
+            steps: outcome.steps,
+            ilc: ilc.into_summary(),
+            wall_time: outcome.wall_time,
+        };
         match &run.stop {
             // A component that ends the run early gives signals shorter than the targets: the
             // comparison below names that.
             Stop::Finished | Stop::Ended { .. } => {}
             Stop::Discarded { last_good_time, .. } => {
                 return Err(context(Error::System(format!(
-                    "the run was discarded at t = {last_good_time}"
+                    "the run was discarded at t = {}",
+                    num(*last_good_time)
                 ))));
             }
             Stop::Failed { .. } => return Err(context(run.into_result().unwrap_err().into())),
             Stop::Interrupted { last_good_time } => {
                 return Err(context(Error::System(format!(
-                    "the run was interrupted at t = {last_good_time}"
+                    "the run was interrupted at t = {}",
+                    num(*last_good_time)
                 ))));
             }
         }
-        let mut signals = Vec::new();
-        for signal in &experiment.signals {
-            signals.push(signal_outcome(experiment, signal, &run.results)?);
-        }
+        let signals = comparison.finish()?;
+        check_finite(&experiment.name, &signals)?;
         let mut targets = Vec::new();
         for target in &experiment.targets {
             let value = target_value(target, &run).map_err(|what| {
@@ -304,6 +241,13 @@ impl Objective {
                     target.label()
                 ))
             })?;
+            if !value.is_finite() {
+                return Err(Error::System(format!(
+                    "experiment `{}`: target `{}`: the run gives {value}, not a finite value",
+                    experiment.name,
+                    target.label()
+                )));
+            }
             targets.push(TargetOutcome {
                 label: target.label(),
                 value,
@@ -320,6 +264,221 @@ impl Objective {
     }
 }
 
+/// Every residual finite (finding 17: a NaN or overflowing model value made the cost NaN or inf
+/// without a word): the first that is not is named with its time and values.
+fn check_finite(experiment: &str, signals: &[SignalOutcome]) -> Result<()> {
+    for signal in signals {
+        if let Some(k) = signal.residuals.iter().position(|r| !r.is_finite()) {
+            return Err(Error::System(format!(
+                "experiment `{experiment}`: signal `{}` at t = {}: model {} against measured {} gives the residual {}, not a finite number",
+                signal.label,
+                num(signal.time[k]),
+                num(signal.model[k]),
+                num(signal.measured[k]),
+                num(signal.residuals[k])
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn check_data_names(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<()> {
+    for name in data.keys() {
+        if !config.experiments.iter().any(|e| &e.name == name) {
+            return Err(Error::Usage(format!(
+                "--data {name}=...: no experiment `{name}` (experiments: {})",
+                config
+                    .experiments
+                    .iter()
+                    .map(|e| e.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Whether a target reads recorded columns (rmse, max_error, rise_time), not the ILC summary.
+fn records_columns(target: &TargetConfig) -> bool {
+    target.reference.is_some() || target.actual.is_some()
+}
+
+/// The experiment of the fit from its config and its prepared run: signals and targets checked
+/// against the recorded and measured columns.
+fn experiment_of(
+    e: &ExperimentConfig,
+    ready: &Prepared,
+    system_path: &std::path::Path,
+) -> Result<Experiment> {
+    let key = &ready.key;
+    let columns = &ready.columns;
+    let mut signals = Vec::new();
+    for s in &e.signals {
+        if !columns.contains(&s.model) {
+            return Err(Error::Usage(format!(
+                "{key}: signal model = `{}` is not a recorded column of {} (columns: {})",
+                s.model,
+                system_path.display(),
+                listing(columns)
+            )));
+        }
+        let table = ready
+            .measured
+            .as_ref()
+            .expect("checked: signals need measured");
+        let path = ready.measured_path.as_ref().expect("with the table");
+        let measured_name = s.measured_column();
+        let measured_column = table.column_index(measured_name).ok_or_else(|| {
+            Error::Usage(format!(
+                "{key}: measured file {} has no column `{measured_name}` (columns: {})",
+                path.display(),
+                listing(&table.names)
+            ))
+        })?;
+        if table.len() < 2 {
+            return Err(Error::Usage(format!(
+                "{key}: measured file {} has {} rows, expected at least 2",
+                path.display(),
+                table.len()
+            )));
+        }
+        signals.push(Signal {
+            model: s.model.clone(),
+            measured: measured_name.to_string(),
+            measured_column,
+            weight: s.weight,
+            scale: s.scale,
+            window: s.window,
+        });
+    }
+    let mut target_columns: Vec<String> = Vec::new();
+    for t in &e.targets {
+        for column in [&t.reference, &t.actual].into_iter().flatten() {
+            if !columns.contains(column) {
+                return Err(Error::Usage(format!(
+                    "{key}: target `{}`: `{column}` is not a recorded column (columns: {})",
+                    t.label(),
+                    listing(columns)
+                )));
+            }
+            if !target_columns.contains(column) {
+                target_columns.push(column.clone());
+            }
+        }
+    }
+    Ok(Experiment {
+        name: e.name.clone(),
+        options: ready.options.clone(),
+        measured_path: ready.measured_path.clone(),
+        measured: ready.measured.clone().map(InputTable::from_results),
+        measured_span: ready.measured_span().unwrap_or((0.0, 0.0)),
+        signals,
+        targets: e.targets.clone(),
+        target_columns,
+    })
+}
+
+/// The signals of one run compared as the rows come (an [`Observer`]): per signal the grid points
+/// in its window and the measured span, the model's and the measured value and the residual.
+struct Comparison<'e> {
+    experiment: &'e Experiment,
+    /// The record column of each signal's model.
+    columns: Vec<usize>,
+    outcomes: Vec<SignalOutcome>,
+}
+
+impl<'e> Comparison<'e> {
+    fn new(experiment: &'e Experiment) -> Comparison<'e> {
+        let outcomes = experiment
+            .signals
+            .iter()
+            .map(|signal| SignalOutcome {
+                label: if signal.model == signal.measured {
+                    signal.model.clone()
+                } else {
+                    format!("{} vs measured {}", signal.model, signal.measured)
+                },
+                time: Vec::new(),
+                model: Vec::new(),
+                measured: Vec::new(),
+                residuals: Vec::new(),
+            })
+            .collect();
+        Comparison {
+            experiment,
+            columns: Vec::new(),
+            outcomes,
+        }
+    }
+
+    /// The outcomes, each with at least one point.
+    fn finish(self) -> Result<Vec<SignalOutcome>> {
+        let (first, last) = self.experiment.measured_span;
+        for (signal, outcome) in self.experiment.signals.iter().zip(&self.outcomes) {
+            if outcome.time.is_empty() {
+                return Err(Error::Usage(format!(
+                    "experiment `{}`: signal `{}`: no point of the communication grid lies in the window {:?} and the measured time span [{}, {}]",
+                    self.experiment.name,
+                    signal.model,
+                    signal.window,
+                    num(first),
+                    num(last)
+                )));
+            }
+        }
+        Ok(self.outcomes)
+    }
+}
+
+impl Observer for Comparison<'_> {
+    fn start(&mut self, columns: &[Column]) -> cosim::Result<()> {
+        self.columns = self
+            .experiment
+            .signals
+            .iter()
+            .map(|signal| {
+                columns
+                    .iter()
+                    .position(|c| c.name == signal.model)
+                    .ok_or_else(|| {
+                        cosim::Error::Usage(format!("no column `{}` in the run", signal.model))
+                    })
+            })
+            .collect::<cosim::Result<_>>()?;
+        Ok(())
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> cosim::Result<()> {
+        let (first, last) = self.experiment.measured_span;
+        if time < first - 1e-12 || time > last + 1e-12 {
+            return Ok(());
+        }
+        let table = self.experiment.measured.as_ref();
+        for ((signal, outcome), &column) in self
+            .experiment
+            .signals
+            .iter()
+            .zip(&mut self.outcomes)
+            .zip(&self.columns)
+        {
+            if !in_window(signal.window, time) {
+                continue;
+            }
+            let Some(table) = table else { continue };
+            let measured = table.value(signal.measured_column, time, true);
+            let model = values[column];
+            outcome.time.push(time);
+            outcome.model.push(model);
+            outcome.measured.push(measured);
+            outcome
+                .residuals
+                .push(signal.weight * (model - measured) / signal.scale);
+        }
+        Ok(())
+    }
+}
+
 /// The residual vector of a set of outcomes: every signal's residuals, then every target's
 /// (value - target) / tolerance.
 pub fn flatten(outcomes: &[ExperimentOutcome]) -> Vec<f64> {
@@ -333,51 +492,6 @@ pub fn flatten(outcomes: &[ExperimentOutcome]) -> Vec<f64> {
         }
     }
     residuals
-}
-
-fn signal_outcome(
-    experiment: &Experiment,
-    signal: &Signal,
-    results: &Results,
-) -> Result<SignalOutcome> {
-    let table = experiment.measured.as_ref().expect("checked");
-    let column = results
-        .column_index(&signal.model)
-        .ok_or_else(|| Error::System(format!("no column `{}`", signal.model)))?
-        + 1;
-    let (first, last) = experiment.measured_span;
-    let mut outcome = SignalOutcome {
-        label: if signal.model == signal.measured {
-            signal.model.clone()
-        } else {
-            format!("{} vs measured {}", signal.model, signal.measured)
-        },
-        time: Vec::new(),
-        model: Vec::new(),
-        measured: Vec::new(),
-        residuals: Vec::new(),
-    };
-    for index in 0..results.len() {
-        let row = results.row(index);
-        let time = row[0];
-        if !in_window(signal.window, time) || time < first - 1e-12 || time > last + 1e-12 {
-            continue;
-        }
-        let measured = table.value(signal.measured_column, time, true);
-        outcome.time.push(time);
-        outcome.model.push(row[column]);
-        outcome.measured.push(measured);
-        outcome
-            .residuals
-            .push(signal.weight * (row[column] - measured) / signal.scale);
-    }
-    if outcome.time.is_empty() {
-        return Err(Error::Usage(format!(
-            "experiment `{}`: signal `{}`: no point of the communication grid lies in the window {:?} and the measured time span [{first}, {last}]",
-            experiment.name, signal.model, signal.window
-        )));
-    }
-    Ok(outcome)
 }
 
 fn windowed(results: &Results, name: &str, window: Option<[f64; 2]>) -> (Vec<f64>, Vec<f64>) {
@@ -538,14 +652,11 @@ fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
                 parameter.name
             );
         }
-        if scalar.value.base_type() != BaseType::Real
-            || !matches!(
-                scalar.causality,
-                Causality::Parameter | Causality::Input | Causality::Local
-            )
-        {
+        // Finding 4: an input (`valve[1].u`) or an output is not a parameter: a fit would set it
+        // once and the run would overwrite it (an input from its connection or table).
+        if scalar.value.base_type() != BaseType::Real || scalar.causality != Causality::Parameter {
             return Err(Error::Usage(format!(
-                "{key}: `{}`: expected a Real parameter, the variable is a {:?} {:?}",
+                "{key}: `{}`: expected a Real parameter (causality parameter), the variable is a {:?} of causality {:?}",
                 parameter.name,
                 scalar.value.base_type(),
                 scalar.causality
@@ -553,37 +664,6 @@ fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// The run options of one configured experiment (its inputs, parameters, grid and algorithm), shared
-/// by the fit and by `--check`; `key` names the experiment in messages.
-pub(crate) fn experiment_options(
-    config: &Config,
-    e: &super::config::ExperimentConfig,
-    key: &str,
-) -> Result<RunOptions> {
-    let inputs = (e.input.as_ref())
-        .map(|p| InputTable::read(&config.resolve(p)))
-        .transpose()?;
-    let mut parameters = Vec::new();
-    for (name, value) in &e.parameters {
-        let text = parameter_text(value).map_err(|what| {
-            Error::Usage(format!(
-                "calibration config: {key}.parameters.{name}: {what}"
-            ))
-        })?;
-        parameters.push((name.clone(), text));
-    }
-    Ok(RunOptions {
-        start_time: e.start_time,
-        stop_time: e.stop_time,
-        step_size: e.step,
-        decimation: 1,
-        inputs,
-        parameters,
-        algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
-        ..RunOptions::default()
-    })
 }
 
 #[cfg(test)]

@@ -100,15 +100,7 @@ impl EvaluationLog {
                         names.len() + 5
                     ))
                 })?;
-                // A cost is a sum of squares (inf: a failed run): NaN or negative is not one we wrote.
-                if row.cost.is_nan() || row.cost < 0.0 {
-                    return Err(Error::Usage(format!(
-                        "--resume: {} line {}: cost {} is not a cost (>= 0, inf for a failed run)",
-                        path.display(),
-                        number + 3,
-                        row.cost
-                    )));
-                }
+                check_logged(path, number + 3, &row, names)?;
                 rows.push(row);
             }
             let file = std::fs::OpenOptions::new()
@@ -146,6 +138,28 @@ impl EvaluationLog {
         ));
         writeln!(self.file, "{line}").map_err(|e| Error::io(&self.path, e))
     }
+}
+
+/// A logged row as `calibrate` writes it (finding 17: a NaN or negative cost steered `--resume`):
+/// a cost `>= 0` (inf for a failed run) in column 3, finite parameter values.
+fn check_logged(path: &Path, line: usize, row: &LoggedEvaluation, names: &[String]) -> Result<()> {
+    if row.cost.is_nan() || row.cost < 0.0 {
+        return Err(Error::Usage(format!(
+            "--resume: {} line {line}, column 3 (cost): {} is not a cost (>= 0, inf for a failed run)",
+            path.display(),
+            row.cost
+        )));
+    }
+    if let Some(j) = row.values.iter().position(|v| !v.is_finite()) {
+        return Err(Error::Usage(format!(
+            "--resume: {} line {line}, column {} (`{}`): {} is not a finite value",
+            path.display(),
+            j + 4,
+            names[j],
+            row.values[j]
+        )));
+    }
+    Ok(())
 }
 
 fn parse_row(line: &str, parameters: usize) -> Option<LoggedEvaluation> {
@@ -307,7 +321,17 @@ impl<'a> Evaluator<'a> {
             }
         };
         let began = Instant::now();
-        let outcome = self.objective.residuals(values);
+        let outcome = self.objective.residuals(values).and_then(|residuals| {
+            let cost = cost_of(&residuals);
+            if cost.is_finite() {
+                Ok(residuals)
+            } else {
+                Err(Error::System(format!(
+                    "the cost (half the sum of {} squared residuals) is {cost}: the residuals are too large to sum",
+                    residuals.len()
+                )))
+            }
+        });
         let (cost, note) = match &outcome {
             Ok(residuals) => (cost_of(residuals), String::new()),
             Err(error) => (f64::INFINITY, error.to_string()),
@@ -565,8 +589,13 @@ pub fn search(evaluator: &Evaluator, optimizer: &OptimizerConfig) -> Result<Sear
     }
     let (global_best_cost, global_best) = evaluator.best().ok_or_else(|| {
         Error::System(format!(
-            "no point of the start sample ran ({} failed)",
-            failures.len()
+            "no point of the start sample ran ({} of {} failed{})",
+            failures.len(),
+            results.len(),
+            failures
+                .first()
+                .map(|f| format!("; first: {f}"))
+                .unwrap_or_default()
         ))
     })?;
     let mut termination = String::from("the evaluation limit or time budget ended the search");

@@ -461,7 +461,7 @@ pub fn write_report(out: &Path, input: &ReportInput) -> Result<Vec<PathBuf>> {
     Ok(written)
 }
 
-fn file_safe(name: &str) -> String {
+pub(crate) fn file_safe(name: &str) -> String {
     name.chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {

@@ -602,9 +602,15 @@ impl InputTable {
     }
 
     pub fn from_results(table: Results) -> InputTable {
+        Self::from_results_at(table, "(input table)")
+    }
+
+    /// A table made in memory from a file's columns, named by `origin` in messages (calibration's
+    /// replayed columns of a measured log).
+    pub fn from_results_at(table: Results, origin: impl Into<PathBuf>) -> InputTable {
         InputTable {
             table,
-            path: PathBuf::from("(input table)"),
+            path: origin.into(),
         }
     }
 

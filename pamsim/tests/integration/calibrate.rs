@@ -15,7 +15,7 @@ const TRUTH_K: f64 = -1.7;
 const TRUTH_X0: f64 = 1.3;
 
 /// The loop system, its "measured" log from the truth, and a config fitting k and x0.
-fn setup(name: &str, extra: &str) -> (PathBuf, PathBuf) {
+pub(crate) fn setup(name: &str, extra: &str) -> (PathBuf, PathBuf) {
     let folder = out_dir().join(format!("calibrate-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&folder).unwrap();
     let system = loop_system(&format!("calibrate-{name}"));
@@ -69,7 +69,7 @@ window = [0.0, 2.0]
     (config, folder)
 }
 
-fn args(config: &Path, out: &Path) -> CalibrateOptions {
+pub(crate) fn args(config: &Path, out: &Path) -> CalibrateOptions {
     CalibrateOptions {
         config: config.to_path_buf(),
         out_dir: Some(out.to_path_buf()),

@@ -5,6 +5,7 @@
 mod algorithms;
 mod archives;
 mod calibrate;
+mod calibrate_refusals;
 mod cli;
 mod demo;
 mod dependencies;
