@@ -67,14 +67,7 @@ pub fn check(
     }
     let began = Instant::now();
     let probe = Probe::new(config, data)?;
-    let jobs = match config.optimizer.jobs {
-        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        jobs => jobs,
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} worker threads: {e}")))?;
+    let pool = super::optimizer::worker_pool(config.optimizer.jobs)?;
     let list = check_points(&config.parameters, points, config.optimizer.seed);
     let values: Vec<Vec<f64>> = list.iter().map(|(_, v)| v.clone()).collect();
     let results = sensitivities(

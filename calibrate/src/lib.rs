@@ -24,6 +24,8 @@ pub mod objective;
 pub mod optimizer;
 mod paths;
 pub mod report;
+pub mod statistics;
+pub mod targets;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -129,17 +131,19 @@ fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
 pub fn out_dir_of(args: &CalibrateOptions, config: &Config) -> PathBuf {
     args.out_dir.clone().unwrap_or_else(|| {
         config.output.as_ref().map_or_else(
-            || {
-                let stem = args
-                    .config
-                    .file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_else(|| "calibration".into());
-                config.base.join(format!("{stem}-calibration"))
-            },
+            || beside_config(&args.config, config, "calibration"),
             |o| config.resolve(o),
         )
     })
+}
+
+/// `<config stem>-<what>` in the config's folder (the default output folders).
+pub(crate) fn beside_config(path: &std::path::Path, config: &Config, what: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "config".into());
+    config.base.join(format!("{stem}-{what}"))
 }
 
 /// `pamsim calibrate --check`: the identifiability check of the options' config at its start

@@ -223,17 +223,7 @@ impl<'a> Evaluator<'a> {
         logged: Vec<LoggedEvaluation>,
         show_progress: bool,
     ) -> Result<Evaluator<'a>> {
-        let jobs = if optimizer.jobs == 0 {
-            std::thread::available_parallelism()
-                .map(|n| n.get())
-                .unwrap_or(1)
-        } else {
-            optimizer.jobs
-        };
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(jobs)
-            .build()
-            .map_err(|e| Error::System(format!("cannot start {jobs} worker threads: {e}")))?;
+        let pool = worker_pool(optimizer.jobs)?;
         let progress = if show_progress {
             let bar = ProgressBar::new(optimizer.max_evaluations as u64);
             if let Ok(style) = ProgressStyle::with_template(
@@ -404,6 +394,18 @@ impl<'a> Evaluator<'a> {
             .map(|(p, v)| (2.0 * p.to_unit(*v).clamp(1e-6, 1.0 - 1e-6) - 1.0).asin())
             .collect()
     }
+}
+
+/// The worker threads of `jobs` parallel runs (0: one per core).
+pub(crate) fn worker_pool(jobs: usize) -> Result<rayon::ThreadPool> {
+    let jobs = match jobs {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        jobs => jobs,
+    };
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| Error::System(format!("cannot start {jobs} worker threads: {e}")))
 }
 
 /// The Latin-hypercube sample in unit coordinates: `samples` points, one per stratum in every dimension.
