@@ -124,12 +124,9 @@ impl Objective {
         let system = SystemFile::open_any(&system_path)?;
         check_fitted_parameters(config, &system)?;
         let names = config.parameter_names();
-        let mut experiments = Vec::new();
         let mut prepared = Vec::new();
         for e in &config.experiments {
-            let ready = prepare(config, e, data, &system, !e.signals.is_empty())?;
-            experiments.push(experiment_of(e, &ready, &system_path)?);
-            prepared.push(ready);
+            prepared.push(prepare(config, e, data, &system, !e.signals.is_empty())?);
         }
         let bounds: Vec<_> = prepared
             .iter()
@@ -140,6 +137,10 @@ impl Objective {
             })
             .collect();
         check_bounds(&bounds, names.len())?;
+        let experiments = (config.experiments.iter())
+            .zip(prepared)
+            .map(|(e, ready)| experiment_of(e, ready, &system_path))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Objective {
             system,
             names,
@@ -309,7 +310,7 @@ fn records_columns(target: &TargetConfig) -> bool {
 /// against the recorded and measured columns.
 fn experiment_of(
     e: &ExperimentConfig,
-    ready: &Prepared,
+    ready: Prepared,
     system_path: &std::path::Path,
 ) -> Result<Experiment> {
     let key = &ready.key;
@@ -370,10 +371,10 @@ fn experiment_of(
     }
     Ok(Experiment {
         name: e.name.clone(),
-        options: ready.options.clone(),
-        measured_path: ready.measured_path.clone(),
-        measured: ready.measured.clone().map(InputTable::from_results),
         measured_span: ready.measured_span().unwrap_or((0.0, 0.0)),
+        options: ready.options,
+        measured_path: ready.measured_path,
+        measured: ready.measured.map(InputTable::from_results),
         signals,
         targets: e.targets.clone(),
         target_columns,
