@@ -354,6 +354,14 @@ impl Config {
         }
     }
 
+    /// The experiment names, for messages (`a, b`).
+    pub fn experiment_list(&self) -> String {
+        (self.experiments.iter())
+            .map(|e| e.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
     /// Names of the fitted parameters in config order.
     pub fn parameter_names(&self) -> Vec<String> {
         self.parameters.iter().map(|p| p.name.clone()).collect()
@@ -375,10 +383,11 @@ pub fn parameter_text(value: &toml::Value) -> std::result::Result<String, String
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    const MINIMAL: &str = r#"
+    /// A minimal config (also the base of `design.rs`'s tests).
+    pub(crate) const MINIMAL: &str = r#"
 system = "plant.fmu"
 [[parameters]]
 name = "plant.k"

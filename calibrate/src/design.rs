@@ -613,12 +613,7 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
             .ok_or_else(|| {
                 Error::Usage(format!(
                     "design config: `design.experiment`: no experiment `{name}` (experiments: {})",
-                    config
-                        .experiments
-                        .iter()
-                        .map(|e| e.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    config.experiment_list()
                 ))
             })?,
     };

@@ -33,21 +33,10 @@ fn a_projected_multisine_is_periodic_and_stays_in_the_range() {
 
 #[test]
 fn design_config_errors_name_the_key_and_the_limit() {
-    let base = r#"
-system = "plant.fmu"
-[[parameters]]
-name = "plant.k"
-lower = 1.0
-upper = 4.0
-[[experiments]]
-name = "step"
-measured = "step.csv"
-[[experiments.signals]]
-model = "plant.y"
-[design]
-inputs = ["plant.u"]
-duration = 4.0
-"#;
+    let base = &format!(
+        "{}[design]\ninputs = [\"plant.u\"]\nduration = 4.0\n",
+        crate::config::tests::MINIMAL
+    );
     let error_of = |text: String| {
         let config = Config::parse(&text, std::path::Path::new("/base")).unwrap();
         DesignConfig::of(&config).unwrap_err().to_string()

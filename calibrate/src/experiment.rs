@@ -226,22 +226,26 @@ pub(crate) fn experiment_options(
     })
 }
 
-/// The bounds of a problem of `parameters` fitted parameters over prepared experiments, each with
-/// the windows of its signals and whether its targets record columns: the residual count and the
-/// recorded rows within [`limits::MAX_RESIDUALS`].
+/// The bounds of a problem of `parameters` fitted parameters over prepared experiments (each with
+/// its config): the residual count and the recorded rows within [`limits::MAX_RESIDUALS`]. A run
+/// keeps the columns of every step when `keeps_every_column` (the probe) or when a target reads
+/// recorded columns (rmse, max_error, rise_time).
 pub(crate) fn check_bounds(
-    experiments: &[(&Prepared, Vec<Option<[f64; 2]>>, bool)],
+    experiments: &[(&Prepared, &ExperimentConfig)],
     parameters: usize,
+    keeps_every_column: bool,
 ) -> Result<()> {
     let mut residuals: u64 = 0;
-    for (prepared, windows, records) in experiments {
-        for window in windows {
-            residuals = residuals.saturating_add(prepared.points_in(*window));
+    for (prepared, e) in experiments {
+        for signal in &e.signals {
+            residuals = residuals.saturating_add(prepared.points_in(signal.window));
         }
+        let records = keeps_every_column
+            || (e.targets.iter()).any(|t| t.reference.is_some() || t.actual.is_some());
         let steps = prepared.grid.steps();
-        if *records && steps > limits::MAX_RESIDUALS as u64 {
+        if records && steps > limits::MAX_RESIDUALS as u64 {
             return Err(Error::Usage(format!(
-                "{}: {steps} steps of {} s to {} s: its targets keep their columns of every step, more than the limit of {} rows",
+                "{}: {steps} steps of {} s to {} s: its runs keep columns of every step, more than the limit of {} rows",
                 prepared.key,
                 num(prepared.grid.step),
                 num(prepared.grid.stop),

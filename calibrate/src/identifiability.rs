@@ -98,12 +98,8 @@ impl Probe {
             prepared.push(ready);
         }
         // A probe keeps every column of its runs: bounded by the steps of each run.
-        let bounds: Vec<_> = prepared
-            .iter()
-            .zip(&config.experiments)
-            .map(|(p, e)| (p, e.signals.iter().map(|s| s.window).collect(), true))
-            .collect();
-        check_bounds(&bounds, config.parameters.len())?;
+        let bounds: Vec<_> = prepared.iter().zip(&config.experiments).collect();
+        check_bounds(&bounds, config.parameters.len(), true)?;
         Ok(Probe {
             system,
             names: config.parameter_names(),

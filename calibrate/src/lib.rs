@@ -156,19 +156,17 @@ pub fn run_check(
 ) -> Result<(check::Check, Vec<PathBuf>)> {
     limits::count("--check-points", points, limits::MAX_POINTS)
         .map_err(|(key, what)| Error::Usage(format!("{key}: {what}")))?;
-    let (config, data) = read_with_overrides(args)?;
-    let out = out_dir_of(args, &config);
-    paths::refuse_overwrite(
-        &paths::outputs(&out, &config),
-        &paths::inputs(&args.config, &config, &data),
-    )?;
+    let (config, data, out) = read_with_overrides(args)?;
     let found = check::check(&config, &data, points, tolerance)?;
     let written = check::write(&found, &out)?;
     Ok((found, written))
 }
 
-/// The config with the command line's overrides (each within its limit) and the `--data` files.
-fn read_with_overrides(args: &CalibrateOptions) -> Result<(Config, BTreeMap<String, PathBuf>)> {
+/// The config with the command line's overrides (each within its limit), the `--data` files and
+/// the output folder, checked before anything is written: no output is one of the inputs.
+fn read_with_overrides(
+    args: &CalibrateOptions,
+) -> Result<(Config, BTreeMap<String, PathBuf>, PathBuf)> {
     let mut config = Config::read(&args.config)?;
     let usage = |(key, what): (String, String)| Error::Usage(format!("{key}: {what}"));
     if let Some(budget) = args.time_budget {
@@ -194,18 +192,17 @@ fn read_with_overrides(args: &CalibrateOptions) -> Result<(Config, BTreeMap<Stri
         config.optimizer.jobs = jobs;
     }
     let data = parse_data(&args.data)?;
-    Ok((config, data))
+    let out = out_dir_of(args, &config);
+    paths::refuse_overwrite(
+        &paths::outputs(&out, &config),
+        &paths::inputs(&args.config, &config, &data),
+    )?;
+    Ok((config, data, out))
 }
 
 /// Runs a calibration as the arguments say.
 pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
-    let (config, data) = read_with_overrides(args)?;
-    let out_dir = out_dir_of(args, &config);
-    // Before anything is written: no output is one of the inputs.
-    paths::refuse_overwrite(
-        &paths::outputs(&out_dir, &config),
-        &paths::inputs(&args.config, &config, &data),
-    )?;
+    let (config, data, out_dir) = read_with_overrides(args)?;
     let objective = Objective::new(&config, &data)?;
     std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
     let names = config.parameter_names();

@@ -128,15 +128,8 @@ impl Objective {
         for e in &config.experiments {
             prepared.push(prepare(config, e, data, &system, !e.signals.is_empty())?);
         }
-        let bounds: Vec<_> = prepared
-            .iter()
-            .zip(&config.experiments)
-            .map(|(p, e)| {
-                let windows = e.signals.iter().map(|s| s.window).collect();
-                (p, windows, e.targets.iter().any(records_columns))
-            })
-            .collect();
-        check_bounds(&bounds, names.len())?;
+        let bounds: Vec<_> = prepared.iter().zip(&config.experiments).collect();
+        check_bounds(&bounds, names.len(), false)?;
         let experiments = (config.experiments.iter())
             .zip(prepared)
             .map(|(e, ready)| experiment_of(e, ready, &system_path))
@@ -289,21 +282,11 @@ fn check_data_names(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result
         if !config.experiments.iter().any(|e| &e.name == name) {
             return Err(Error::Usage(format!(
                 "--data {name}=...: no experiment `{name}` (experiments: {})",
-                config
-                    .experiments
-                    .iter()
-                    .map(|e| e.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                config.experiment_list()
             )));
         }
     }
     Ok(())
-}
-
-/// Whether a target reads recorded columns (rmse, max_error, rise_time), not the ILC summary.
-fn records_columns(target: &TargetConfig) -> bool {
-    target.reference.is_some() || target.actual.is_some()
 }
 
 /// The experiment of the fit from its config and its prepared run: signals and targets checked

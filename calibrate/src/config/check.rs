@@ -273,7 +273,7 @@ fn check_target(key: &str, t: &TargetConfig) -> Result<()> {
         TargetKind::Rmse | TargetKind::MaxError => {
             if t.reference.is_none() || t.actual.is_none() {
                 return Err(bad(
-                    &key,
+                    key,
                     "expected `reference` and `actual` column names".into(),
                 ));
             }
