@@ -195,6 +195,19 @@ pub(crate) fn check_measured(path: &std::path::Path, table: &Results, used: &[&s
     Ok(())
 }
 
+/// `options` for one run with `values` of the fitted parameters `names` (appended as overrides),
+/// without a progress bar.
+pub(crate) fn at_values(options: &RunOptions, names: &[String], values: &[f64]) -> RunOptions {
+    let mut options = options.clone();
+    options.progress = false;
+    (options.parameters).extend(
+        (names.iter())
+            .zip(values)
+            .map(|(name, value)| (name.clone(), format!("{value:?}"))),
+    );
+    options
+}
+
 /// The run options of one configured experiment (its inputs, parameters, grid and algorithm);
 /// `key` names the experiment in messages.
 pub(crate) fn experiment_options(

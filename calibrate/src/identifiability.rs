@@ -25,7 +25,7 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use rayon::prelude::*;
 
 use super::config::{Config, FitParameter, TargetConfig};
-use super::experiment::{check_bounds, prepare};
+use super::experiment::{at_values, check_bounds, prepare};
 use super::objective::target_value;
 use crate::{Error, Result};
 use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
@@ -142,18 +142,11 @@ impl Probe {
         input: Option<(InputTable, f64)>,
     ) -> Result<RunResult> {
         let experiment = &self.experiments[index];
-        let mut options = experiment.options.clone();
+        let mut options = at_values(&experiment.options, &self.names, values);
         if let Some((table, stop)) = input {
             options.inputs = Some(table);
             options.stop_time = Some(stop);
         }
-        options.progress = false;
-        options.parameters.extend(
-            self.names
-                .iter()
-                .zip(values)
-                .map(|(name, value)| (name.clone(), format!("{value:?}"))),
-        );
         let run = Simulation::new(&self.system, options)?.run();
         let failed =
             |why: String| Error::System(format!("experiment `{}`: {why}", experiment.name));

@@ -20,15 +20,13 @@
 //!   the fit (1 when the scales are the noise's). The profile assumes independent residuals, as the
 //!   naive covariance does.
 
-use std::cell::{Cell, RefCell};
+use std::cell::Cell;
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
-use nalgebra::storage::Owned;
-use nalgebra::{DMatrix, DVector, Dyn};
 use serde::Deserialize;
 
 use super::config::FitParameter;
-use super::optimizer::{Evaluator, cost_of};
+use super::optimizer::{Bounded, Evaluator, RunProblem, cost_of};
 use super::report::Statistics;
 
 /// `[intervals]` of the config.
@@ -224,19 +222,18 @@ pub struct Profile {
     pub lower_cost: Option<(f64, f64)>,
 }
 
+/// A profile's runs: parameter `fixed` held at `fixed_value`, the others free; at most `limit`
+/// runs, unlimited by the search's budget.
 struct Restricted<'e, 'a> {
     evaluator: &'e Evaluator<'a>,
     fixed: usize,
     fixed_value: f64,
     free: Vec<usize>,
-    u: DVector<f64>,
-    step: f64,
-    cache: RefCell<Option<(Vec<f64>, DVector<f64>)>>,
     runs: Cell<usize>,
     limit: usize,
 }
 
-impl Restricted<'_, '_> {
+impl RunProblem for Restricted<'_, '_> {
     fn values_of(&self, u: &[f64]) -> Vec<f64> {
         let parameters = &self.evaluator.parameters;
         let mut values = vec![self.fixed_value; parameters.len()];
@@ -247,7 +244,7 @@ impl Restricted<'_, '_> {
         values
     }
 
-    fn run(&self, points: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
+    fn run(&self, points: &[Vec<f64>], _phase: &str) -> Option<Vec<Vec<f64>>> {
         if self.runs.get() + points.len() > self.limit {
             return None;
         }
@@ -257,57 +254,6 @@ impl Restricted<'_, '_> {
             .into_iter()
             .map(|r| r.ok().flatten())
             .collect()
-    }
-
-    fn residuals_at(&self, u: &[f64]) -> Option<DVector<f64>> {
-        if let Some((at, r)) = self.cache.borrow().as_ref()
-            && at.as_slice() == u
-        {
-            return Some(r.clone());
-        }
-        let r = DVector::from_vec(self.run(&[self.values_of(u)])?.pop()?);
-        *self.cache.borrow_mut() = Some((u.to_vec(), r.clone()));
-        Some(r)
-    }
-}
-
-impl LeastSquaresProblem<f64, Dyn, Dyn> for Restricted<'_, '_> {
-    type ResidualStorage = Owned<f64, Dyn>;
-    type JacobianStorage = Owned<f64, Dyn, Dyn>;
-    type ParameterStorage = Owned<f64, Dyn>;
-
-    fn set_params(&mut self, u: &DVector<f64>) {
-        self.u.copy_from(u);
-    }
-
-    fn params(&self) -> DVector<f64> {
-        self.u.clone()
-    }
-
-    fn residuals(&self) -> Option<DVector<f64>> {
-        self.residuals_at(self.u.as_slice())
-    }
-
-    fn jacobian(&self) -> Option<DMatrix<f64>> {
-        let base = self.residuals_at(self.u.as_slice())?;
-        let points: Vec<Vec<f64>> = (0..self.u.len())
-            .map(|k| {
-                let mut u = self.u.as_slice().to_vec();
-                u[k] += self.step;
-                self.values_of(&u)
-            })
-            .collect();
-        let columns = self.run(&points)?;
-        let mut jacobian = DMatrix::zeros(base.len(), self.u.len());
-        for (k, column) in columns.iter().enumerate() {
-            if column.len() != base.len() {
-                return None;
-            }
-            for i in 0..base.len() {
-                jacobian[(i, k)] = (column[i] - base[i]) / self.step;
-            }
-        }
-        Some(jacobian)
     }
 }
 
@@ -327,20 +273,21 @@ fn reoptimise(
         .iter()
         .map(|&k| (2.0 * parameters[k].to_unit(warm[k]).clamp(1e-6, 1.0 - 1e-6) - 1.0).asin())
         .collect();
-    let problem = Restricted {
-        evaluator,
-        fixed: j,
-        fixed_value: value,
-        free,
-        u: DVector::from_vec(u0),
+    let problem = Bounded::new(
+        Restricted {
+            evaluator,
+            fixed: j,
+            fixed_value: value,
+            free,
+            runs: Cell::new(0),
+            limit,
+        },
+        u0,
         step,
-        cache: RefCell::new(None),
-        runs: Cell::new(0),
-        limit,
-    };
-    if problem.free.is_empty() {
+    );
+    if problem.problem.free.is_empty() {
         let r = problem.residuals()?;
-        return Some((cost_of(r.as_slice()), problem.values_of(&[]), 1));
+        return Some((cost_of(r.as_slice()), problem.problem.values_of(&[]), 1));
     }
     let (problem, _) = LevenbergMarquardt::new()
         .with_ftol(1e-6)
@@ -352,8 +299,8 @@ fn reoptimise(
     let r = problem.residuals_at(&u)?;
     Some((
         cost_of(r.as_slice()),
-        problem.values_of(&u),
-        problem.runs.get(),
+        problem.problem.values_of(&u),
+        problem.problem.runs.get(),
     ))
 }
 

@@ -16,6 +16,7 @@ pub mod config;
 pub mod design;
 pub mod design_report;
 pub mod error;
+pub mod evaluation_log;
 mod experiment;
 pub mod identifiability;
 pub mod intervals;

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use model_description::{BaseType, Causality};
 
 use super::config::{Config, ExperimentConfig, TargetConfig};
-use super::experiment::{Prepared, check_bounds, prepare};
+use super::experiment::{Prepared, at_values, check_bounds, prepare};
 pub use super::targets::target_value;
 use crate::{Error, Result};
 use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop, num};
@@ -173,14 +173,7 @@ impl Objective {
     /// One run of `experiment`, compared as it runs: the signals' residuals are taken at every
     /// recorded step (no run is kept in memory), the targets' columns recorded alone.
     fn run_experiment(&self, experiment: &Experiment, values: &[f64]) -> Result<ExperimentOutcome> {
-        let mut options = experiment.options.clone();
-        options.progress = false;
-        options.parameters.extend(
-            self.names
-                .iter()
-                .zip(values)
-                .map(|(name, value)| (name.clone(), format!("{value:?}"))),
-        );
+        let options = at_values(&experiment.options, &self.names, values);
         let context = |error: Error| {
             let point = self
                 .names

@@ -7,8 +7,6 @@
 //! The time budget and the evaluation limit stop the search between evaluations.
 
 use std::cell::RefCell;
-use std::io::Write;
-use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
@@ -24,162 +22,12 @@ use rayon::prelude::*;
 
 use super::config::{FitParameter, OptimizerConfig};
 use super::objective::Objective;
+pub use crate::evaluation_log::{EvaluationLog, LoggedEvaluation};
 use crate::{Error, Result};
 
 /// Half the sum of squares.
 pub fn cost_of(residuals: &[f64]) -> f64 {
     0.5 * residuals.iter().map(|r| r * r).sum::<f64>()
-}
-
-/// One row of the evaluation log.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LoggedEvaluation {
-    pub evaluation: usize,
-    pub phase: String,
-    pub cost: f64,
-    pub values: Vec<f64>,
-    pub seconds: f64,
-    pub note: String,
-}
-
-/// The CSV log of every evaluation: `evaluation,phase,cost,<parameter names>,seconds,note`.
-pub struct EvaluationLog {
-    path: PathBuf,
-    file: std::fs::File,
-}
-
-fn log_header(names: &[String]) -> String {
-    let mut header = String::from("evaluation,phase,cost");
-    for name in names {
-        header.push_str(&format!(",\"{name}\""));
-    }
-    header.push_str(",seconds,note");
-    header
-}
-
-impl EvaluationLog {
-    /// Creates the log (or, with `resume`, reads it and appends). Returns the rows read.
-    pub fn open(
-        path: &Path,
-        names: &[String],
-        resume: bool,
-        problem: &str,
-    ) -> Result<(EvaluationLog, Vec<LoggedEvaluation>)> {
-        let header = log_header(names);
-        let first_line = format!("# pamsim calibrate log, problem {problem}");
-        let mut rows = Vec::new();
-        if resume && path.exists() {
-            // The one rule for a user's file: regular (a FIFO is refused, not waited on), size-limited.
-            let text =
-                fmi_import::archive::read_user_text(path, fmi_import::archive::USER_FILE_LIMIT)?;
-            let mut lines = text.lines();
-            let stamp = lines.next().unwrap_or("");
-            if stamp != first_line {
-                return Err(Error::Usage(format!(
-                    "--resume: {} is the log of another problem (line 1 `{}`, this one's is `{first_line}`): the config, its bounds or the measured data differ; start without --resume or in another --out-dir",
-                    path.display(),
-                    stamp.chars().take(80).collect::<String>()
-                )));
-            }
-            let found = lines.next().unwrap_or("");
-            if found != header {
-                return Err(Error::Usage(format!(
-                    "--resume: {} has the header `{found}`, expected `{header}` (the config's parameters changed?)",
-                    path.display()
-                )));
-            }
-            for (number, line) in lines.enumerate() {
-                if line.trim().is_empty() {
-                    continue;
-                }
-                let row = parse_row(line, names.len()).ok_or_else(|| {
-                    Error::Usage(format!(
-                        "--resume: {} line {}: expected {} comma-separated fields",
-                        path.display(),
-                        number + 3,
-                        names.len() + 5
-                    ))
-                })?;
-                check_logged(path, number + 3, &row, names)?;
-                rows.push(row);
-            }
-            let file = std::fs::OpenOptions::new()
-                .append(true)
-                .open(path)
-                .map_err(|e| Error::io(path, e))?;
-            return Ok((
-                EvaluationLog {
-                    path: path.to_path_buf(),
-                    file,
-                },
-                rows,
-            ));
-        }
-        let mut file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
-        writeln!(file, "{first_line}\n{header}").map_err(|e| Error::io(path, e))?;
-        Ok((
-            EvaluationLog {
-                path: path.to_path_buf(),
-                file,
-            },
-            rows,
-        ))
-    }
-
-    fn append(&mut self, row: &LoggedEvaluation) -> Result<()> {
-        let mut line = format!("{},{},{:?}", row.evaluation, row.phase, row.cost);
-        for value in &row.values {
-            line.push_str(&format!(",{value:?}"));
-        }
-        line.push_str(&format!(
-            ",{:.3},\"{}\"",
-            row.seconds,
-            row.note.replace(['"', '\n'], "'")
-        ));
-        writeln!(self.file, "{line}").map_err(|e| Error::io(&self.path, e))
-    }
-}
-
-/// A logged row as `calibrate` writes it (finding 17: a NaN or negative cost steered `--resume`):
-/// a cost `>= 0` (inf for a failed run) in column 3, finite parameter values.
-fn check_logged(path: &Path, line: usize, row: &LoggedEvaluation, names: &[String]) -> Result<()> {
-    if row.cost.is_nan() || row.cost < 0.0 {
-        return Err(Error::Usage(format!(
-            "--resume: {} line {line}, column 3 (cost): {} is not a cost (>= 0, inf for a failed run)",
-            path.display(),
-            row.cost
-        )));
-    }
-    if let Some(j) = row.values.iter().position(|v| !v.is_finite()) {
-        return Err(Error::Usage(format!(
-            "--resume: {} line {line}, column {} (`{}`): {} is not a finite value",
-            path.display(),
-            j + 4,
-            names[j],
-            row.values[j]
-        )));
-    }
-    Ok(())
-}
-
-fn parse_row(line: &str, parameters: usize) -> Option<LoggedEvaluation> {
-    let mut fields = line.splitn(parameters + 5, ',');
-    let evaluation = fields.next()?.trim().parse().ok()?;
-    let phase = fields.next()?.trim().to_string();
-    let cost = fields.next()?.trim().parse().ok()?;
-    let values = (0..parameters)
-        .map(|_| fields.next()?.trim().parse().ok())
-        .collect::<Option<Vec<f64>>>()?;
-    let seconds = fields.next()?.trim().parse().ok()?;
-    let note = fields.next()?.trim().trim_matches('"').to_string();
-    Some(LoggedEvaluation {
-        evaluation,
-        phase,
-        cost,
-        values,
-        seconds,
-        note,
-    })
 }
 
 /// Why an evaluation was not done.
@@ -433,42 +281,53 @@ pub struct Search {
     pub termination: String,
 }
 
-struct LmProblem<'e, 'a> {
-    evaluator: &'e Evaluator<'a>,
-    u: DVector<f64>,
-    step: f64,
-    cache: RefCell<Option<(Vec<f64>, DVector<f64>)>>,
-    failure: RefCell<Option<String>>,
+/// What a least-squares search over runs needs besides the search itself: the residuals of runs
+/// at points (physical values) and the map from the bounded coordinates `u` to values. The local
+/// search ([`LmProblem`]) and the profiles (`intervals.rs`) differ only in these.
+pub(crate) trait RunProblem {
+    /// The residual vectors of runs at `points`, in order; `None` ends the search.
+    fn run(&self, points: &[Vec<f64>], phase: &str) -> Option<Vec<Vec<f64>>>;
+    /// Physical values from coordinates.
+    fn values_of(&self, u: &[f64]) -> Vec<f64>;
+    /// Why the search ended, when it was not the search's choice.
+    fn fail(&self, why: String) {
+        let _ = why;
+    }
 }
 
-impl LmProblem<'_, '_> {
-    fn residuals_at(&self, u: &[f64]) -> Option<DVector<f64>> {
+/// A [`RunProblem`] as a Levenberg-Marquardt problem on coordinates `u`, with a forward-difference
+/// Jacobian of step `step` whose columns run in parallel, and the last residuals cached.
+pub(crate) struct Bounded<P> {
+    pub problem: P,
+    pub u: DVector<f64>,
+    step: f64,
+    cache: RefCell<Option<(Vec<f64>, DVector<f64>)>>,
+}
+
+impl<P: RunProblem> Bounded<P> {
+    pub fn new(problem: P, u: Vec<f64>, step: f64) -> Bounded<P> {
+        Bounded {
+            problem,
+            u: DVector::from_vec(u),
+            step,
+            cache: RefCell::new(None),
+        }
+    }
+
+    pub fn residuals_at(&self, u: &[f64]) -> Option<DVector<f64>> {
         if let Some((at, r)) = self.cache.borrow().as_ref()
             && at.as_slice() == u
         {
             return Some(r.clone());
         }
-        let values = self.evaluator.values_of(u);
-        match self
-            .evaluator
-            .evaluate_batch(&[values], "local", true)
-            .pop()?
-        {
-            Ok(Some(r)) => {
-                let r = DVector::from_vec(r);
-                *self.cache.borrow_mut() = Some((u.to_vec(), r.clone()));
-                Some(r)
-            }
-            Ok(None) => None,
-            Err(error) => {
-                *self.failure.borrow_mut() = Some(error);
-                None
-            }
-        }
+        let values = self.problem.values_of(u);
+        let r = DVector::from_vec(self.problem.run(&[values], "local")?.pop()?);
+        *self.cache.borrow_mut() = Some((u.to_vec(), r.clone()));
+        Some(r)
     }
 }
 
-impl LeastSquaresProblem<f64, Dyn, Dyn> for LmProblem<'_, '_> {
+impl<P: RunProblem> LeastSquaresProblem<f64, Dyn, Dyn> for Bounded<P> {
     type ResidualStorage = Owned<f64, Dyn>;
     type JacobianStorage = Owned<f64, Dyn, Dyn>;
     type ParameterStorage = Owned<f64, Dyn>;
@@ -492,34 +351,57 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for LmProblem<'_, '_> {
             .map(|j| {
                 let mut u = self.u.as_slice().to_vec();
                 u[j] += self.step;
-                self.evaluator.values_of(&u)
+                self.problem.values_of(&u)
             })
             .collect();
-        let columns = self.evaluator.evaluate_batch(&points, "jacobian", true);
+        let columns = self.problem.run(&points, "jacobian")?;
         let mut jacobian = DMatrix::zeros(base.len(), n);
-        for (j, column) in columns.into_iter().enumerate() {
-            match column {
-                Ok(Some(r)) if r.len() == base.len() => {
-                    for (i, value) in r.iter().enumerate() {
-                        jacobian[(i, j)] = (value - base[i]) / self.step;
-                    }
-                }
-                Ok(Some(r)) => {
-                    *self.failure.borrow_mut() = Some(format!(
-                        "the residual vector changed length ({} -> {})",
-                        base.len(),
-                        r.len()
-                    ));
-                    return None;
-                }
+        for (j, r) in columns.iter().enumerate() {
+            if r.len() != base.len() {
+                self.problem.fail(format!(
+                    "the residual vector changed length ({} -> {})",
+                    base.len(),
+                    r.len()
+                ));
+                return None;
+            }
+            for (i, value) in r.iter().enumerate() {
+                jacobian[(i, j)] = (value - base[i]) / self.step;
+            }
+        }
+        Some(jacobian)
+    }
+}
+
+/// The local search's runs: limited evaluations of the evaluator; a failed run ends the search
+/// with its message.
+struct LmProblem<'e, 'a> {
+    evaluator: &'e Evaluator<'a>,
+    failure: RefCell<Option<String>>,
+}
+
+impl RunProblem for LmProblem<'_, '_> {
+    fn run(&self, points: &[Vec<f64>], phase: &str) -> Option<Vec<Vec<f64>>> {
+        let mut residuals = Vec::new();
+        for outcome in self.evaluator.evaluate_batch(points, phase, true) {
+            match outcome {
+                Ok(Some(r)) => residuals.push(r),
                 Ok(None) => return None,
                 Err(error) => {
-                    *self.failure.borrow_mut() = Some(error);
+                    self.fail(error);
                     return None;
                 }
             }
         }
-        Some(jacobian)
+        Some(residuals)
+    }
+
+    fn values_of(&self, u: &[f64]) -> Vec<f64> {
+        self.evaluator.values_of(u)
+    }
+
+    fn fail(&self, why: String) {
+        *self.failure.borrow_mut() = Some(why);
     }
 }
 
@@ -603,20 +485,21 @@ pub fn search(evaluator: &Evaluator, optimizer: &OptimizerConfig) -> Result<Sear
     let mut termination = String::from("the evaluation limit or time budget ended the search");
     if !evaluator.was_stopped() {
         let u0 = evaluator.coordinates_of(&global_best);
-        let problem = LmProblem {
-            evaluator,
-            u: DVector::from_vec(u0),
-            step: optimizer.difference_step,
-            cache: RefCell::new(None),
-            failure: RefCell::new(None),
-        };
+        let problem = Bounded::new(
+            LmProblem {
+                evaluator,
+                failure: RefCell::new(None),
+            },
+            u0,
+            optimizer.difference_step,
+        );
         let (problem, report) = LevenbergMarquardt::new()
             .with_ftol(optimizer.tolerance)
             .with_xtol(optimizer.tolerance)
             .with_gtol(optimizer.tolerance)
             .with_patience(1000)
             .minimize(problem);
-        termination = if let Some(failure) = problem.failure.borrow().as_ref() {
+        termination = if let Some(failure) = problem.problem.failure.borrow().as_ref() {
             format!("a run failed during the local search: {failure}")
         } else if evaluator.was_stopped() {
             termination
@@ -650,37 +533,5 @@ mod tests {
             assert_eq!(strata, (0..8).collect::<Vec<_>>());
         }
         assert_eq!(points, latin_hypercube(8, 3, 5));
-    }
-
-    #[test]
-    fn log_rows_round_trip() {
-        let row = LoggedEvaluation {
-            evaluation: 3,
-            phase: "lhs".into(),
-            cost: 1.25,
-            values: vec![0.1, 2e-9],
-            seconds: 0.5,
-            note: "failed, at t = 1".into(),
-        };
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("log.csv");
-        let names = vec!["a.b".to_string(), "a.c".to_string()];
-        let (mut log, rows) = EvaluationLog::open(&path, &names, false, "p1").unwrap();
-        assert!(rows.is_empty());
-        log.append(&row).unwrap();
-        drop(log);
-        let (_, rows) = EvaluationLog::open(&path, &names, true, "p1").unwrap();
-        // Issue 20 finding 4: a log of another problem (bounds, config or data changed) is refused.
-        let other = EvaluationLog::open(&path, &names, true, "p2")
-            .err()
-            .unwrap()
-            .to_string();
-        assert!(other.contains("the log of another problem"), "{other}");
-        assert_eq!(rows, vec![row]);
-        let error = EvaluationLog::open(&path, &names[..1], true, "p1")
-            .err()
-            .unwrap()
-            .to_string();
-        assert!(error.contains("header"), "{error}");
     }
 }
