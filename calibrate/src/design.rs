@@ -634,6 +634,8 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
     let data = std::collections::BTreeMap::new();
     let mut probe = Probe::new(&probing, &data)?;
     probe.keep_only(index);
+    let limited: Vec<String> = design.limits.iter().map(|l| l.signal.clone()).collect();
+    probe.record_also(0, &limited)?;
     let parameters = config.parameters.clone();
     let values: Vec<f64> = parameters.iter().map(FitParameter::start_value).collect();
     let step = config.optimizer.difference_step;

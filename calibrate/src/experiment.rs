@@ -15,8 +15,9 @@ use std::path::PathBuf;
 
 use super::config::{Config, ExperimentConfig, parameter_text};
 use crate::{Error, Result, limits};
-use cosim::algorithms::{Grid, RunOptions, Simulation, num};
+use cosim::algorithms::{Grid, RunOptions, RunResult, Simulation, num};
 use cosim::results::{InputTable, Results};
+use cosim::simulation::{IlcObserver, MemoryRecorder, Observer};
 use ssp::SystemFile;
 
 /// An experiment ready to run.
@@ -193,6 +194,43 @@ pub(crate) fn check_measured(path: &std::path::Path, table: &Results, used: &[&s
         }
     }
     Ok(())
+}
+
+/// One run of `system` keeping only `columns` (and the ILC summary), `also` watching it: what a
+/// calibration keeps of a run (issue 20 finding 8: every column of every run was kept).
+pub(crate) fn run_keeping(
+    system: &SystemFile,
+    options: RunOptions,
+    columns: &[String],
+    also: Option<&mut dyn Observer>,
+) -> cosim::Result<RunResult> {
+    let mut simulation = Simulation::new(system, options)?;
+    let mut recorder = MemoryRecorder::columns(columns);
+    let mut ilc = IlcObserver::new();
+    let outcome = match also {
+        Some(observer) => simulation.run_with(&mut [observer, &mut recorder, &mut ilc]),
+        None => simulation.run_with(&mut [&mut recorder, &mut ilc]),
+    };
+    Ok(RunResult {
+        results: recorder.into_results(),
+        stop: outcome.stop,
+        steps: outcome.steps,
+        ilc: ilc.into_summary(),
+        wall_time: outcome.wall_time,
+    })
+}
+
+/// The columns the targets of `e` read (rmse, max_error, rise_time), once each.
+pub(crate) fn target_columns(e: &ExperimentConfig) -> Vec<String> {
+    let mut columns: Vec<String> = Vec::new();
+    for t in &e.targets {
+        for column in [&t.reference, &t.actual].into_iter().flatten() {
+            if !columns.contains(column) {
+                columns.push(column.clone());
+            }
+        }
+    }
+    columns
 }
 
 /// `options` for one run with `values` of the fitted parameters `names` (appended as overrides),

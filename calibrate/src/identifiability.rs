@@ -25,10 +25,10 @@ use nalgebra::{DMatrix, SymmetricEigen};
 use rayon::prelude::*;
 
 use super::config::{Config, FitParameter, TargetConfig};
-use super::experiment::{at_values, check_bounds, prepare};
+use super::experiment::{at_values, check_bounds, prepare, run_keeping, target_columns};
 use super::objective::target_value;
 use crate::{Error, Result};
-use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
+use cosim::algorithms::{RunOptions, RunResult, Stop};
 use cosim::results::InputTable;
 use ssp::SystemFile;
 
@@ -47,6 +47,10 @@ struct ProbeSignal {
 struct ProbeExperiment {
     name: String,
     options: RunOptions,
+    /// The columns its runs keep: the signals', the targets' and what [`Probe::record_also`] adds.
+    kept: Vec<String>,
+    /// Every column a run of it records (for messages).
+    columns: Vec<String>,
     signals: Vec<ProbeSignal>,
     targets: Vec<TargetConfig>,
 }
@@ -89,9 +93,17 @@ impl Probe {
                     span,
                 });
             }
+            let mut kept: Vec<String> = e.signals.iter().map(|s| s.model.clone()).collect();
+            for column in target_columns(e) {
+                if !kept.contains(&column) {
+                    kept.push(column);
+                }
+            }
             experiments.push(ProbeExperiment {
                 name: e.name.clone(),
                 options: ready.options.clone(),
+                kept,
+                columns: ready.columns.clone(),
                 signals,
                 targets: e.targets.clone(),
             });
@@ -123,6 +135,23 @@ impl Probe {
         }
     }
 
+    /// Runs of experiment `index` keep `signals` too (`pamsim design`'s limited signals); a name
+    /// that is not a recorded column is refused.
+    pub fn record_also(&mut self, index: usize, signals: &[String]) -> Result<()> {
+        let experiment = &mut self.experiments[index];
+        for signal in signals {
+            if !experiment.columns.contains(signal) {
+                return Err(Error::Usage(format!(
+                    "design config: `design.limits`: `{signal}` is not a recorded column of the system"
+                )));
+            }
+            if !experiment.kept.contains(signal) {
+                experiment.kept.push(signal.clone());
+            }
+        }
+        Ok(())
+    }
+
     /// Keeps only experiment `index`.
     pub fn keep_only(&mut self, index: usize) {
         let kept = self.experiments.swap_remove(index);
@@ -147,7 +176,7 @@ impl Probe {
             options.inputs = Some(table);
             options.stop_time = Some(stop);
         }
-        let run = Simulation::new(&self.system, options)?.run();
+        let run = run_keeping(&self.system, options, &experiment.kept, None)?;
         let failed =
             |why: String| Error::System(format!("experiment `{}`: {why}", experiment.name));
         match &run.stop {

@@ -8,12 +8,12 @@ use std::path::PathBuf;
 use model_description::{BaseType, Causality};
 
 use super::config::{Config, ExperimentConfig, TargetConfig};
-use super::experiment::{Prepared, at_values, check_bounds, prepare};
+use super::experiment::{Prepared, at_values, check_bounds, prepare, run_keeping, target_columns};
 pub use super::targets::target_value;
 use crate::{Error, Result};
-use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop, num};
+use cosim::algorithms::{RunOptions, RunResult, Stop, num};
 use cosim::results::InputTable;
-use cosim::simulation::{Column, IlcObserver, MemoryRecorder, Observer};
+use cosim::simulation::{Column, Observer};
 use fmi_import::read_model_description_from_fmu;
 use ssp::SystemFile;
 
@@ -187,19 +187,14 @@ impl Objective {
                 experiment.name
             ))
         };
-        let mut simulation =
-            Simulation::new(&self.system, options).map_err(|error| context(error.into()))?;
         let mut comparison = Comparison::new(experiment);
-        let mut recorder = MemoryRecorder::columns(&experiment.target_columns);
-        let mut ilc = IlcObserver::new();
-        let outcome = simulation.run_with(&mut [&mut comparison, &mut recorder, &mut ilc]);
-        let run = RunResult {
-            results: recorder.into_results(),
-            stop: outcome.stop,
-            steps: outcome.steps,
-            ilc: ilc.into_summary(),
-            wall_time: outcome.wall_time,
-        };
+        let run = run_keeping(
+            &self.system,
+            options,
+            &experiment.target_columns,
+            Some(&mut comparison),
+        )
+        .map_err(|error| context(error.into()))?;
         match &run.stop {
             // A component that ends the run early gives signals shorter than the targets: the
             // comparison below names that.
@@ -330,7 +325,6 @@ fn experiment_of(
             window: s.window,
         });
     }
-    let mut target_columns: Vec<String> = Vec::new();
     for t in &e.targets {
         for column in [&t.reference, &t.actual].into_iter().flatten() {
             if !columns.contains(column) {
@@ -339,9 +333,6 @@ fn experiment_of(
                     t.label(),
                     listing(columns)
                 )));
-            }
-            if !target_columns.contains(column) {
-                target_columns.push(column.clone());
             }
         }
     }
@@ -353,7 +344,7 @@ fn experiment_of(
         measured: ready.measured.map(InputTable::from_results),
         signals,
         targets: e.targets.clone(),
-        target_columns,
+        target_columns: target_columns(e),
     })
 }
 
