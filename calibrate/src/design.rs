@@ -1,7 +1,7 @@
 //! `pamsim design CONFIG.toml`: an excitation designed to identify the config's parameters.
 //!
-//! (About 780 lines with its unit tests: the `[design]` config, the multisine and its search are one unit;
-//! the report and the plot are in `design_report.rs`.)
+//! (The `[design]` config, the multisine and its search are one unit; the report and the plot are
+//! in `design_report.rs`, the tests in `design_tests.rs`.)
 //!
 //! Per valve input a periodic finite Fourier series (Swevers, Ganseman, Tukel, De Schutter & Van
 //! Brussel 1997, IEEE Trans. Robotics and Automation 13(5), 730-740: periodic excitation,
@@ -52,7 +52,7 @@ use serde::Deserialize;
 
 use super::config::{Config, FitParameter};
 use super::identifiability::{Assessment, Probe, difference_points, sensitivity_of};
-use crate::{Error, Result};
+use crate::{Error, Result, limits};
 use cosim::algorithms::RunResult;
 use cosim::results::{InputTable, Results};
 
@@ -210,6 +210,17 @@ impl DesignConfig {
         }
         if self.max_evaluations == 0 {
             return Err(bad("max_evaluations", "expected at least 1".into()));
+        }
+        for (key, value, limit) in [
+            (
+                "max_evaluations",
+                self.max_evaluations,
+                limits::MAX_EVALUATIONS,
+            ),
+            ("harmonics", self.harmonics, limits::MAX_POINTS),
+            ("inputs", self.inputs.len(), limits::MAX_POINTS),
+        ] {
+            limits::count(key, value, limit).map_err(|(key, what)| bad(&key, what))?;
         }
         for (index, limit) in self.limits.iter().enumerate() {
             let width = limit.upper - limit.lower;
@@ -602,32 +613,14 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
             .ok_or_else(|| {
                 Error::Usage(format!(
                     "design config: `design.experiment`: no experiment `{name}` (experiments: {})",
-                    config
-                        .experiments
-                        .iter()
-                        .map(|e| e.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    config.experiment_list()
                 ))
             })?,
     };
     let grid_step = config.experiments[index].step.unwrap_or(0.01);
-    let out = args.out_dir.clone().unwrap_or_else(|| {
-        let stem = args
-            .config
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "config".into());
-        config.base.join(format!("{stem}-design"))
-    });
-    let jobs = match config.optimizer.jobs {
-        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        jobs => jobs,
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} worker threads: {e}")))?;
+    let out = (args.out_dir.clone())
+        .unwrap_or_else(|| crate::beside_config(&args.config, &config, "design"));
+    let pool = super::optimizer::worker_pool(config.optimizer.jobs)?;
     // The designed experiment need not have an input file yet: without one there is no
     // configured excitation to compare with.
     let mut probing = config.clone();
@@ -641,6 +634,8 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
     let data = std::collections::BTreeMap::new();
     let mut probe = Probe::new(&probing, &data)?;
     probe.keep_only(index);
+    let limited: Vec<String> = design.limits.iter().map(|l| l.signal.clone()).collect();
+    probe.record_also(0, &limited)?;
     let parameters = config.parameters.clone();
     let values: Vec<f64> = parameters.iter().map(FitParameter::start_value).collect();
     let step = config.optimizer.difference_step;
@@ -692,97 +687,5 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_projected_multisine_is_periodic_and_stays_in_the_range() {
-        let mut m = Multisine {
-            inputs: 2,
-            harmonics: 3,
-            period: 2.0,
-            coefficients: vec![
-                9.5, 3.0, -2.0, 1.0, 0.5, 2.0, 1.0, 0.2, 0.0, 0.0, 4.0, -1.0, 1.0, 0.0,
-            ],
-        };
-        m.project([0.0, 10.0], 400);
-        for v in 0..2 {
-            let values: Vec<f64> = (0..2000).map(|i| m.value(v, i as f64 * 1e-3)).collect();
-            let (low, high) = values
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
-                    (a.min(*x), b.max(*x))
-                });
-            assert!(low >= -1e-3 && high <= 10.0 + 1e-3, "{v}: [{low}, {high}]");
-            // The range is used: the oscillation was scaled down only as far as needed.
-            assert!(high > 9.9 || low < 0.1, "{v}: [{low}, {high}]");
-            assert!((m.value(v, 0.37) - m.value(v, 0.37 + m.period)).abs() < 1e-12);
-        }
-        // The offset of 9.5 V is kept; the table holds the grid.
-        assert_eq!(m.coefficients[0], 9.5);
-        let table = m.table(&["a.u".into(), "a.v".into()], 1.0, 0.01);
-        assert_eq!(table.len(), 101);
-    }
-
-    #[test]
-    fn design_config_errors_name_the_key_and_the_limit() {
-        let base = r#"
-system = "plant.fmu"
-[[parameters]]
-name = "plant.k"
-lower = 1.0
-upper = 4.0
-[[experiments]]
-name = "step"
-measured = "step.csv"
-[[experiments.signals]]
-model = "plant.y"
-[design]
-inputs = ["plant.u"]
-duration = 4.0
-"#;
-        let error_of = |text: String| {
-            let config = Config::parse(&text, std::path::Path::new("/base")).unwrap();
-            DesignConfig::of(&config).unwrap_err().to_string()
-        };
-        let config = Config::parse(base, std::path::Path::new("/base")).unwrap();
-        let design = DesignConfig::of(&config).unwrap();
-        assert_eq!(
-            (design.period(), design.offset(0), design.harmonics),
-            (4.0, 5.0, 5)
-        );
-        let error = error_of(format!("{base}period = 6.0\n"));
-        assert!(
-            error.contains("design.period") && error.contains('6'),
-            "{error}"
-        );
-        let error = error_of(format!("{base}offset = [4.0, 5.0]\n"));
-        assert!(
-            error.contains("design.offset") && error.contains("one offset per input"),
-            "{error}"
-        );
-        let error = error_of(format!(
-            "{base}[[design.limits]]\nsignal = \"plant.y\"\nlower = 1.0\nupper = 0.0\n"
-        ));
-        assert!(
-            error.contains("limits[0] (plant.y)") && error.contains("lower < upper"),
-            "{error}"
-        );
-        let error = error_of(format!("{base}criterion = \"a\"\n"));
-        assert!(
-            error.contains("criterion") || error.contains("variant"),
-            "{error}"
-        );
-        let none = Config::parse(
-            &base.replace("[design]\ninputs = [\"plant.u\"]\nduration = 4.0\n", ""),
-            std::path::Path::new("/base"),
-        )
-        .unwrap();
-        assert!(
-            DesignConfig::of(&none)
-                .unwrap_err()
-                .to_string()
-                .contains("no [design] section")
-        );
-    }
-}
+#[path = "design_tests.rs"]
+mod tests;

@@ -19,16 +19,17 @@
 //! it, and it is named by the parameters with the largest shares of `v`.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use rayon::prelude::*;
 
 use super::config::{Config, FitParameter, TargetConfig};
-use super::objective::{experiment_options, target_value};
+use super::experiment::{at_values, check_bounds, prepare, run_keeping, target_columns};
+use super::objective::target_value;
 use crate::{Error, Result};
-use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
-use cosim::results::{InputTable, Results};
+use cosim::algorithms::{RunOptions, RunResult, Stop};
+use cosim::results::InputTable;
 use ssp::SystemFile;
 
 /// The two-sided 95 % normal quantile used for the expected intervals.
@@ -46,6 +47,10 @@ struct ProbeSignal {
 struct ProbeExperiment {
     name: String,
     options: RunOptions,
+    /// The columns its runs keep: the signals', the targets' and what [`Probe::record_also`] adds.
+    kept: Vec<String>,
+    /// Every column a run of it records (for messages).
+    columns: Vec<String>,
     signals: Vec<ProbeSignal>,
     targets: Vec<TargetConfig>,
 }
@@ -63,37 +68,22 @@ impl std::fmt::Debug for Probe {
     }
 }
 
-fn span_of(path: &Path) -> Result<Option<(f64, f64)>> {
-    if !path.exists() {
-        return Ok(None);
-    }
-    let time = Results::read_csv(path)?.time();
-    Ok(time.first().copied().zip(time.last().copied()))
-}
-
 impl Probe {
     /// Prepares the experiments of `config` (`data` replaces measured files by experiment name;
-    /// a measured file only limits the compared time span).
+    /// a measured file only limits the compared time span, and gives the replayed inputs).
     pub fn new(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<Probe> {
         let system = SystemFile::open_any(config.resolve(&config.system))?;
         let mut experiments = Vec::new();
+        let mut prepared = Vec::new();
         for e in &config.experiments {
-            let key = format!("experiments `{}`", e.name);
-            let options = experiment_options(config, e, &key)?;
-            let measured = data
-                .get(&e.name)
-                .cloned()
-                .or_else(|| e.measured.as_ref().map(|p| config.resolve(p)));
-            let span = measured.as_deref().map(span_of).transpose()?.flatten();
-            let columns = Simulation::new(&system, options.clone())
-                .map_err(|error| Error::Usage(format!("{key}: {error}")))?
-                .column_names();
+            let ready = prepare(config, e, data, &system, false)?;
+            let span = ready.measured_span();
             let mut signals = Vec::new();
             for s in &e.signals {
-                if !columns.contains(&s.model) {
+                if !ready.columns.contains(&s.model) {
                     return Err(Error::Usage(format!(
-                        "{key}: signal model = `{}` is not a recorded column of the system",
-                        s.model
+                        "{}: signal model = `{}` is not a recorded column of the system",
+                        ready.key, s.model
                     )));
                 }
                 signals.push(ProbeSignal {
@@ -103,13 +93,25 @@ impl Probe {
                     span,
                 });
             }
+            let mut kept: Vec<String> = e.signals.iter().map(|s| s.model.clone()).collect();
+            for column in target_columns(e) {
+                if !kept.contains(&column) {
+                    kept.push(column);
+                }
+            }
             experiments.push(ProbeExperiment {
                 name: e.name.clone(),
-                options,
+                options: ready.options.clone(),
+                kept,
+                columns: ready.columns.clone(),
                 signals,
                 targets: e.targets.clone(),
             });
+            prepared.push(ready);
         }
+        // A probe keeps every column of its runs: bounded by the steps of each run.
+        let bounds: Vec<_> = prepared.iter().zip(&config.experiments).collect();
+        check_bounds(&bounds, config.parameters.len(), true)?;
         Ok(Probe {
             system,
             names: config.parameter_names(),
@@ -133,6 +135,23 @@ impl Probe {
         }
     }
 
+    /// Runs of experiment `index` keep `signals` too (`pamsim design`'s limited signals); a name
+    /// that is not a recorded column is refused.
+    pub fn record_also(&mut self, index: usize, signals: &[String]) -> Result<()> {
+        let experiment = &mut self.experiments[index];
+        for signal in signals {
+            if !experiment.columns.contains(signal) {
+                return Err(Error::Usage(format!(
+                    "design config: `design.limits`: `{signal}` is not a recorded column of the system"
+                )));
+            }
+            if !experiment.kept.contains(signal) {
+                experiment.kept.push(signal.clone());
+            }
+        }
+        Ok(())
+    }
+
     /// Keeps only experiment `index`.
     pub fn keep_only(&mut self, index: usize) {
         let kept = self.experiments.swap_remove(index);
@@ -152,19 +171,12 @@ impl Probe {
         input: Option<(InputTable, f64)>,
     ) -> Result<RunResult> {
         let experiment = &self.experiments[index];
-        let mut options = experiment.options.clone();
+        let mut options = at_values(&experiment.options, &self.names, values);
         if let Some((table, stop)) = input {
             options.inputs = Some(table);
             options.stop_time = Some(stop);
         }
-        options.progress = false;
-        options.parameters.extend(
-            self.names
-                .iter()
-                .zip(values)
-                .map(|(name, value)| (name.clone(), format!("{value:?}"))),
-        );
-        let run = Simulation::new(&self.system, options)?.run();
+        let run = run_keeping(&self.system, options, &experiment.kept, None)?;
         let failed =
             |why: String| Error::System(format!("experiment `{}`: {why}", experiment.name));
         match &run.stop {

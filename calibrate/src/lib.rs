@@ -16,11 +16,17 @@ pub mod config;
 pub mod design;
 pub mod design_report;
 pub mod error;
+pub mod evaluation_log;
+mod experiment;
 pub mod identifiability;
 pub mod intervals;
+pub mod limits;
 pub mod objective;
 pub mod optimizer;
+mod paths;
 pub mod report;
+pub mod statistics;
+pub mod targets;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -126,17 +132,19 @@ fn parse_data(data: &[String]) -> Result<BTreeMap<String, PathBuf>> {
 pub fn out_dir_of(args: &CalibrateOptions, config: &Config) -> PathBuf {
     args.out_dir.clone().unwrap_or_else(|| {
         config.output.as_ref().map_or_else(
-            || {
-                let stem = args
-                    .config
-                    .file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_else(|| "calibration".into());
-                config.base.join(format!("{stem}-calibration"))
-            },
+            || beside_config(&args.config, config, "calibration"),
             |o| config.resolve(o),
         )
     })
+}
+
+/// `<config stem>-<what>` in the config's folder (the default output folders).
+pub(crate) fn beside_config(path: &std::path::Path, config: &Config, what: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "config".into());
+    config.base.join(format!("{stem}-{what}"))
 }
 
 /// `pamsim calibrate --check`: the identifiability check of the options' config at its start
@@ -147,19 +155,21 @@ pub fn run_check(
     points: usize,
     tolerance: f64,
 ) -> Result<(check::Check, Vec<PathBuf>)> {
-    let mut config = Config::read(&args.config)?;
-    if let Some(jobs) = args.jobs {
-        config.optimizer.jobs = jobs;
-    }
-    let data = parse_data(&args.data)?;
+    limits::count("--check-points", points, limits::MAX_POINTS)
+        .map_err(|(key, what)| Error::Usage(format!("{key}: {what}")))?;
+    let (config, data, out) = read_with_overrides(args)?;
     let found = check::check(&config, &data, points, tolerance)?;
-    let written = check::write(&found, &out_dir_of(args, &config))?;
+    let written = check::write(&found, &out)?;
     Ok((found, written))
 }
 
-/// Runs a calibration as the arguments say.
-pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
+/// The config with the command line's overrides (each within its limit), the `--data` files and
+/// the output folder, checked before anything is written: no output is one of the inputs.
+fn read_with_overrides(
+    args: &CalibrateOptions,
+) -> Result<(Config, BTreeMap<String, PathBuf>, PathBuf)> {
     let mut config = Config::read(&args.config)?;
+    let usage = |(key, what): (String, String)| Error::Usage(format!("{key}: {what}"));
     if let Some(budget) = args.time_budget {
         if !(budget > 0.0 && budget <= config::MAX_TIME_BUDGET) {
             return Err(Error::Usage(format!(
@@ -175,13 +185,25 @@ pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
                 "--max-evaluations: expected at least 1, got 0".into(),
             ));
         }
+        limits::count("--max-evaluations", max, limits::MAX_EVALUATIONS).map_err(usage)?;
         config.optimizer.max_evaluations = max;
     }
     if let Some(jobs) = args.jobs {
+        limits::count("--jobs", jobs, limits::MAX_JOBS).map_err(usage)?;
         config.optimizer.jobs = jobs;
     }
-    let out_dir = out_dir_of(args, &config);
     let data = parse_data(&args.data)?;
+    let out = out_dir_of(args, &config);
+    paths::refuse_overwrite(
+        &paths::outputs(&out, &config),
+        &paths::inputs(&args.config, &config, &data),
+    )?;
+    Ok((config, data, out))
+}
+
+/// Runs a calibration as the arguments say.
+pub fn calibrate(args: &CalibrateOptions) -> Result<Calibration> {
+    let (config, data, out_dir) = read_with_overrides(args)?;
     let objective = Objective::new(&config, &data)?;
     std::fs::create_dir_all(&out_dir).map_err(|e| Error::io(&out_dir, e))?;
     let names = config.parameter_names();

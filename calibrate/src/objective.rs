@@ -7,10 +7,13 @@ use std::path::PathBuf;
 
 use model_description::{BaseType, Causality};
 
-use super::config::{Config, TargetConfig, TargetKind, parameter_text};
+use super::config::{Config, ExperimentConfig, TargetConfig};
+use super::experiment::{Prepared, at_values, check_bounds, prepare, run_keeping, target_columns};
+pub use super::targets::target_value;
 use crate::{Error, Result};
-use cosim::algorithms::{RunOptions, RunResult, Simulation, Stop};
-use cosim::results::{InputTable, Results};
+use cosim::algorithms::{RunOptions, RunResult, Stop, num};
+use cosim::results::InputTable;
+use cosim::simulation::{Column, Observer};
 use fmi_import::read_model_description_from_fmu;
 use ssp::SystemFile;
 
@@ -32,6 +35,8 @@ struct Experiment {
     measured_span: (f64, f64),
     signals: Vec<Signal>,
     targets: Vec<TargetConfig>,
+    /// The columns the targets read (recorded alone; the signals are compared as the run goes).
+    target_columns: Vec<String>,
 }
 
 /// One signal of one experiment after a run: the grid points it compares and their residuals.
@@ -88,7 +93,7 @@ impl std::fmt::Debug for Objective {
     }
 }
 
-fn rms(values: impl Iterator<Item = f64>) -> f64 {
+pub(crate) fn rms(values: impl Iterator<Item = f64>) -> f64 {
     let (sum, count) = values.fold((0.0, 0usize), |(s, n), v| (s + v * v, n + 1));
     if count == 0 {
         f64::NAN
@@ -97,7 +102,7 @@ fn rms(values: impl Iterator<Item = f64>) -> f64 {
     }
 }
 
-fn in_window(window: Option<[f64; 2]>, time: f64) -> bool {
+pub(crate) fn in_window(window: Option<[f64; 2]>, time: f64) -> bool {
     window.is_none_or(|[from, to]| time >= from - 1e-12 && time <= to + 1e-12)
 }
 
@@ -114,106 +119,21 @@ fn listing(names: &[String]) -> String {
 impl Objective {
     /// Prepares the config's experiments; `data` replaces measured files by experiment name.
     pub fn new(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<Objective> {
-        for name in data.keys() {
-            if !config.experiments.iter().any(|e| &e.name == name) {
-                return Err(Error::Usage(format!(
-                    "--data {name}=...: no experiment `{name}` (experiments: {})",
-                    config
-                        .experiments
-                        .iter()
-                        .map(|e| e.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )));
-            }
-        }
+        check_data_names(config, data)?;
         let system_path = config.resolve(&config.system);
         let system = SystemFile::open_any(&system_path)?;
         check_fitted_parameters(config, &system)?;
         let names = config.parameter_names();
-        let mut experiments = Vec::new();
+        let mut prepared = Vec::new();
         for e in &config.experiments {
-            let key = format!("experiments `{}`", e.name);
-            let options = experiment_options(config, e, &key)?;
-            let measured_path = data
-                .get(&e.name)
-                .cloned()
-                .or_else(|| e.measured.as_ref().map(|p| config.resolve(p)));
-            let measured = measured_path
-                .as_ref()
-                .map(|p| Results::read_csv(p))
-                .transpose()?;
-            let measured_span = measured
-                .as_ref()
-                .map(|m| {
-                    let time = m.time();
-                    (
-                        time.first().copied().unwrap_or(0.0),
-                        time.last().copied().unwrap_or(0.0),
-                    )
-                })
-                .unwrap_or((0.0, 0.0));
-            // The recorded columns of this experiment's run (instantiated, not run).
-            let columns = Simulation::new(&system, options.clone())
-                .map_err(|error| Error::Usage(format!("{key}: {error}")))?
-                .column_names();
-            let mut signals = Vec::new();
-            for s in &e.signals {
-                if !columns.contains(&s.model) {
-                    return Err(Error::Usage(format!(
-                        "{key}: signal model = `{}` is not a recorded column of {} (columns: {})",
-                        s.model,
-                        system_path.display(),
-                        listing(&columns)
-                    )));
-                }
-                let table = measured.as_ref().expect("checked: signals need measured");
-                let path = measured_path.as_ref().expect("with the table");
-                let measured_name = s.measured_column();
-                let measured_column = table.column_index(measured_name).ok_or_else(|| {
-                    Error::Usage(format!(
-                        "{key}: measured file {} has no column `{measured_name}` (columns: {})",
-                        path.display(),
-                        listing(&table.names)
-                    ))
-                })?;
-                if table.len() < 2 {
-                    return Err(Error::Usage(format!(
-                        "{key}: measured file {} has {} rows, expected at least 2",
-                        path.display(),
-                        table.len()
-                    )));
-                }
-                signals.push(Signal {
-                    model: s.model.clone(),
-                    measured: measured_name.to_string(),
-                    measured_column,
-                    weight: s.weight,
-                    scale: s.scale,
-                    window: s.window,
-                });
-            }
-            for t in &e.targets {
-                for column in [&t.reference, &t.actual].into_iter().flatten() {
-                    if !columns.contains(column) {
-                        return Err(Error::Usage(format!(
-                            "{key}: target `{}`: `{column}` is not a recorded column (columns: {})",
-                            t.label(),
-                            listing(&columns)
-                        )));
-                    }
-                }
-            }
-            experiments.push(Experiment {
-                name: e.name.clone(),
-                options,
-                measured_path,
-                measured: measured.map(InputTable::from_results),
-                measured_span,
-                signals,
-                targets: e.targets.clone(),
-            });
+            prepared.push(prepare(config, e, data, &system, !e.signals.is_empty())?);
         }
+        let bounds: Vec<_> = prepared.iter().zip(&config.experiments).collect();
+        check_bounds(&bounds, names.len(), false)?;
+        let experiments = (config.experiments.iter())
+            .zip(prepared)
+            .map(|(e, ready)| experiment_of(e, ready, &system_path))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Objective {
             system,
             names,
@@ -250,15 +170,10 @@ impl Objective {
         Ok(flatten(&self.outcomes(values)?))
     }
 
+    /// One run of `experiment`, compared as it runs: the signals' residuals are taken at every
+    /// recorded step (no run is kept in memory), the targets' columns recorded alone.
     fn run_experiment(&self, experiment: &Experiment, values: &[f64]) -> Result<ExperimentOutcome> {
-        let mut options = experiment.options.clone();
-        options.progress = false;
-        options.parameters.extend(
-            self.names
-                .iter()
-                .zip(values)
-                .map(|(name, value)| (name.clone(), format!("{value:?}"))),
-        );
+        let options = at_values(&experiment.options, &self.names, values);
         let context = |error: Error| {
             let point = self
                 .names
@@ -272,29 +187,34 @@ impl Objective {
                 experiment.name
             ))
         };
-        let run = Simulation::new(&self.system, options)
-            .map_err(|error| context(error.into()))?
-            .run();
+        let mut comparison = Comparison::new(experiment);
+        let run = run_keeping(
+            &self.system,
+            options,
+            &experiment.target_columns,
+            Some(&mut comparison),
+        )
+        .map_err(|error| context(error.into()))?;
         match &run.stop {
             // A component that ends the run early gives signals shorter than the targets: the
             // comparison below names that.
             Stop::Finished | Stop::Ended { .. } => {}
             Stop::Discarded { last_good_time, .. } => {
                 return Err(context(Error::System(format!(
-                    "the run was discarded at t = {last_good_time}"
+                    "the run was discarded at t = {}",
+                    num(*last_good_time)
                 ))));
             }
             Stop::Failed { .. } => return Err(context(run.into_result().unwrap_err().into())),
             Stop::Interrupted { last_good_time } => {
                 return Err(context(Error::System(format!(
-                    "the run was interrupted at t = {last_good_time}"
+                    "the run was interrupted at t = {}",
+                    num(*last_good_time)
                 ))));
             }
         }
-        let mut signals = Vec::new();
-        for signal in &experiment.signals {
-            signals.push(signal_outcome(experiment, signal, &run.results)?);
-        }
+        let signals = comparison.finish()?;
+        check_finite(&experiment.name, &signals)?;
         let mut targets = Vec::new();
         for target in &experiment.targets {
             let value = target_value(target, &run).map_err(|what| {
@@ -304,6 +224,13 @@ impl Objective {
                     target.label()
                 ))
             })?;
+            if !value.is_finite() {
+                return Err(Error::System(format!(
+                    "experiment `{}`: target `{}`: the run gives {value}, not a finite value",
+                    experiment.name,
+                    target.label()
+                )));
+            }
             targets.push(TargetOutcome {
                 label: target.label(),
                 value,
@@ -320,6 +247,207 @@ impl Objective {
     }
 }
 
+/// Every residual finite (finding 17: a NaN or overflowing model value made the cost NaN or inf
+/// without a word): the first that is not is named with its time and values.
+fn check_finite(experiment: &str, signals: &[SignalOutcome]) -> Result<()> {
+    for signal in signals {
+        if let Some(k) = signal.residuals.iter().position(|r| !r.is_finite()) {
+            return Err(Error::System(format!(
+                "experiment `{experiment}`: signal `{}` at t = {}: model {} against measured {} gives the residual {}, not a finite number",
+                signal.label,
+                num(signal.time[k]),
+                num(signal.model[k]),
+                num(signal.measured[k]),
+                num(signal.residuals[k])
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn check_data_names(config: &Config, data: &BTreeMap<String, PathBuf>) -> Result<()> {
+    for name in data.keys() {
+        if !config.experiments.iter().any(|e| &e.name == name) {
+            return Err(Error::Usage(format!(
+                "--data {name}=...: no experiment `{name}` (experiments: {})",
+                config.experiment_list()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The experiment of the fit from its config and its prepared run: signals and targets checked
+/// against the recorded and measured columns.
+fn experiment_of(
+    e: &ExperimentConfig,
+    ready: Prepared,
+    system_path: &std::path::Path,
+) -> Result<Experiment> {
+    let key = &ready.key;
+    let columns = &ready.columns;
+    let mut signals = Vec::new();
+    for s in &e.signals {
+        if !columns.contains(&s.model) {
+            return Err(Error::Usage(format!(
+                "{key}: signal model = `{}` is not a recorded column of {} (columns: {})",
+                s.model,
+                system_path.display(),
+                listing(columns)
+            )));
+        }
+        let table = ready
+            .measured
+            .as_ref()
+            .expect("checked: signals need measured");
+        let path = ready.measured_path.as_ref().expect("with the table");
+        let measured_name = s.measured_column();
+        let measured_column = table.column_index(measured_name).ok_or_else(|| {
+            Error::Usage(format!(
+                "{key}: measured file {} has no column `{measured_name}` (columns: {})",
+                path.display(),
+                listing(&table.names)
+            ))
+        })?;
+        if table.len() < 2 {
+            return Err(Error::Usage(format!(
+                "{key}: measured file {} has {} rows, expected at least 2",
+                path.display(),
+                table.len()
+            )));
+        }
+        signals.push(Signal {
+            model: s.model.clone(),
+            measured: measured_name.to_string(),
+            measured_column,
+            weight: s.weight,
+            scale: s.scale,
+            window: s.window,
+        });
+    }
+    for t in &e.targets {
+        for column in [&t.reference, &t.actual].into_iter().flatten() {
+            if !columns.contains(column) {
+                return Err(Error::Usage(format!(
+                    "{key}: target `{}`: `{column}` is not a recorded column (columns: {})",
+                    t.label(),
+                    listing(columns)
+                )));
+            }
+        }
+    }
+    Ok(Experiment {
+        name: e.name.clone(),
+        measured_span: ready.measured_span().unwrap_or((0.0, 0.0)),
+        options: ready.options,
+        measured_path: ready.measured_path,
+        measured: ready.measured.map(InputTable::from_results),
+        signals,
+        targets: e.targets.clone(),
+        target_columns: target_columns(e),
+    })
+}
+
+/// The signals of one run compared as the rows come (an [`Observer`]): per signal the grid points
+/// in its window and the measured span, the model's and the measured value and the residual.
+struct Comparison<'e> {
+    experiment: &'e Experiment,
+    /// The record column of each signal's model.
+    columns: Vec<usize>,
+    outcomes: Vec<SignalOutcome>,
+}
+
+impl<'e> Comparison<'e> {
+    fn new(experiment: &'e Experiment) -> Comparison<'e> {
+        let outcomes = experiment
+            .signals
+            .iter()
+            .map(|signal| SignalOutcome {
+                label: if signal.model == signal.measured {
+                    signal.model.clone()
+                } else {
+                    format!("{} vs measured {}", signal.model, signal.measured)
+                },
+                time: Vec::new(),
+                model: Vec::new(),
+                measured: Vec::new(),
+                residuals: Vec::new(),
+            })
+            .collect();
+        Comparison {
+            experiment,
+            columns: Vec::new(),
+            outcomes,
+        }
+    }
+
+    /// The outcomes, each with at least one point.
+    fn finish(self) -> Result<Vec<SignalOutcome>> {
+        let (first, last) = self.experiment.measured_span;
+        for (signal, outcome) in self.experiment.signals.iter().zip(&self.outcomes) {
+            if outcome.time.is_empty() {
+                return Err(Error::Usage(format!(
+                    "experiment `{}`: signal `{}`: no point of the communication grid lies in the window {:?} and the measured time span [{}, {}]",
+                    self.experiment.name,
+                    signal.model,
+                    signal.window,
+                    num(first),
+                    num(last)
+                )));
+            }
+        }
+        Ok(self.outcomes)
+    }
+}
+
+impl Observer for Comparison<'_> {
+    fn start(&mut self, columns: &[Column]) -> cosim::Result<()> {
+        self.columns = self
+            .experiment
+            .signals
+            .iter()
+            .map(|signal| {
+                columns
+                    .iter()
+                    .position(|c| c.name == signal.model)
+                    .ok_or_else(|| {
+                        cosim::Error::Usage(format!("no column `{}` in the run", signal.model))
+                    })
+            })
+            .collect::<cosim::Result<_>>()?;
+        Ok(())
+    }
+
+    fn record(&mut self, time: f64, values: &[f64]) -> cosim::Result<()> {
+        let (first, last) = self.experiment.measured_span;
+        if time < first - 1e-12 || time > last + 1e-12 {
+            return Ok(());
+        }
+        let table = self.experiment.measured.as_ref();
+        for ((signal, outcome), &column) in self
+            .experiment
+            .signals
+            .iter()
+            .zip(&mut self.outcomes)
+            .zip(&self.columns)
+        {
+            if !in_window(signal.window, time) {
+                continue;
+            }
+            let Some(table) = table else { continue };
+            let measured = table.value(signal.measured_column, time, true);
+            let model = values[column];
+            outcome.time.push(time);
+            outcome.model.push(model);
+            outcome.measured.push(measured);
+            outcome
+                .residuals
+                .push(signal.weight * (model - measured) / signal.scale);
+        }
+        Ok(())
+    }
+}
+
 /// The residual vector of a set of outcomes: every signal's residuals, then every target's
 /// (value - target) / tolerance.
 pub fn flatten(outcomes: &[ExperimentOutcome]) -> Vec<f64> {
@@ -333,162 +461,6 @@ pub fn flatten(outcomes: &[ExperimentOutcome]) -> Vec<f64> {
         }
     }
     residuals
-}
-
-fn signal_outcome(
-    experiment: &Experiment,
-    signal: &Signal,
-    results: &Results,
-) -> Result<SignalOutcome> {
-    let table = experiment.measured.as_ref().expect("checked");
-    let column = results
-        .column_index(&signal.model)
-        .ok_or_else(|| Error::System(format!("no column `{}`", signal.model)))?
-        + 1;
-    let (first, last) = experiment.measured_span;
-    let mut outcome = SignalOutcome {
-        label: if signal.model == signal.measured {
-            signal.model.clone()
-        } else {
-            format!("{} vs measured {}", signal.model, signal.measured)
-        },
-        time: Vec::new(),
-        model: Vec::new(),
-        measured: Vec::new(),
-        residuals: Vec::new(),
-    };
-    for index in 0..results.len() {
-        let row = results.row(index);
-        let time = row[0];
-        if !in_window(signal.window, time) || time < first - 1e-12 || time > last + 1e-12 {
-            continue;
-        }
-        let measured = table.value(signal.measured_column, time, true);
-        outcome.time.push(time);
-        outcome.model.push(row[column]);
-        outcome.measured.push(measured);
-        outcome
-            .residuals
-            .push(signal.weight * (row[column] - measured) / signal.scale);
-    }
-    if outcome.time.is_empty() {
-        return Err(Error::Usage(format!(
-            "experiment `{}`: signal `{}`: no point of the communication grid lies in the window {:?} and the measured time span [{first}, {last}]",
-            experiment.name, signal.model, signal.window
-        )));
-    }
-    Ok(outcome)
-}
-
-fn windowed(results: &Results, name: &str, window: Option<[f64; 2]>) -> (Vec<f64>, Vec<f64>) {
-    let column = results.column_index(name).map(|c| c + 1);
-    let mut time = Vec::new();
-    let mut values = Vec::new();
-    if let Some(column) = column {
-        for index in 0..results.len() {
-            let row = results.row(index);
-            if in_window(window, row[0]) {
-                time.push(row[0]);
-                values.push(row[column]);
-            }
-        }
-    }
-    (time, values)
-}
-
-/// The value a scalar target computes from a run.
-pub fn target_value(target: &TargetConfig, run: &RunResult) -> std::result::Result<f64, String> {
-    let ilc_trials = || {
-        run.ilc
-            .as_ref()
-            .filter(|s| !s.trials.is_empty())
-            .ok_or_else(|| {
-                "the run has no ILC controller output (`trial`, `rmse[i]`) or finished no trial"
-                    .to_string()
-            })
-    };
-    let axis_of = |values: &[f64]| -> std::result::Result<f64, String> {
-        let axis = target.axis.unwrap_or(1);
-        values.get(axis - 1).copied().ok_or_else(|| {
-            format!(
-                "axis = {axis}, but the controller reports {} axes",
-                values.len()
-            )
-        })
-    };
-    match target.kind {
-        TargetKind::IlcRmse => {
-            let summary = ilc_trials()?;
-            let trial = target.trial.unwrap_or(1);
-            let (_, values) = summary
-                .trials
-                .iter()
-                .find(|(n, _)| *n == trial)
-                .ok_or_else(|| {
-                    format!(
-                        "trial = {trial}, but the run finished trials {}..={}",
-                        summary.trials[0].0,
-                        summary.trials[summary.trials.len() - 1].0
-                    )
-                })?;
-            axis_of(values)
-        }
-        TargetKind::IlcMinRmse | TargetKind::IlcBestTrial => {
-            let summary = ilc_trials()?;
-            let mut best = (0, f64::INFINITY);
-            for (trial, values) in &summary.trials {
-                let value = axis_of(values)?;
-                if value < best.1 {
-                    best = (*trial, value);
-                }
-            }
-            Ok(if target.kind == TargetKind::IlcMinRmse {
-                best.1
-            } else {
-                f64::from(best.0)
-            })
-        }
-        TargetKind::Rmse | TargetKind::MaxError => {
-            let reference = target.reference.as_deref().unwrap_or("");
-            let actual = target.actual.as_deref().unwrap_or("");
-            let (_, r) = windowed(&run.results, reference, target.window);
-            let (_, a) = windowed(&run.results, actual, target.window);
-            if r.is_empty() {
-                return Err(format!("no rows in the window {:?}", target.window));
-            }
-            let errors = r.iter().zip(&a).map(|(r, a)| r - a);
-            Ok(target.factor
-                * if target.kind == TargetKind::Rmse {
-                    rms(errors)
-                } else {
-                    errors.map(f64::abs).fold(0.0, f64::max)
-                })
-        }
-        TargetKind::RiseTime => {
-            let actual = target.actual.as_deref().unwrap_or("");
-            let (time, values) = windowed(&run.results, actual, target.window);
-            if values.len() < 2 {
-                return Err(format!(
-                    "fewer than 2 rows in the window {:?}",
-                    target.window
-                ));
-            }
-            let (first, last) = (values[0], values[values.len() - 1]);
-            let threshold = first + target.fraction.unwrap_or(0.9) * (last - first);
-            let rising = last >= first;
-            time.iter()
-                .zip(&values)
-                .find(|(_, v)| {
-                    if rising {
-                        **v >= threshold
-                    } else {
-                        **v <= threshold
-                    }
-                })
-                .map(|(t, _)| t - time[0])
-                .ok_or_else(|| "the signal never reaches the threshold".to_string())
-        }
-    }
 }
 
 /// Every fitted parameter must be a Real parameter of a component of the system.
@@ -538,14 +510,11 @@ fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
                 parameter.name
             );
         }
-        if scalar.value.base_type() != BaseType::Real
-            || !matches!(
-                scalar.causality,
-                Causality::Parameter | Causality::Input | Causality::Local
-            )
-        {
+        // Finding 4: an input (`valve[1].u`) or an output is not a parameter: a fit would set it
+        // once and the run would overwrite it (an input from its connection or table).
+        if scalar.value.base_type() != BaseType::Real || scalar.causality != Causality::Parameter {
             return Err(Error::Usage(format!(
-                "{key}: `{}`: expected a Real parameter, the variable is a {:?} {:?}",
+                "{key}: `{}`: expected a Real parameter (causality parameter), the variable is a {:?} of causality {:?}",
                 parameter.name,
                 scalar.value.base_type(),
                 scalar.causality
@@ -553,115 +522,4 @@ fn check_fitted_parameters(config: &Config, system: &SystemFile) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// The run options of one configured experiment (its inputs, parameters, grid and algorithm), shared
-/// by the fit and by `--check`; `key` names the experiment in messages.
-pub(crate) fn experiment_options(
-    config: &Config,
-    e: &super::config::ExperimentConfig,
-    key: &str,
-) -> Result<RunOptions> {
-    let inputs = (e.input.as_ref())
-        .map(|p| InputTable::read(&config.resolve(p)))
-        .transpose()?;
-    let mut parameters = Vec::new();
-    for (name, value) in &e.parameters {
-        let text = parameter_text(value).map_err(|what| {
-            Error::Usage(format!(
-                "calibration config: {key}.parameters.{name}: {what}"
-            ))
-        })?;
-        parameters.push((name.clone(), text));
-    }
-    Ok(RunOptions {
-        start_time: e.start_time,
-        stop_time: e.stop_time,
-        step_size: e.step,
-        decimation: 1,
-        inputs,
-        parameters,
-        algorithm: e.algorithm.map(|a| a.algorithm()).unwrap_or_default(),
-        ..RunOptions::default()
-    })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use cosim::algorithms::IlcSummary;
-    use std::time::Duration;
-
-    fn run_with(names: &[&str], rows: &[&[f64]], trials: Vec<(i32, Vec<f64>)>) -> RunResult {
-        let mut results = Results::new(names.iter().map(|n| n.to_string()).collect());
-        for row in rows {
-            results.push_row(row[0], &row[1..]);
-        }
-        RunResult {
-            results,
-            stop: Stop::Finished,
-            steps: rows.len() as u64,
-            ilc: Some(IlcSummary {
-                component: "c".into(),
-                axes: vec!["rmse[1]".into(), "rmse[2]".into()],
-                trials,
-                unit: "deg".into(),
-                scale: 1.0,
-            }),
-            wall_time: Duration::ZERO,
-        }
-    }
-
-    fn target(kind: TargetKind) -> TargetConfig {
-        TargetConfig {
-            name: None,
-            kind,
-            target: 0.0,
-            tolerance: 1.0,
-            axis: Some(2),
-            trial: Some(2),
-            reference: Some("r".into()),
-            actual: Some("a".into()),
-            window: None,
-            factor: 1.0,
-            fraction: None,
-        }
-    }
-
-    #[test]
-    fn scalar_targets_on_a_hand_checkable_run() {
-        // r - a = 0, 3, -4, 0 at t = 0..3: RMSE sqrt(25/4) = 2.5, max error 4.
-        let run = run_with(
-            &["r", "a"],
-            &[
-                &[0.0, 1.0, 1.0],
-                &[1.0, 4.0, 1.0],
-                &[2.0, 0.0, 4.0],
-                &[3.0, 2.0, 2.0],
-            ],
-            vec![
-                (1, vec![9.0, 3.0]),
-                (2, vec![8.0, 1.5]),
-                (3, vec![7.0, 2.0]),
-            ],
-        );
-        let value = |t: TargetConfig| target_value(&t, &run).unwrap();
-        assert_eq!(value(target(TargetKind::Rmse)), 2.5);
-        assert_eq!(value(target(TargetKind::MaxError)), 4.0);
-        let mut windowed = target(TargetKind::MaxError);
-        windowed.window = Some([0.5, 1.5]);
-        assert_eq!(value(windowed), 3.0);
-        assert_eq!(value(target(TargetKind::IlcRmse)), 1.5);
-        assert_eq!(value(target(TargetKind::IlcMinRmse)), 1.5);
-        assert_eq!(value(target(TargetKind::IlcBestTrial)), 2.0);
-        // `a` goes 1 -> 2 over the run; 90 % (1.9) is first reached at t = 2 (a = 4).
-        assert_eq!(value(target(TargetKind::RiseTime)), 2.0);
-        let mut missing = target(TargetKind::IlcRmse);
-        missing.trial = Some(7);
-        let error = target_value(&missing, &run).unwrap_err();
-        assert!(
-            error.contains("trial = 7") && error.contains("1..=3"),
-            "{error}"
-        );
-    }
 }
