@@ -60,9 +60,11 @@ pub enum Fmi2Call {
     Fmi3Terminate,
     Fmi3Get,
     Fmi3Set,
+    Fmi3Reset,
+    Fmi3State,
 }
 
-const CALLS: [Fmi2Call; 40] = [
+const CALLS: [Fmi2Call; 42] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -103,6 +105,8 @@ const CALLS: [Fmi2Call; 40] = [
     Fmi2Call::Fmi3Terminate,
     Fmi2Call::Fmi3Get,
     Fmi2Call::Fmi3Set,
+    Fmi2Call::Fmi3Reset,
+    Fmi2Call::Fmi3State,
 ];
 
 impl Fmi2Call {
@@ -149,6 +153,8 @@ impl Fmi2Call {
             Fmi2Call::Fmi3Terminate => "fmi3Terminate",
             Fmi2Call::Fmi3Get => "fmi3Get*",
             Fmi2Call::Fmi3Set => "fmi3Set*",
+            Fmi2Call::Fmi3Reset => "fmi3Reset",
+            Fmi2Call::Fmi3State => "fmi3*FMUState",
         }
     }
 }

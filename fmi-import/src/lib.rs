@@ -3,6 +3,7 @@
 
 pub mod archive;
 mod call;
+pub mod component;
 pub mod error;
 pub mod fmi3;
 mod instance;
@@ -21,8 +22,9 @@ use model_description::{
 
 pub use archive::{ExtractLimits, TempFolder, remove_temp_root, set_temp_root, temp_root};
 pub use call::{Fmi2Call, set_call_timeout};
+pub use component::{Access, AnyFmu, Component};
 pub use error::{Error, Result, Status};
-pub use fmi3::{Fmu3, Instance3};
+pub use fmi3::{Element, Fmu3, Fmu3State, Instance3};
 pub use instance::{FmuState, Instance};
 pub use logging::warning_count;
 pub use me::{EventInfo, Mode};
@@ -261,10 +263,30 @@ fn read_description_text(archive_path: &Path, folder: &Path) -> Result<String> {
 }
 
 /// Reads the model description of an `.fmu` without loading its library (validated, see
-/// [`read_model_description`]).
+/// [`read_model_description`]). An FMI 3.0 FMU gives its scalar view ([`fmi3::view`]), validated
+/// by FMI 3.0's rules.
 pub fn read_model_description_from_fmu(path: &Path) -> Result<ModelDescription> {
     let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
-    read_model_description(path, dir.path())
+    match read_description_unchecked(path, dir.path())? {
+        Description::Fmi3(description) => {
+            checked(path, &description.validation(Some(Interface::CoSimulation)))?;
+            fmi3_view(path, &description)
+        }
+        Description::Fmi2(_) => read_model_description(path, dir.path()),
+    }
+}
+
+/// The scalar view of an FMI 3.0 description, or the error naming the FMU.
+fn fmi3_view(
+    path: &Path,
+    description: &model_description::fmi3_import::Fmi3Description,
+) -> Result<ModelDescription> {
+    fmi3::view::scalar_view(description)
+        .map(|(view, _)| view)
+        .map_err(|reason| Error::ModelDescription {
+            path: path.to_path_buf(),
+            reason,
+        })
 }
 
 /// [`read_model_description_from_fmu`] without the validation (for `pamsim validate`, which lists
@@ -274,9 +296,9 @@ pub fn read_model_description_from_fmu_unchecked(path: &Path) -> Result<ModelDes
     read_model_description_unchecked(path, dir.path())
 }
 
-/// Reads `modelDescription.xml` straight from the `.fmu` archive at `path` (nothing extracted), at
-/// most [`model_description::MAX_MODEL_DESCRIPTION_BYTES`]; not validated.
-pub fn read_model_description_from_archive(path: &Path) -> Result<ModelDescription> {
+/// The text of `modelDescription.xml` read straight from the `.fmu` archive at `path` (nothing
+/// extracted), at most [`model_description::MAX_MODEL_DESCRIPTION_BYTES`].
+pub(crate) fn archive_description_text(path: &Path) -> Result<String> {
     use std::io::Read;
     let refuse = |reason: String| Error::ModelDescription {
         path: path.to_path_buf(),
@@ -299,7 +321,22 @@ pub fn read_model_description_from_archive(path: &Path) -> Result<ModelDescripti
     if xml.len() as u64 > limit {
         return Err(refuse(format!("more than the limit of {limit} bytes")));
     }
-    ModelDescription::from_xml(&xml).map_err(|e| refuse(e.to_string()))
+    Ok(xml)
+}
+
+/// Reads `modelDescription.xml` straight from the `.fmu` archive at `path` (nothing extracted), at
+/// most [`model_description::MAX_MODEL_DESCRIPTION_BYTES`]; not validated. An FMI 3.0
+/// description gives its scalar view ([`fmi3::view`]).
+pub fn read_model_description_from_archive(path: &Path) -> Result<ModelDescription> {
+    let xml = archive_description_text(path)?;
+    let refuse = |reason: String| Error::ModelDescription {
+        path: path.to_path_buf(),
+        reason,
+    };
+    match model_description::read(&xml).map_err(|e| refuse(e.to_string()))? {
+        Description::Fmi3(description) => fmi3_view(path, &description),
+        Description::Fmi2(description) => Ok(*description),
+    }
 }
 
 /// The same error naming `shown_as` where it named `path`.

@@ -13,7 +13,7 @@ use std::fmt;
 
 use model_description::{Causality, ModelDescription};
 
-use fmi_import::Fmu;
+use fmi_import::AnyFmu;
 use ssp::System;
 
 /// A true algebraic loop: ports `component.variable` in cycle order, from an output back to it.
@@ -68,7 +68,7 @@ struct PortGraph {
 }
 
 impl PortGraph {
-    fn new(system: &System, fmus: &[Fmu]) -> PortGraph {
+    fn new(system: &System, fmus: &[AnyFmu]) -> PortGraph {
         let mut graph = PortGraph {
             names: Vec::new(),
             component: Vec::new(),
@@ -162,7 +162,7 @@ impl PortGraph {
 /// The true algebraic loops of the system (through declared dependencies only), one cycle per
 /// call: `None` when there is none. Cycles that need an undeclared dependency (an output without
 /// `dependencies`) are not reported.
-pub fn algebraic_loop(system: &System, fmus: &[Fmu]) -> Option<AlgebraicLoop> {
+pub fn algebraic_loop(system: &System, fmus: &[AnyFmu]) -> Option<AlgebraicLoop> {
     let graph = PortGraph::new(system, fmus);
     let cycle = graph.find_cycle(|declared| declared)?;
     // Start the cycle at an output (the start of a connection) for a readable message.
@@ -185,7 +185,7 @@ pub fn algebraic_loop(system: &System, fmus: &[Fmu]) -> Option<AlgebraicLoop> {
 /// ModelStructure `dependencies`; stepping it first uses its older inputs, but nothing it passes
 /// on depends on them. Failing that (a true algebraic loop, or undeclared dependencies), the
 /// first unplaced component.
-pub fn gauss_seidel_order(system: &System, fmus: &[Fmu]) -> Vec<usize> {
+pub fn gauss_seidel_order(system: &System, fmus: &[AnyFmu]) -> Vec<usize> {
     let n = system.components.len();
     let index_of = |name: &str| system.components.iter().position(|c| c.name == name);
     // producers[i]: (producer, connector of i it feeds).

@@ -29,7 +29,7 @@ mod grid;
 
 use crate::Result;
 use crate::simulation::{Carried, Network};
-use fmi_import::Fmu;
+use fmi_import::AnyFmu;
 use ssp::System;
 
 pub use graph::{AlgebraicLoop, algebraic_loop, gauss_seidel_order};
@@ -44,7 +44,7 @@ pub trait Algorithm: Send + Sync + std::fmt::Debug {
     fn name(&self) -> &'static str;
 
     /// The order in which the components are stepped (indices into the system's components).
-    fn order(&self, system: &System, fmus: &[Fmu]) -> Vec<usize>;
+    fn order(&self, system: &System, fmus: &[AnyFmu]) -> Vec<usize>;
 
     /// Initialises every component. Afterwards the network's outputs are the first row and its
     /// connections carry what goes into the first step.
@@ -63,7 +63,7 @@ impl Algorithm for Jacobi {
         "jacobi"
     }
 
-    fn order(&self, system: &System, _fmus: &[Fmu]) -> Vec<usize> {
+    fn order(&self, system: &System, _fmus: &[AnyFmu]) -> Vec<usize> {
         (0..system.components.len()).collect()
     }
 
@@ -100,7 +100,7 @@ impl Algorithm for GaussSeidel {
         "gauss-seidel"
     }
 
-    fn order(&self, system: &System, fmus: &[Fmu]) -> Vec<usize> {
+    fn order(&self, system: &System, fmus: &[AnyFmu]) -> Vec<usize> {
         gauss_seidel_order(system, fmus)
     }
 

@@ -17,26 +17,27 @@
 //! # Ok::<(), cosim::Error>(())
 //! ```
 
+mod build;
 pub mod interrupt;
 mod network;
 mod observers;
+mod outcome;
 
 use std::path::Path;
-use std::time::{Duration, Instant};
-
-use model_description::{BaseType, Causality, VariableType};
+use std::time::Instant;
 
 use crate::algorithms::{Algorithm, AlgorithmKind, Grid};
-use crate::results::{InputTable, Results};
+use crate::results::InputTable;
 use crate::{Error, Result};
-use fmi_import::{Fmu, Value};
-use ssp::{SspType, System, SystemFile};
+use fmi_import::AnyFmu;
+use ssp::{System, SystemFile};
 
+use network::Source;
 pub use network::{Carried, Network};
-use network::{Node, Source, TypedPorts};
 pub use observers::{
     Column, IlcObserver, IlcSummary, MemoryRecorder, Observer, ProgressObserver, Row,
 };
+pub use outcome::{Outcome, RunResult, Stop};
 
 /// What to run. `None` fields fall back to the system's DefaultExperiment, then to FMPy's defaults.
 #[derive(Debug, Clone, Default)]
@@ -67,128 +68,6 @@ pub struct RunOptions {
     pub progress: bool,
 }
 
-/// Why a run ended.
-#[derive(Debug)]
-pub enum Stop {
-    Finished,
-    /// A component ended the simulation itself (FMI 2.0: fmi2Discard with fmi2Terminated; FMI
-    /// 3.0: terminateSimulation) at `time`: the step was recorded, every component terminated.
-    /// A normal end, like [`Stop::Finished`].
-    Ended {
-        component: String,
-        time: f64,
-    },
-    /// A component returned fmi2Discard: stopped cleanly; `last_good_time` is the time of the last row.
-    Discarded {
-        component: String,
-        last_good_time: f64,
-        message: Option<String>,
-    },
-    /// A component returned fmi2Error or worse (or another error occurred during the run).
-    Failed {
-        last_good_time: f64,
-        error: Error,
-    },
-    /// A signal (Ctrl-C, SIGTERM) asked the run to stop; `last_good_time` is the time of the last row.
-    Interrupted {
-        last_good_time: f64,
-    },
-}
-
-impl Stop {
-    /// One line for people: `finished`, `discarded by C at t = ...`, `failed at t = ...: ...`.
-    pub fn describe(&self) -> String {
-        match self {
-            Stop::Finished => "finished".into(),
-            Stop::Ended { component, time } => {
-                format!("ended by {component} at t = {time} (the FMU ended the simulation)")
-            }
-            Stop::Discarded {
-                component,
-                last_good_time,
-                message,
-            } => format!(
-                "discarded by {component} at t = {}{}",
-                crate::algorithms::num(*last_good_time),
-                message
-                    .as_ref()
-                    .map(|m| format!(": {m}"))
-                    .unwrap_or_default()
-            ),
-            Stop::Failed {
-                last_good_time,
-                error,
-            } => format!(
-                "failed at t = {}: {error}",
-                crate::algorithms::num(*last_good_time)
-            ),
-            Stop::Interrupted { last_good_time } => {
-                format!(
-                    "interrupted at t = {}",
-                    crate::algorithms::num(*last_good_time)
-                )
-            }
-        }
-    }
-
-    /// Finished, or ended by a component: the run went as it should.
-    pub fn is_normal(&self) -> bool {
-        matches!(self, Stop::Finished | Stop::Ended { .. })
-    }
-
-    fn from_error(error: Error, last_good_time: f64) -> Stop {
-        match error {
-            Error::Import(fmi_import::Error::Terminated { instance, time }) => Stop::Ended {
-                component: instance,
-                time,
-            },
-            Error::Import(fmi_import::Error::Discard {
-                instance, message, ..
-            }) => Stop::Discarded {
-                component: instance,
-                last_good_time,
-                message,
-            },
-            Error::Interrupted => Stop::Interrupted { last_good_time },
-            error => Stop::Failed {
-                last_good_time,
-                error,
-            },
-        }
-    }
-}
-
-/// How a run went, without its results (those are with the observers).
-#[derive(Debug)]
-pub struct Outcome {
-    pub stop: Stop,
-    pub steps: u64,
-    /// The time of the last good values (the last row).
-    pub end_time: f64,
-    pub wall_time: Duration,
-}
-
-/// A run with its results in memory ([`Simulation::run`], [`run_system`]).
-#[derive(Debug)]
-pub struct RunResult {
-    pub results: Results,
-    pub stop: Stop,
-    pub steps: u64,
-    pub ilc: Option<IlcSummary>,
-    pub wall_time: Duration,
-}
-
-impl RunResult {
-    /// `Err` for a failed or interrupted run, `Ok` for finished and discarded runs.
-    pub fn into_result(self) -> Result<RunResult> {
-        match self.stop {
-            Stop::Failed { error, .. } => Err(error),
-            Stop::Interrupted { .. } => Err(Error::Interrupted),
-            _ => Ok(self),
-        }
-    }
-}
-
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Phase {
     Instantiated,
@@ -215,7 +94,7 @@ pub struct Simulation {
     started: bool,
     last_recorded: Option<u64>,
     row: Vec<f64>,
-    _fmus: Vec<Fmu>,
+    _fmus: Vec<AnyFmu>,
 }
 
 impl std::fmt::Debug for Simulation {
@@ -229,319 +108,28 @@ impl std::fmt::Debug for Simulation {
     }
 }
 
-/// Whether an SSV value of `value_type` may set a variable of `base_type` (SSP 1.0: Real for Real,
-/// Integer or Enumeration for Integer and Enumeration variables, Boolean, String; issue 20 finding 2:
-/// an Integer or String for a Real was applied as something arbitrary).
-fn types_agree(base_type: BaseType, value_type: SspType) -> bool {
-    matches!(
-        (base_type, value_type),
-        (BaseType::Real, SspType::Real)
-            | (BaseType::Integer, SspType::Integer | SspType::Enumeration)
-            | (BaseType::Boolean, SspType::Boolean)
-            | (BaseType::String, SspType::String)
-    )
-}
-
-/// The value reference and value of a parameter, its SSV type checked against the variable's and
-/// its SSV unit converted to the variable's unit (issue 20 finding 3).
-fn parameter_value(
-    fmu: &Fmu,
-    component: &str,
-    variable: &str,
-    typed: Option<(SspType, Option<&model_description::Unit>)>,
-    text: &str,
-) -> Result<(u32, Value)> {
-    let full = format!("{component}.{variable}");
-    let scalar = fmu.variable(variable).ok_or_else(|| {
-        Error::System(format!(
-            "parameter `{full}`: `{component}` has no variable `{variable}`"
-        ))
-    })?;
-    let base_type = scalar.value.base_type();
-    if let Some((value_type, _)) = typed
-        && !types_agree(base_type, value_type)
-    {
-        return Err(Error::System(format!(
-            "parameter `{full}`: an SSV {} value `{text}` for a {base_type:?} variable",
-            value_type.as_str()
-        )));
-    }
-    let mut value = Value::parse(base_type, text)
-        .map_err(|e| Error::System(format!("parameter `{full}`: {e}")))?;
-    if let (Some((_, Some(unit))), Value::Real(v)) = (typed, &mut value) {
-        let to_name = unit_of(&scalar.value);
-        let to = to_name.as_deref().and_then(|name| {
-            fmu.description()
-                .unit_definitions
-                .iter()
-                .find(|u| u.name == name)
-        });
-        *v = ssp::convert_unit(*v, unit, to_name.as_deref(), to).map_err(|reason| {
-            Error::System(format!(
-                "parameter `{full}` = {text} {}: {reason}",
-                unit.name
-            ))
-        })?;
-    }
-    Ok((scalar.value_reference, value))
-}
-
-/// `mode` where the FMU offers it, else the interface it has.
-fn interface_for(fmu: &Fmu, mode: fmi_import::Mode) -> fmi_import::Mode {
-    use fmi_import::Mode;
-    if fmu.supports(mode) {
-        mode
-    } else if fmu.supports(Mode::CoSimulation) {
-        Mode::CoSimulation
-    } else {
-        Mode::ModelExchange
-    }
-}
-
-/// Every column of an input table must name an input that no connection feeds, once (issue 20,
-/// finding 1: a typo, another component's variable or a parameter was ignored and the run went on
-/// with the input's start value).
-fn check_input_columns(system: &System, fmus: &[Fmu], table: &InputTable) -> Result<()> {
-    let mut seen = std::collections::HashSet::new();
-    for (index, name) in table.names().iter().enumerate() {
-        let column = index + 2;
-        let bad = |reason: String| {
-            Error::Usage(format!(
-                "{}: column {column} `{name}`: {reason}",
-                table.path().display()
-            ))
-        };
-        if !seen.insert(name.as_str()) {
-            return Err(bad("appears twice".into()));
-        }
-        let Some((component, variable)) = name.split_once('.') else {
-            return Err(bad("is not `component.variable`".into()));
-        };
-        let Some(position) = system.components.iter().position(|c| c.name == component) else {
-            let names: Vec<&str> = system.components.iter().map(|c| c.name.as_str()).collect();
-            return Err(bad(format!(
-                "no component `{component}` (components: {})",
-                names.join(", ")
-            )));
-        };
-        let Some(scalar) = fmus[position].variable(variable) else {
-            return Err(bad(format!("`{component}` has no variable `{variable}`")));
-        };
-        if scalar.causality != Causality::Input {
-            return Err(bad(format!(
-                "`{variable}` is not an input (causality {:?})",
-                scalar.causality
-            )));
-        }
-        if system
-            .connections
-            .iter()
-            .any(|c| c.end_element.as_deref() == Some(component) && c.end_connector == variable)
-        {
-            return Err(bad(
-                "the input is connected; a connection and a table cannot both feed it".into(),
-            ));
-        }
-        if scalar.value.base_type() == BaseType::String {
-            return Err(bad("String inputs cannot be read from a table".into()));
-        }
-    }
-    Ok(())
-}
-
-fn unit_of(value: &VariableType) -> Option<String> {
-    match value {
-        VariableType::Real(real) => real.unit.clone(),
-        _ => None,
-    }
-}
-
 impl Simulation {
-    /// Opens every component's FMU, instantiates it and resolves connections, inputs and parameters.
+    /// Opens every component's FMU (FMI 2.0 or 3.0), instantiates it and resolves connections,
+    /// inputs and parameters.
     pub fn new(file: &SystemFile, options: RunOptions) -> Result<Simulation> {
         let system: &System = &file.system;
-        let start = options
-            .start_time
-            .or(system.experiment.start_time)
-            .unwrap_or(0.0);
-        let stop = options
-            .stop_time
-            .or(system.experiment.stop_time)
-            .unwrap_or(1.0);
-        let step = options
-            .step_size
-            .or(system.experiment.step_size)
-            .unwrap_or(stop * 1e-2);
-        let grid = Grid::new(start, stop, step)?;
-        let set_names = options.parameter_set.iter().map(|p| &p.name);
-        for name in options
-            .parameters
-            .iter()
-            .map(|(name, _)| name)
-            .chain(set_names)
-        {
-            let (target, _) = name.split_once('.').ok_or_else(|| {
-                Error::Usage(format!("parameter `{name}` must be component.variable"))
-            })?;
-            if system.component(target).is_none() {
-                // Name the components: a bare FMU's is its model identifier (`pam_arm_plant`), not the
-                // `plant` of the systems' parameter sets.
-                let names: Vec<&str> = system.components.iter().map(|c| c.name.as_str()).collect();
-                return Err(Error::Usage(format!(
-                    "parameter `{name}`: no component `{target}` (components: {})",
-                    names.join(", ")
-                )));
-            }
-        }
-        let fmus: Vec<Fmu> = system
-            .components
-            .iter()
-            .map(|c| file.open_component(c))
-            .collect::<fmi_import::Result<_>>()?;
+        let grid = build::grid_of(system, &options)?;
+        build::check_parameter_names(system, &options)?;
+        let fmus = build::open_fmus(file)?;
         if let Some(table) = &options.inputs {
-            check_input_columns(system, &fmus, table)?;
+            build::check_input_columns(system, &fmus, table)?;
         }
-        // Slots: every numeric output of every component, in SSD and variable order.
-        let mut slot_of = std::collections::HashMap::new();
-        let mut columns = Vec::new();
-        let mut sources = Vec::new();
-        for (component, fmu) in system.components.iter().zip(&fmus) {
-            for variable in &fmu.description().model_variables {
-                let base_type = variable.value.base_type();
-                if variable.causality == Causality::Output && base_type != BaseType::String {
-                    slot_of.insert(
-                        (component.name.clone(), variable.name.clone()),
-                        columns.len(),
-                    );
-                    sources.push(Source::Slot(columns.len()));
-                    columns.push(Column {
-                        name: format!("{}.{}", component.name, variable.name),
-                        component: component.name.clone(),
-                        variable: variable.name.clone(),
-                        base_type,
-                        causality: Causality::Output,
-                        unit: unit_of(&variable.value),
-                    });
-                }
-            }
-        }
-        let slots = columns.len();
+        let slots = build::output_slots(system, &fmus);
         let mut nodes = Vec::new();
         let mut input_columns = Vec::new();
         for (component, fmu) in system.components.iter().zip(&fmus) {
-            let instance = fmu.instantiate_as(
-                &component.name,
-                options.logging_on,
-                interface_for(fmu, options.mode),
-                &options.model_exchange,
-            )?;
-            let mut outputs = TypedPorts::default();
-            let mut inputs = TypedPorts::default();
-            let mut input_sources = Vec::new();
-            for variable in &fmu.description().model_variables {
-                let base_type = variable.value.base_type();
-                if variable.causality == Causality::Output && base_type != BaseType::String {
-                    outputs.push(
-                        base_type,
-                        variable.value_reference,
-                        slot_of[&(component.name.clone(), variable.name.clone())],
-                    );
-                }
-                if variable.causality != Causality::Input {
-                    continue;
-                }
-                let full_name = format!("{}.{}", component.name, variable.name);
-                let connection = system.connections.iter().find(|c| {
-                    c.end_element.as_deref() == Some(component.name.as_str())
-                        && c.end_connector == variable.name
-                });
-                let source = match connection {
-                    Some(c) => {
-                        let start_element = c.start_element.as_ref().ok_or_else(|| {
-                            Error::System(format!(
-                                "input `{full_name}` is connected to a system connector; not supported"
-                            ))
-                        })?;
-                        let slot = *slot_of
-                            .get(&(start_element.clone(), c.start_connector.clone()))
-                            .ok_or_else(|| {
-                                Error::System(format!(
-                                    "input `{full_name}` is connected to `{start_element}.{}`, which is not a numeric output",
-                                    c.start_connector
-                                ))
-                            })?;
-                        Some(Source::Slot(slot))
-                    }
-                    None => options
-                        .inputs
-                        .as_ref()
-                        .and_then(|t| t.column_index(&full_name))
-                        .map(Source::Table),
-                };
-                if let Some(source) = source {
-                    if base_type == BaseType::String {
-                        return Err(Error::System(format!(
-                            "input `{full_name}`: String connections are not supported"
-                        )));
-                    }
-                    inputs.push(base_type, variable.value_reference, input_sources.len());
-                    input_sources.push(source);
-                    input_columns.push((
-                        Column {
-                            name: full_name,
-                            component: component.name.clone(),
-                            variable: variable.name.clone(),
-                            base_type,
-                            causality: Causality::Input,
-                            unit: unit_of(&variable.value),
-                        },
-                        source,
-                    ));
-                }
-            }
-            let mut values = Vec::new();
-            for parameter in system
-                .parameters
-                .iter()
-                .filter(|p| p.component == component.name)
-            {
-                values.push(parameter_value(
-                    fmu,
-                    &component.name,
-                    &parameter.variable,
-                    Some((parameter.value_type, parameter.unit.as_ref())),
-                    &parameter.value,
-                )?);
-            }
-            for parameter in &options.parameter_set {
-                if let Some((target, variable)) = parameter.name.split_once('.')
-                    && target == component.name
-                {
-                    values.push(parameter_value(
-                        fmu,
-                        target,
-                        variable,
-                        Some((parameter.value_type, parameter.unit.as_ref())),
-                        &parameter.value,
-                    )?);
-                }
-            }
-            for (name, text) in &options.parameters {
-                if let Some((target, variable)) = name.split_once('.')
-                    && target == component.name
-                {
-                    values.push(parameter_value(fmu, target, variable, None, text)?);
-                }
-            }
-            nodes.push(Node::new(
-                component.name.clone(),
-                instance,
-                outputs,
-                inputs,
-                input_sources,
-                values,
-            ));
+            let (node, columns) = build::component_node(system, &options, &slots, component, fmu)?;
+            nodes.push(node);
+            input_columns.extend(columns);
         }
+        let count = slots.columns.len();
+        let mut sources: Vec<Source> = (0..count).map(Source::Slot).collect();
+        let mut columns = slots.columns;
         for (column, source) in input_columns {
             columns.push(column);
             sources.push(source);
@@ -558,10 +146,10 @@ impl Simulation {
         let network = Network {
             nodes,
             order,
-            outputs: vec![0.0; slots],
-            carried: vec![0.0; slots],
+            outputs: vec![0.0; count],
+            carried: vec![0.0; count],
             table: options.inputs.clone(),
-            start,
+            start: grid.start,
             ended: None,
         };
         Ok(Simulation {
@@ -572,7 +160,7 @@ impl Simulation {
             sources,
             options,
             grid,
-            time: start,
+            time: grid.start,
             steps: 0,
             phase: Phase::Instantiated,
             columns_given: false,

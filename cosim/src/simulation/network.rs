@@ -2,11 +2,9 @@
 //!
 //! [`Algorithm`]: crate::algorithms::Algorithm
 
-use model_description::BaseType;
-
 use crate::Result;
 use crate::results::InputTable;
-use fmi_import::{Instance, Value};
+use fmi_import::{Access, Component, Element, Value};
 
 /// Where a connected input (or a record column) takes its value from.
 #[derive(Debug, Clone, Copy)]
@@ -17,71 +15,78 @@ pub(crate) enum Source {
     Table(usize),
 }
 
+/// A parameter value to set before initialisation.
+#[derive(Debug, Clone)]
+pub(crate) enum Setting {
+    /// A scalar variable: its value reference and value.
+    Scalar(u32, Value),
+    /// A whole array (an FMI 3.0 variable with dimensions): its type, value reference, values.
+    Array(Access, u32, Vec<f64>),
+}
+
+/// The ports of one type of a component: the value references (an array once), the slot (or
+/// input-buffer position) of every value, and the buffer of the get/set call.
+#[derive(Debug)]
+struct Group {
+    access: Access,
+    references: Vec<u32>,
+    positions: Vec<usize>,
+    values: Vec<f64>,
+}
+
+/// A component's outputs (or inputs), grouped by type: one get (set) call per type and step.
 #[derive(Debug, Default)]
 pub(crate) struct TypedPorts {
-    real: Vec<u32>,
-    real_at: Vec<usize>,
-    integer: Vec<u32>,
-    integer_at: Vec<usize>,
-    boolean: Vec<u32>,
-    boolean_at: Vec<usize>,
+    groups: Vec<Group>,
 }
 
 impl TypedPorts {
-    pub(crate) fn push(&mut self, base_type: BaseType, reference: u32, position: usize) {
-        match base_type {
-            BaseType::Real => {
-                self.real.push(reference);
-                self.real_at.push(position);
+    /// Adds the port of `element` at `position`. An array's elements come in order, the first
+    /// (index 0) brings the value reference.
+    pub(crate) fn push(&mut self, element: Element, position: usize) {
+        let group = match self.groups.iter().position(|g| g.access == element.access) {
+            Some(index) => &mut self.groups[index],
+            None => {
+                self.groups.push(Group {
+                    access: element.access,
+                    references: Vec::new(),
+                    positions: Vec::new(),
+                    values: Vec::new(),
+                });
+                self.groups.last_mut().expect("just pushed")
             }
-            BaseType::Integer => {
-                self.integer.push(reference);
-                self.integer_at.push(position);
-            }
-            BaseType::Boolean => {
-                self.boolean.push(reference);
-                self.boolean_at.push(position);
-            }
-            BaseType::String => unreachable!("strings are filtered out before"),
+        };
+        if element.index == 0 {
+            group.references.push(element.value_reference);
         }
+        group.positions.push(position);
+        group.values.push(0.0);
     }
 }
 
 /// One component: its instance, its ports and the buffers of its get/set calls.
 pub(crate) struct Node {
     pub(crate) name: String,
-    pub(crate) instance: Instance,
+    pub(crate) instance: Box<dyn Component>,
     /// Outputs: read into `outputs[slot]`.
     pub(crate) outputs: TypedPorts,
     /// Inputs: value `k` of the input buffer goes to the port; `input_sources[k]` says where from.
     pub(crate) inputs: TypedPorts,
     pub(crate) input_sources: Vec<Source>,
-    pub(crate) parameters: Vec<(u32, Value)>,
+    pub(crate) parameters: Vec<Setting>,
     input_buffer: Vec<f64>,
-    real_buffer: Vec<f64>,
-    integer_buffer: Vec<i32>,
-    boolean_buffer: Vec<bool>,
-    /// The outputs' get buffers, sized once (the set buffers above are refilled every step).
-    output_reals: Vec<f64>,
-    output_integers: Vec<i32>,
-    output_booleans: Vec<bool>,
 }
 
 impl Node {
     pub(crate) fn new(
         name: String,
-        instance: Instance,
+        instance: Box<dyn Component>,
         outputs: TypedPorts,
         inputs: TypedPorts,
         input_sources: Vec<Source>,
-        parameters: Vec<(u32, Value)>,
+        parameters: Vec<Setting>,
     ) -> Node {
         let count = input_sources.len();
-        let (output_reals, output_integers, output_booleans) = (
-            vec![0.0; outputs.real.len()],
-            vec![0; outputs.integer.len()],
-            vec![false; outputs.boolean.len()],
-        );
         Node {
             name,
             instance,
@@ -90,31 +95,16 @@ impl Node {
             input_sources,
             parameters,
             input_buffer: vec![0.0; count],
-            real_buffer: Vec::new(),
-            integer_buffer: Vec::new(),
-            boolean_buffer: Vec::new(),
-            output_reals,
-            output_integers,
-            output_booleans,
         }
     }
 
     fn read_outputs(&mut self, slots: &mut [f64]) -> Result<()> {
-        let ports = &self.outputs;
-        self.instance
-            .get_real(&ports.real, &mut self.output_reals)?;
-        for (value, &slot) in self.output_reals.iter().zip(&ports.real_at) {
-            slots[slot] = *value;
-        }
-        self.instance
-            .get_integer(&ports.integer, &mut self.output_integers)?;
-        for (value, &slot) in self.output_integers.iter().zip(&ports.integer_at) {
-            slots[slot] = f64::from(*value);
-        }
-        self.instance
-            .get_boolean(&ports.boolean, &mut self.output_booleans)?;
-        for (value, &slot) in self.output_booleans.iter().zip(&ports.boolean_at) {
-            slots[slot] = f64::from(u8::from(*value));
+        for group in &mut self.outputs.groups {
+            self.instance
+                .get_numbers(group.access, &group.references, &mut group.values)?;
+            for (value, &slot) in group.values.iter().zip(&group.positions) {
+                slots[slot] = *value;
+            }
         }
         Ok(())
     }
@@ -129,30 +119,14 @@ impl Node {
                 Source::Table(column) => table.map(|t| t.value(column, time, true)).unwrap_or(0.0),
             };
         }
-        let ports = &self.inputs;
-        self.real_buffer.clear();
-        self.real_buffer
-            .extend(ports.real_at.iter().map(|&k| self.input_buffer[k]));
-        self.instance.set_real(&ports.real, &self.real_buffer)?;
-        self.integer_buffer.clear();
-        self.integer_buffer.extend(
-            ports
-                .integer_at
-                .iter()
-                .map(|&k| self.input_buffer[k] as i32),
-        );
-        self.instance
-            .set_integer(&ports.integer, &self.integer_buffer)?;
-        self.boolean_buffer.clear();
-        self.boolean_buffer.extend(
-            ports
-                .boolean_at
-                .iter()
-                .map(|&k| self.input_buffer[k] != 0.0),
-        );
-        Ok(self
-            .instance
-            .set_boolean(&ports.boolean, &self.boolean_buffer)?)
+        for group in &mut self.inputs.groups {
+            for (value, &k) in group.values.iter_mut().zip(&group.positions) {
+                *value = self.input_buffer[k];
+            }
+            self.instance
+                .set_numbers(group.access, &group.references, &group.values)?;
+        }
+        Ok(())
     }
 }
 
@@ -219,8 +193,13 @@ impl Network {
         let start = self.start;
         let node = &mut self.nodes[component];
         node.instance.setup_experiment(None, start, None)?;
-        for (reference, value) in &node.parameters {
-            node.instance.set_value(*reference, value)?;
+        for setting in &node.parameters {
+            match setting {
+                Setting::Scalar(reference, value) => node.instance.set_value(*reference, value)?,
+                Setting::Array(access, reference, values) => {
+                    node.instance.set_numbers(*access, &[*reference], values)?
+                }
+            }
         }
         Ok(node.instance.enter_initialization_mode()?)
     }

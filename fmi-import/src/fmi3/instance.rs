@@ -65,6 +65,20 @@ pub struct Instance3 {
     phase: Phase,
     name: String,
     id: u64,
+    /// The tolerance, start and stop time for fmi3EnterInitializationMode (the engine's
+    /// `setup_experiment`).
+    experiment: (Option<f64>, f64, Option<f64>),
+    /// FMU states saved by this instance and not yet freed.
+    states: Vec<fmi_sys::fmi3::fmi3FMUState>,
+}
+
+impl std::fmt::Debug for Instance3 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance3")
+            .field("name", &self.name)
+            .field("phase", &self.phase)
+            .finish()
+    }
 }
 
 // SAFETY: an FMI instance may be used from any one thread at a time (FMI 3.0 section 2.1.5);
@@ -89,33 +103,44 @@ pub(crate) fn exports(binding: &Fmi3Binding, name: &str) -> bool {
 /// Typed fmi3Get*/fmi3Set* of the fixed-size types: one shape, one table.
 macro_rules! typed_access {
     ($($get:ident $set:ident $cget:ident $cset:ident $t:ty;)*) => {$(
-        #[doc = concat!("`", stringify!($cget), "`: one value per value reference (scalars).")]
+        #[doc = concat!("`", stringify!($cget), "`: the values of `references` one after the other")]
+        #[doc = "(a scalar one, an array all its elements; `nValues` is `values.len()`)."]
         pub fn $get(&mut self, references: &[u32], values: &mut [$t]) -> Result<()> {
-            assert_eq!(references.len(), values.len(), "one value per value reference");
-            let (n, out) = (references.len(), values.as_mut_ptr());
+            check_lengths(references.len(), values.len());
+            let (n, count, out) = (references.len(), values.len(), values.as_mut_ptr());
             if n == 0 { return Ok(()); }
-            // SAFETY: both buffers hold `n` elements; the function is checked to exist first.
+            // SAFETY: `references` holds `n` and `values` `count` elements, both passed as such;
+            // the function is checked to exist first.
             self.call(Fmi2Call::Fmi3Get, stringify!($cget), |b, i| match &b.$cget {
-                Ok(f) => unsafe { f(i, references.as_ptr(), n, out, n) },
+                Ok(f) => unsafe { f(i, references.as_ptr(), n, out, count) },
                 Err(_) => MISSING,
             })
         }
-        #[doc = concat!("`", stringify!($cset), "`: one value per value reference (scalars).")]
+        #[doc = concat!("`", stringify!($cset), "`: as the get, `nValues` is `values.len()`.")]
         pub fn $set(&mut self, references: &[u32], values: &[$t]) -> Result<()> {
-            assert_eq!(references.len(), values.len(), "one value per value reference");
-            let n = references.len();
+            check_lengths(references.len(), values.len());
+            let (n, count) = (references.len(), values.len());
             if n == 0 { return Ok(()); }
-            // SAFETY: both buffers hold `n` elements; the function is checked to exist first.
+            // SAFETY: `references` holds `n` and `values` `count` elements, both passed as such;
+            // the function is checked to exist first.
             self.call(Fmi2Call::Fmi3Set, stringify!($cset), |b, i| match &b.$cset {
-                Ok(f) => unsafe { f(i, references.as_ptr(), n, values.as_ptr(), n) },
+                Ok(f) => unsafe { f(i, references.as_ptr(), n, values.as_ptr(), count) },
                 Err(_) => MISSING,
             })
         }
     )*};
 }
 
+/// At least one value per value reference (an array has more): a caller's bug otherwise.
+fn check_lengths(references: usize, values: usize) {
+    assert!(
+        values >= references,
+        "{values} values for {references} value references"
+    );
+}
+
 /// The status a missing optional function answers with (fmi3Error, logged as such).
-const MISSING: fmi3Status = fmi_sys::fmi3::fmi3Status_fmi3Error;
+pub(crate) const MISSING: fmi3Status = fmi_sys::fmi3::fmi3Status_fmi3Error;
 
 impl Instance3 {
     pub(crate) fn new(fmu: &Fmu3, name: &str, logging_on: bool) -> Result<Instance3> {
@@ -168,6 +193,8 @@ impl Instance3 {
             phase: Phase::Instantiated,
             name: name.into(),
             id,
+            experiment: (None, 0.0, None),
+            states: Vec::new(),
         })
     }
 
@@ -175,8 +202,35 @@ impl Instance3 {
         &self.name
     }
 
+    /// The FMU this instance was made of.
+    pub(crate) fn fmu(&self) -> &Fmu3Inner {
+        &self.fmu
+    }
+
+    /// Keeps the tolerance, start and stop time for [`Instance3::enter_initialization_mode`]
+    /// when it is called through the engine's [`crate::Component`].
+    pub(crate) fn set_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) {
+        self.experiment = (tolerance, start, stop);
+    }
+
+    pub(crate) fn id(&self) -> u64 {
+        self.id
+    }
+
+    pub(crate) fn states(&self) -> &[fmi_sys::fmi3::fmi3FMUState] {
+        &self.states
+    }
+
+    pub(crate) fn states_mut(&mut self) -> &mut Vec<fmi_sys::fmi3::fmi3FMUState> {
+        &mut self.states
+    }
+
+    pub(crate) fn experiment(&self) -> (Option<f64>, f64, Option<f64>) {
+        self.experiment
+    }
+
     /// The one choke point of the C calls: watchdog, trace, status into `Result`.
-    fn call(
+    pub(crate) fn call(
         &mut self,
         call: Fmi2Call,
         function: &'static str,
@@ -298,6 +352,19 @@ impl Instance3 {
         Ok(())
     }
 
+    /// fmi3Reset: back to the instantiated state (before initialisation).
+    pub fn reset(&mut self) -> Result<()> {
+        // SAFETY: valid instance; a missing fmi3Reset answers fmi3Error.
+        self.call(Fmi2Call::Fmi3Reset, "fmi3Reset", |b, i| {
+            match &b.fmi3Reset {
+                Ok(f) => unsafe { f(i) },
+                Err(_) => MISSING,
+            }
+        })?;
+        self.phase = Phase::Instantiated;
+        Ok(())
+    }
+
     typed_access! {
         get_float64 set_float64 fmi3GetFloat64 fmi3SetFloat64 f64;
         get_float32 set_float32 fmi3GetFloat32 fmi3SetFloat32 f32;
@@ -315,6 +382,18 @@ impl Instance3 {
 
 impl Drop for Instance3 {
     fn drop(&mut self) {
+        if self.phase != Phase::Failed {
+            for mut pointer in std::mem::take(&mut self.states) {
+                let out: *mut fmi_sys::fmi3::fmi3FMUState = &mut pointer;
+                // SAFETY: a state this instance saved and did not free; freed once here.
+                let _ = self.call(Fmi2Call::Fmi3State, "fmi3FreeFMUState", |b, i| {
+                    match &b.fmi3FreeFMUState {
+                        Ok(f) => unsafe { f(i, out) },
+                        Err(_) => MISSING,
+                    }
+                });
+            }
+        }
         if self.phase == Phase::StepMode {
             let _ = self.terminate();
         }

@@ -9,6 +9,9 @@
 //! platform binary or function.
 
 mod instance;
+mod text;
+mod values;
+pub mod view;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -21,6 +24,8 @@ use crate::archive::{self, ExtractLimits, TempFolder};
 use crate::{Error, Result, check_elf_file, checked, read_description_unchecked, rename};
 
 pub use instance::Instance3;
+pub use text::Fmu3State;
+pub use view::Element;
 
 /// The functions every FMI 3.0 Co-Simulation binary must export for this importer.
 const REQUIRED: &[&str] = &[
@@ -38,6 +43,9 @@ pub(crate) struct Fmu3Inner {
     // Field order is drop order: the library is closed before its folder is removed.
     pub(crate) binding: Fmi3Binding,
     pub(crate) description: Fmi3Description,
+    /// The scalar view of the description and its elements ([`view::scalar_view`]).
+    pub(crate) view: model_description::ModelDescription,
+    pub(crate) elements: Vec<Element>,
     pub(crate) resource_path: String,
     pub(crate) archive_path: PathBuf,
     pub(crate) dir: TempFolder,
@@ -84,12 +92,16 @@ impl Fmu3 {
             &description.validation(Some(Interface::CoSimulation)),
         )?;
         let identifier = supported_identifier(&archive_path, &description)?;
+        let (view, elements) =
+            view::scalar_view(&description).map_err(|reason| refuse(&archive_path, reason))?;
         let binding = load(&archive_path, dir.path(), &identifier)?;
         let resource_path = format!("{}/", dir.path().join("resources").display());
         Ok(Fmu3 {
             inner: Arc::new(Fmu3Inner {
                 binding,
                 description,
+                view,
+                elements,
                 resource_path,
                 archive_path,
                 dir,
@@ -99,6 +111,16 @@ impl Fmu3 {
 
     pub fn description(&self) -> &Fmi3Description {
         &self.inner.description
+    }
+
+    /// The variables as FMI 2.0-shaped scalars, arrays as their elements ([`view`]).
+    pub fn scalar_view(&self) -> &model_description::ModelDescription {
+        &self.inner.view
+    }
+
+    /// How each variable of [`Fmu3::scalar_view`] is read and written.
+    pub fn elements(&self) -> &[Element] {
+        &self.inner.elements
     }
 
     pub fn archive_path(&self) -> &Path {
