@@ -9,6 +9,8 @@ mod cli;
 mod demo;
 mod dependencies;
 mod ending;
+mod fmi3;
+mod fmi3_types;
 mod fmus;
 mod hardening;
 mod model_exchange;

@@ -20,11 +20,17 @@ fn source_dir() -> PathBuf {
 /// The Model Exchange test models, built from `tests/c/me_fmu.c`.
 const MODEL_EXCHANGE: &[&str] = &["bouncingball", "vanderpol", "timer"];
 
-/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models) for `model` (lower
-/// case, e.g. "gain") into an `.so`.
+/// The FMI 3.0 test models, each built from its own `tests/c/<model>.c`.
+const FMI3: &[&str] = &["types3"];
+
+/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models, `<model>.c` for the
+/// FMI 3.0 ones) for `model` (lower case, e.g. "gain") into an `.so`.
 pub fn build_library(model: &str, out: &Path) {
+    let own = format!("{model}.c");
     let source = if MODEL_EXCHANGE.contains(&model) {
         "me_fmu.c"
+    } else if FMI3.contains(&model) {
+        own.as_str()
     } else {
         "test_fmu.c"
     };
@@ -66,10 +72,15 @@ pub fn test_fmu(model: &str) -> PathBuf {
     let library = out_dir().join(format!("{model}.so"));
     build_library(model, &library);
     let xml = std::fs::read(source_dir().join(format!("{model}.xml"))).unwrap();
+    let platform = if FMI3.contains(&model) {
+        "x86_64-linux"
+    } else {
+        "linux64"
+    };
     let mut entries = vec![
         ("modelDescription.xml", xml),
         (
-            Box::leak(format!("binaries/linux64/{model}.so").into_boxed_str()) as &str,
+            Box::leak(format!("binaries/{platform}/{model}.so").into_boxed_str()) as &str,
             std::fs::read(&library).unwrap(),
         ),
     ];
