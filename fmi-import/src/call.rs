@@ -62,9 +62,10 @@ pub enum Fmi2Call {
     Fmi3Set,
     Fmi3Reset,
     Fmi3State,
+    Fmi3Me,
 }
 
-const CALLS: [Fmi2Call; 42] = [
+const CALLS: [Fmi2Call; 43] = [
     Fmi2Call::Instantiate,
     Fmi2Call::FreeInstance,
     Fmi2Call::SetDebugLogging,
@@ -107,6 +108,7 @@ const CALLS: [Fmi2Call; 42] = [
     Fmi2Call::Fmi3Set,
     Fmi2Call::Fmi3Reset,
     Fmi2Call::Fmi3State,
+    Fmi2Call::Fmi3Me,
 ];
 
 impl Fmi2Call {
@@ -155,6 +157,7 @@ impl Fmi2Call {
             Fmi2Call::Fmi3Set => "fmi3Set*",
             Fmi2Call::Fmi3Reset => "fmi3Reset",
             Fmi2Call::Fmi3State => "fmi3*FMUState",
+            Fmi2Call::Fmi3Me => "an fmi3 Model Exchange function",
         }
     }
 }

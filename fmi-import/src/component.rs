@@ -242,7 +242,7 @@ impl AnyFmu {
     pub fn supports(&self, interface: Mode) -> bool {
         match self {
             AnyFmu::Fmi2(fmu) => fmu.supports(interface),
-            AnyFmu::Fmi3(_) => interface == Mode::CoSimulation,
+            AnyFmu::Fmi3(fmu) => fmu.supports(interface),
         }
     }
 
@@ -259,10 +259,7 @@ impl AnyFmu {
                 Box::new(fmu.instantiate_as(name, logging_on, interface, settings)?)
             }
             AnyFmu::Fmi3(fmu) => {
-                if interface != Mode::CoSimulation {
-                    return Err(unsupported(name, format!("{interface} of an FMI 3.0 FMU")));
-                }
-                Box::new(fmu.instantiate(name, logging_on)?)
+                Box::new(fmu.instantiate_as(name, logging_on, interface, settings)?)
             }
         })
     }

@@ -269,7 +269,8 @@ pub fn read_model_description_from_fmu(path: &Path) -> Result<ModelDescription> 
     let dir = archive::extract_to_temp(path, ExtractLimits::default())?;
     match read_description_unchecked(path, dir.path())? {
         Description::Fmi3(description) => {
-            checked(path, &description.validation(Some(Interface::CoSimulation)))?;
+            let interface = fmi3::validation_interface(&description);
+            checked(path, &description.validation(Some(interface)))?;
             fmi3_view(path, &description)
         }
         Description::Fmi2(_) => read_model_description(path, dir.path()),

@@ -18,6 +18,61 @@ use ode::{Method, Settings, Solver, StepError, System};
 
 use crate::{Error, EventInfo, Instance, Result};
 
+/// The Model Exchange calls the driver makes, the same in FMI 2.0 ([`Instance`]) and FMI 3.0
+/// ([`crate::Instance3`]; fmi3UpdateDiscreteStates answers as an [`EventInfo`],
+/// fmi3GetContinuousStateDerivatives is `get_derivatives`).
+pub(crate) trait MeCalls {
+    fn name(&self) -> &str;
+    fn enter_event_mode(&mut self) -> Result<()>;
+    /// fmi2NewDiscreteStates, fmi3UpdateDiscreteStates.
+    fn new_discrete_states(&mut self) -> Result<EventInfo>;
+    fn enter_continuous_time_mode(&mut self) -> Result<()>;
+    /// `(enterEventMode, terminateSimulation)`.
+    fn completed_integrator_step(&mut self, no_set_prior: bool) -> Result<(bool, bool)>;
+    fn set_time(&mut self, time: f64) -> Result<()>;
+    fn set_continuous_states(&mut self, states: &[f64]) -> Result<()>;
+    fn get_derivatives(&mut self, out: &mut [f64]) -> Result<()>;
+    fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<()>;
+    fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<()>;
+    fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<()>;
+}
+
+impl MeCalls for Instance {
+    fn name(&self) -> &str {
+        Instance::name(self)
+    }
+    fn enter_event_mode(&mut self) -> Result<()> {
+        Instance::enter_event_mode(self)
+    }
+    fn new_discrete_states(&mut self) -> Result<EventInfo> {
+        Instance::new_discrete_states(self)
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<()> {
+        Instance::enter_continuous_time_mode(self)
+    }
+    fn completed_integrator_step(&mut self, no_set_prior: bool) -> Result<(bool, bool)> {
+        Instance::completed_integrator_step(self, no_set_prior)
+    }
+    fn set_time(&mut self, time: f64) -> Result<()> {
+        Instance::set_time(self, time)
+    }
+    fn set_continuous_states(&mut self, states: &[f64]) -> Result<()> {
+        Instance::set_continuous_states(self, states)
+    }
+    fn get_derivatives(&mut self, out: &mut [f64]) -> Result<()> {
+        Instance::get_derivatives(self, out)
+    }
+    fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<()> {
+        Instance::get_event_indicators(self, out)
+    }
+    fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<()> {
+        Instance::get_continuous_states(self, out)
+    }
+    fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<()> {
+        Instance::get_nominals_of_continuous_states(self, out)
+    }
+}
+
 /// How a Model Exchange instance is integrated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeSettings {
@@ -80,9 +135,9 @@ pub(crate) struct Driver {
     pub(crate) events: u64,
 }
 
-struct Rhs<'a>(&'a mut Instance);
+struct Rhs<'a, I: MeCalls>(&'a mut I);
 
-impl System for Rhs<'_> {
+impl<I: MeCalls> System for Rhs<'_, I> {
     type Error = Error;
     fn derivatives(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<()> {
         self.0.set_time(t)?;
@@ -91,7 +146,7 @@ impl System for Rhs<'_> {
     }
 }
 
-fn from_step(error: StepError<Error>, instance: &Instance) -> Error {
+fn from_step(error: StepError<Error>, instance: &impl MeCalls) -> Error {
     match error {
         StepError::System(e) => e,
         other => Error::Fmi {
@@ -142,14 +197,14 @@ impl Driver {
 
     /// After fmi2ExitInitializationMode (the instance is in event mode): the event iteration, then
     /// continuous-time mode.
-    pub(crate) fn start(&mut self, instance: &mut Instance, time: f64) -> Result<()> {
+    pub(crate) fn start(&mut self, instance: &mut impl MeCalls, time: f64) -> Result<()> {
         self.time = time;
         self.iterate_events(instance, true)
     }
 
     /// The event iteration at `self.time` (the instance in event mode), then continuous-time mode,
     /// states, nominals and indicators re-read.
-    fn iterate_events(&mut self, instance: &mut Instance, first: bool) -> Result<()> {
+    fn iterate_events(&mut self, instance: &mut impl MeCalls, first: bool) -> Result<()> {
         let mut info = EventInfo::default();
         let mut nominals_changed = first;
         for _ in 0..MAX_EVENT_ITERATIONS {
@@ -165,7 +220,7 @@ impl Driver {
         if info.new_discrete_states_needed {
             return Err(Error::Fmi {
                 instance: instance.name().to_string(),
-                function: "fmi2NewDiscreteStates",
+                function: "the event iteration",
                 status: crate::Status::Error,
                 message: Some(format!(
                     "the event iteration at t = {} did not end after {MAX_EVENT_ITERATIONS} iterations",
@@ -193,7 +248,7 @@ impl Driver {
 
     /// terminateSimulation (of fmi2NewDiscreteStates or fmi2CompletedIntegratorStep): the FMU
     /// ended the run at the current time; its values there are valid (FMI 2.0 section 3.2.2).
-    fn terminated(&self, instance: &mut Instance) -> Error {
+    fn terminated(&self, instance: &mut impl MeCalls) -> Error {
         // Outputs are read at the time the run ended.
         let _ = instance.set_time(self.time);
         Error::Terminated {
@@ -203,7 +258,7 @@ impl Driver {
     }
 
     /// Integrates from the current time to `until`.
-    pub(crate) fn advance(&mut self, instance: &mut Instance, until: f64) -> Result<()> {
+    pub(crate) fn advance(&mut self, instance: &mut impl MeCalls, until: f64) -> Result<()> {
         let mut restart = true;
         // A communication point a rounding error past the last event is that point.
         let close = 8.0 * f64::EPSILON * until.abs().max(1.0);
@@ -269,7 +324,7 @@ impl Driver {
 
     /// Sets the FMU to the dense output at `t` (the states into `self.interpolated`) and reads its
     /// indicators into `self.indicators_new`.
-    fn states_at(&mut self, instance: &mut Instance, t: f64) -> Result<()> {
+    fn states_at(&mut self, instance: &mut impl MeCalls, t: f64) -> Result<()> {
         if !self.states.is_empty() {
             self.solver.interpolate(t, &mut self.interpolated);
             if t == self.solver.t() {
@@ -291,7 +346,7 @@ impl Driver {
     /// The time just after the first indicator sign change in `(self.time, t_new]`, located by
     /// bisection on the dense output; `None` without a change. The FMU is left at that time with
     /// the interpolated states.
-    fn state_event(&mut self, instance: &mut Instance, t_new: f64) -> Result<Option<f64>> {
+    fn state_event(&mut self, instance: &mut impl MeCalls, t_new: f64) -> Result<Option<f64>> {
         if !self.crossed() {
             return Ok(None);
         }
@@ -313,7 +368,7 @@ impl Driver {
     }
 
     /// A state event at `t` (the FMU is there): completed step, event mode, event iteration.
-    fn handle_event(&mut self, instance: &mut Instance, t: f64) -> Result<()> {
+    fn handle_event(&mut self, instance: &mut impl MeCalls, t: f64) -> Result<()> {
         self.time = t;
         log::debug!(target: "pamsim::events", "[{}] state event at t = {t:?}", instance.name());
         if self.call_completed_step {

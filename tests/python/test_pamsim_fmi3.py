@@ -195,3 +195,31 @@ def test_the_fmi3_rig_in_rig_ilc_gives_the_fmi2_rigs_csv(tmp_path):
     assert csv["fmi2"].read_bytes() == csv["fmi3"].read_bytes()
     header, rows = read(csv["fmi3"])
     assert rows.shape[0] == 301 and np.any(rows[-1, 1:] != rows[0, 1:]), "the arm moved"
+
+
+def build_fmi3_me_fmu(model, out_dir):
+    """tests/c/<model>.c and <model>.xml as an FMI 3.0 FMU (binaries/x86_64-linux)."""
+    from test_pamsim_fmpy import C_DIR
+    library = out_dir / f"{model}.so"
+    subprocess.run(["cc", "-shared", "-fPIC", "-O2", str(C_DIR / f"{model}.c"), "-o", str(library)], check=True)
+    fmu = out_dir / f"{model}.fmu"
+    with zipfile.ZipFile(fmu, "w") as archive:
+        archive.write(C_DIR / f"{model}.xml", "modelDescription.xml")
+        archive.write(library, f"binaries/x86_64-linux/{model}.so")
+    return fmu
+
+
+@pytest.mark.parametrize("tolerance", ["1e-6", "1e-8"])
+def test_the_fmi3_bouncing_ball_in_model_exchange_bounces_where_cvode_puts_it(tmp_path, tolerance):
+    """FMI 3.0 Model Exchange (tests/c/bouncingball3.c, the FMI 2.0 double's model): pamsim's
+    integrator against FMPy's ModelExchange run (CVode, relative tolerance 1e-10), as
+    test_pamsim_model_exchange.py does for FMI 2.0: bounce times within 1e-6 s."""
+    from test_pamsim_model_exchange import bounce_times, on_grid, run_fmpy, run_pamsim
+    fmu = build_fmi3_me_fmu("bouncingball3", tmp_path)
+    ours, our_events = run_pamsim(fmu, tmp_path / "bb3.csv", "--tolerance", tolerance)
+    theirs, their_events = run_fmpy(fmu, 3.0)
+    assert len(our_events) == len(their_events) == len(bounce_times()) == 11
+    np.testing.assert_allclose(our_events, their_events, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(our_events, bounce_times(), rtol=0, atol=1e-7)
+    for name in ["h", "v"]:
+        np.testing.assert_allclose(on_grid(ours, theirs, name, "bouncingball3"), theirs[name], rtol=0, atol=1e-6)

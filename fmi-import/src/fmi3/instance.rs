@@ -7,8 +7,10 @@ use std::sync::Arc;
 use fmi_sys::fmi3::{Fmi3Binding, fmi3Instance, fmi3Status};
 
 use super::{Fmu3, Fmu3Inner};
+use crate::Mode;
 use crate::call::{self, Fmi2Call};
 use crate::logging::{count_warning, status_from_raw};
+use crate::me_step::{Driver, MeSettings};
 use crate::{Error, Result, Status};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -70,6 +72,8 @@ pub struct Instance3 {
     experiment: (Option<f64>, f64, Option<f64>),
     /// FMU states saved by this instance and not yet freed.
     states: Vec<fmi_sys::fmi3::fmi3FMUState>,
+    /// A Model Exchange instance's integrator (taken out while it drives the instance).
+    model_exchange: Option<Box<Driver>>,
 }
 
 impl std::fmt::Debug for Instance3 {
@@ -96,6 +100,17 @@ pub(crate) fn exports(binding: &Fmi3Binding, name: &str) -> bool {
         "fmi3DoStep" => binding.fmi3DoStep.is_ok(),
         "fmi3GetFloat64" => binding.fmi3GetFloat64.is_ok(),
         "fmi3SetFloat64" => binding.fmi3SetFloat64.is_ok(),
+        "fmi3InstantiateModelExchange" => binding.fmi3InstantiateModelExchange.is_ok(),
+        "fmi3EnterEventMode" => binding.fmi3EnterEventMode.is_ok(),
+        "fmi3UpdateDiscreteStates" => binding.fmi3UpdateDiscreteStates.is_ok(),
+        "fmi3EnterContinuousTimeMode" => binding.fmi3EnterContinuousTimeMode.is_ok(),
+        "fmi3CompletedIntegratorStep" => binding.fmi3CompletedIntegratorStep.is_ok(),
+        "fmi3SetTime" => binding.fmi3SetTime.is_ok(),
+        "fmi3SetContinuousStates" => binding.fmi3SetContinuousStates.is_ok(),
+        "fmi3GetContinuousStateDerivatives" => binding.fmi3GetContinuousStateDerivatives.is_ok(),
+        "fmi3GetEventIndicators" => binding.fmi3GetEventIndicators.is_ok(),
+        "fmi3GetContinuousStates" => binding.fmi3GetContinuousStates.is_ok(),
+        "fmi3GetNominalsOfContinuousStates" => binding.fmi3GetNominalsOfContinuousStates.is_ok(),
         _ => false,
     }
 }
@@ -143,7 +158,14 @@ fn check_lengths(references: usize, values: usize) {
 pub(crate) const MISSING: fmi3Status = fmi_sys::fmi3::fmi3Status_fmi3Error;
 
 impl Instance3 {
-    pub(crate) fn new(fmu: &Fmu3, name: &str, logging_on: bool) -> Result<Instance3> {
+    pub(crate) fn new(
+        fmu: &Fmu3,
+        name: &str,
+        logging_on: bool,
+        mode: Mode,
+        settings: &MeSettings,
+    ) -> Result<Instance3> {
+        settings.validate()?;
         let inner = Arc::clone(&fmu.inner);
         let c = |text: &str| {
             CString::new(text)
@@ -159,33 +181,57 @@ impl Instance3 {
         });
         let environment: *mut LogTarget = &mut *log;
         let id = call::register_instance(&inner.archive_path.display().to_string(), name);
-        // SAFETY: the strings live through the call; the environment box outlives the instance;
-        // no intermediate variables, no intermediate-update callback (early return not allowed).
-        let instance = call::guarded(Fmi2Call::Fmi3Instantiate, id, || unsafe {
-            inner.binding.fmi3InstantiateCoSimulation(
-                c_name.as_ptr(),
-                token.as_ptr(),
-                resources.as_ptr(),
-                false,
-                logging_on,
-                false,
-                false,
-                std::ptr::null(),
-                0,
-                environment.cast(),
-                Some(log_message),
-                None,
-            )
-        });
+        let strings = (c_name.as_ptr(), token.as_ptr(), resources.as_ptr());
+        let instance = match mode {
+            // SAFETY: the strings live through the call; the environment box outlives the
+            // instance; no intermediate variables, no intermediate-update callback (early return
+            // not allowed).
+            Mode::CoSimulation => call::guarded(Fmi2Call::Fmi3Instantiate, id, || unsafe {
+                inner.binding.fmi3InstantiateCoSimulation(
+                    strings.0,
+                    strings.1,
+                    strings.2,
+                    false,
+                    logging_on,
+                    false,
+                    false,
+                    std::ptr::null(),
+                    0,
+                    environment.cast(),
+                    Some(log_message),
+                    None,
+                )
+            }),
+            // SAFETY: as above; the function is exported (checked by `me::check_interface`).
+            Mode::ModelExchange => call::guarded(Fmi2Call::Fmi3Instantiate, id, || unsafe {
+                match &inner.binding.fmi3InstantiateModelExchange {
+                    Ok(f) => f(
+                        strings.0,
+                        strings.1,
+                        strings.2,
+                        false,
+                        logging_on,
+                        environment.cast(),
+                        Some(log_message),
+                    ),
+                    Err(_) => std::ptr::null_mut(),
+                }
+            }),
+        };
         if instance.is_null() {
             call::unregister_instance(id);
             return Err(Error::Fmi {
                 instance: name.to_string(),
-                function: "fmi3InstantiateCoSimulation",
+                function: match mode {
+                    Mode::CoSimulation => "fmi3InstantiateCoSimulation",
+                    Mode::ModelExchange => "fmi3InstantiateModelExchange",
+                },
                 status: Status::Error,
                 message: Some("returned NULL".into()),
             });
         }
+        let model_exchange =
+            (mode == Mode::ModelExchange).then(|| Box::new(super::me::driver(&inner, settings)));
         Ok(Instance3 {
             instance,
             fmu: inner,
@@ -195,6 +241,7 @@ impl Instance3 {
             id,
             experiment: (None, 0.0, None),
             states: Vec::new(),
+            model_exchange,
         })
     }
 
@@ -211,6 +258,11 @@ impl Instance3 {
     /// when it is called through the engine's [`crate::Component`].
     pub(crate) fn set_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) {
         self.experiment = (tolerance, start, stop);
+    }
+
+    /// The number of event instants a Model Exchange instance has handled.
+    pub fn events(&self) -> u64 {
+        self.model_exchange.as_ref().map_or(0, |d| d.events)
     }
 
     pub(crate) fn id(&self) -> u64 {
@@ -283,6 +335,7 @@ impl Instance3 {
         start: f64,
         stop: Option<f64>,
     ) -> Result<()> {
+        self.experiment = (tolerance, start, stop);
         let (tolerance_defined, tolerance) = (tolerance.is_some(), tolerance.unwrap_or(0.0));
         let (stop_defined, stop) = (stop.is_some(), stop.unwrap_or(0.0));
         // SAFETY: valid instance, plain values.
@@ -313,12 +366,23 @@ impl Instance3 {
             |b, i| unsafe { b.fmi3ExitInitializationMode(i) },
         )?;
         self.phase = Phase::StepMode;
+        if let Some(mut driver) = self.model_exchange.take() {
+            // Model Exchange: the FMU is in Event Mode now (FMI 3.0 section 3.2).
+            let result = driver.start(self, self.experiment.1);
+            self.model_exchange = Some(driver);
+            result?;
+        }
         Ok(())
     }
 
     /// One communication step. `terminateSimulation` comes back as [`Error::Terminated`] (the
     /// values at its `lastSuccessfulTime` are valid), a Discard as [`Error::Discard`].
     pub fn do_step(&mut self, time: f64, step: f64, no_set_prior: bool) -> Result<()> {
+        if let Some(mut driver) = self.model_exchange.take() {
+            let result = driver.advance(self, time + step);
+            self.model_exchange = Some(driver);
+            return result;
+        }
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, time + step);
         let outs = (
             &mut event as *mut bool,

@@ -9,6 +9,7 @@
 //! platform binary or function.
 
 mod instance;
+mod me;
 mod text;
 mod values;
 pub mod view;
@@ -21,20 +22,21 @@ use model_description::fmi3_import::{Fmi3Description, Variable, VariableKind};
 use model_description::{Description, Interface};
 
 use crate::archive::{self, ExtractLimits, TempFolder};
-use crate::{Error, Result, check_elf_file, checked, read_description_unchecked, rename};
+use crate::{
+    Error, MeSettings, Mode, Result, check_elf_file, checked, read_description_unchecked, rename,
+};
 
 pub use instance::Instance3;
 pub use text::Fmu3State;
 pub use view::Element;
 
-/// The functions every FMI 3.0 Co-Simulation binary must export for this importer.
+/// The functions every FMI 3.0 binary must export for this importer (and, for the interface an
+/// instance is made for, those of `me::check_interface`).
 const REQUIRED: &[&str] = &[
-    "fmi3InstantiateCoSimulation",
     "fmi3FreeInstance",
     "fmi3EnterInitializationMode",
     "fmi3ExitInitializationMode",
     "fmi3Terminate",
-    "fmi3DoStep",
     "fmi3GetFloat64",
     "fmi3SetFloat64",
 ];
@@ -89,7 +91,7 @@ impl Fmu3 {
         };
         checked(
             &archive_path,
-            &description.validation(Some(Interface::CoSimulation)),
+            &description.validation(Some(validation_interface(&description))),
         )?;
         let identifier = supported_identifier(&archive_path, &description)?;
         let (view, elements) =
@@ -135,9 +137,46 @@ impl Fmu3 {
         self.inner.description.variable(name)
     }
 
-    /// Creates a Co-Simulation instance (event mode off, early return not allowed).
+    /// Creates a Co-Simulation instance (event mode off, early return not allowed); for an FMU
+    /// with Model Exchange only, a Model Exchange instance with the default [`MeSettings`].
     pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance3> {
-        Instance3::new(self, instance_name, logging_on)
+        let mode = if self.supports(Mode::CoSimulation) {
+            Mode::CoSimulation
+        } else {
+            Mode::ModelExchange
+        };
+        self.instantiate_as(instance_name, logging_on, mode, &MeSettings::default())
+    }
+
+    /// Whether the FMU declares `interface`.
+    pub fn supports(&self, interface: Mode) -> bool {
+        let description = &self.inner.description;
+        match interface {
+            Mode::CoSimulation => description.co_simulation.is_some(),
+            Mode::ModelExchange => description.model_exchange.is_some(),
+        }
+    }
+
+    /// Creates an instance of `interface`: Model Exchange is integrated by the importer with
+    /// `settings` in [`Instance3::do_step`], as for FMI 2.0 ([`crate::Fmu::instantiate_as`]).
+    pub fn instantiate_as(
+        &self,
+        instance_name: &str,
+        logging_on: bool,
+        interface: Mode,
+        settings: &MeSettings,
+    ) -> Result<Instance3> {
+        me::check_interface(self, interface)?;
+        Instance3::new(self, instance_name, logging_on, interface, settings)
+    }
+}
+
+/// The interface the description is validated for: Co-Simulation where declared.
+pub(crate) fn validation_interface(description: &Fmi3Description) -> Interface {
+    if description.co_simulation.is_none() && description.model_exchange.is_some() {
+        Interface::ModelExchange
+    } else {
+        Interface::CoSimulation
     }
 }
 
@@ -150,16 +189,20 @@ fn refuse(archive_path: &Path, reason: impl Into<String>) -> Error {
 
 /// The Co-Simulation model identifier, if this importer can run the FMU.
 fn supported_identifier(archive_path: &Path, description: &Fmi3Description) -> Result<String> {
-    let Some(co_simulation) = &description.co_simulation else {
-        let other = if description.scheduled_execution.is_some() {
-            " (Scheduled Execution is not supported)"
-        } else {
-            ""
-        };
-        return Err(refuse(
-            archive_path,
-            format!("the FMU does not support Co-Simulation{other}"),
-        ));
+    let identifier = match (&description.co_simulation, &description.model_exchange) {
+        (Some(co_simulation), _) => co_simulation.model_identifier.clone(),
+        (None, Some(model_exchange)) => model_exchange.model_identifier.clone(),
+        (None, None) => {
+            let other = if description.scheduled_execution.is_some() {
+                " (Scheduled Execution is not supported)"
+            } else {
+                ""
+            };
+            return Err(refuse(
+                archive_path,
+                format!("the FMU supports neither Co-Simulation nor Model Exchange{other}"),
+            ));
+        }
     };
     let clocks: Vec<&str> = (description.model_variables.variables.iter())
         .filter(|v| v.kind() == VariableKind::Clock)
@@ -174,7 +217,6 @@ fn supported_identifier(archive_path: &Path, description: &Fmi3Description) -> R
             ),
         ));
     }
-    let identifier = co_simulation.model_identifier.clone();
     if identifier.is_empty() || identifier.contains(['/', '\\']) || identifier.contains("..") {
         return Err(refuse(
             archive_path,

@@ -17,8 +17,8 @@ use std::collections::HashMap;
 use model_description::fmi3_import::{Fmi3Description, Variable, VariableKind, schema};
 use model_description::{
     BooleanType, Causality, CoSimulation, DefaultExperiment, Initial, IntegerType,
-    ModelDescription, ModelStructure, RealType, ScalarVariable, StringType, Unit, Unknown,
-    Variability, VariableType,
+    ModelDescription, ModelExchange, ModelStructure, RealType, ScalarVariable, StringType, Unit,
+    Unknown, Variability, VariableType,
 };
 
 use crate::component::Access;
@@ -228,7 +228,12 @@ pub fn scalar_view(md: &Fmi3Description) -> Result<(ModelDescription, Vec<Elemen
         generation_tool: md.generation_tool.clone(),
         variable_naming_convention: md.variable_naming_convention.clone(),
         number_of_event_indicators: None,
-        model_exchange: None,
+        model_exchange: md.model_exchange.as_ref().map(|me| ModelExchange {
+            model_identifier: me.model_identifier.clone(),
+            can_get_and_set_fmu_state: me.can_get_and_set_fmu_state.unwrap_or(false),
+            can_serialize_fmu_state: me.can_serialize_fmu_state.unwrap_or(false),
+            ..ModelExchange::default()
+        }),
         co_simulation: md.co_simulation.as_ref().map(|cs| CoSimulation {
             model_identifier: cs.model_identifier.clone(),
             can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state.unwrap_or(false),

@@ -270,3 +270,51 @@ fn strings_binaries_and_the_fmu_state_through_instance3() {
     let mut short = [0.0; 2];
     assert!(instance.get_float64(&[4], &mut short).is_err());
 }
+
+#[test]
+fn an_fmi3_model_exchange_fmu_is_integrated_with_its_state_events() {
+    use fmi_import::{MeSettings, Mode};
+    let path = test_fmu("bouncingball3");
+    let fmu = Fmu3::open(&path).unwrap();
+    assert!(!fmu.supports(Mode::CoSimulation));
+    let error = fmu
+        .instantiate_as("ball", false, Mode::CoSimulation, &MeSettings::default())
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("does not support Co-Simulation"), "{error}");
+    // Instantiated as Model Exchange (its only interface) and stepped like Co-Simulation.
+    let mut ball = fmu.instantiate("ball", false).unwrap();
+    ball.enter_initialization_mode(None, 0.0, None).unwrap();
+    ball.exit_initialization_mode().unwrap();
+    let (mut lowest, mut first_rise) = (f64::INFINITY, None);
+    for k in 0..300 {
+        ball.do_step(k as f64 * 0.01, 0.01, true).unwrap();
+        let mut hv = [0.0; 2];
+        ball.get_float64(&[1, 3], &mut hv).unwrap();
+        lowest = lowest.min(hv[0]);
+        if hv[1] > 0.0 && first_rise.is_none() {
+            first_rise = Some((k + 1) as f64 * 0.01);
+        }
+    }
+    // The initialisation and the 11 bounces of test_pamsim_model_exchange.py's closed form.
+    assert_eq!(ball.events(), 12);
+    assert!(lowest >= -1e-9, "the ball stays above the floor: {lowest}");
+    let bounce = (2.0f64 / 9.81).sqrt();
+    let rise = first_rise.unwrap();
+    assert!(
+        rise > bounce && rise - bounce <= 0.01,
+        "first rise at {rise}, bounce at {bounce}"
+    );
+    // The engine runs it too, as an FMI 3.0 component with --mode me.
+    let result = run_system(
+        &path,
+        RunOptions {
+            mode: Mode::ModelExchange,
+            stop_time: Some(3.0),
+            step_size: Some(0.01),
+            ..RunOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(result.results.names, ["bouncingball3.h", "bouncingball3.v"]);
+}

@@ -21,7 +21,7 @@ fn source_dir() -> PathBuf {
 const MODEL_EXCHANGE: &[&str] = &["bouncingball", "vanderpol", "timer"];
 
 /// The FMI 3.0 test models, each built from its own `tests/c/<model>.c`.
-const FMI3: &[&str] = &["types3"];
+const FMI3: &[&str] = &["types3", "bouncingball3"];
 
 /// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models, `<model>.c` for the
 /// FMI 3.0 ones) for `model` (lower case, e.g. "gain") into an `.so`.
