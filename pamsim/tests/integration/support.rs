@@ -20,17 +20,27 @@ fn source_dir() -> PathBuf {
 /// The Model Exchange test models, built from `tests/c/me_fmu.c`.
 const MODEL_EXCHANGE: &[&str] = &["bouncingball", "vanderpol", "timer"];
 
-/// The FMI 3.0 test models, each built from its own `tests/c/<model>.c`.
-const FMI3: &[&str] = &["types3", "bouncingball3"];
+/// The FMI 3.0 test models and their sources (`ring3.c`: FMI 3.0 twins of gain and integrator).
+const FMI3: &[(&str, &str)] = &[
+    ("types3", "types3.c"),
+    ("bouncingball3", "bouncingball3.c"),
+    ("gain3", "ring3.c"),
+    ("integrator3", "ring3.c"),
+];
 
-/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models, `<model>.c` for the
-/// FMI 3.0 ones) for `model` (lower case, e.g. "gain") into an `.so`.
+fn fmi3_source(model: &str) -> Option<&'static str> {
+    FMI3.iter()
+        .find(|(m, _)| *m == model)
+        .map(|(_, source)| *source)
+}
+
+/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models, the source of
+/// [`FMI3`] for the FMI 3.0 ones) for `model` (lower case, e.g. "gain") into an `.so`.
 pub fn build_library(model: &str, out: &Path) {
-    let own = format!("{model}.c");
     let source = if MODEL_EXCHANGE.contains(&model) {
         "me_fmu.c"
-    } else if FMI3.contains(&model) {
-        own.as_str()
+    } else if let Some(source) = fmi3_source(model) {
+        source
     } else {
         "test_fmu.c"
     };
@@ -72,7 +82,7 @@ pub fn test_fmu(model: &str) -> PathBuf {
     let library = out_dir().join(format!("{model}.so"));
     build_library(model, &library);
     let xml = std::fs::read(source_dir().join(format!("{model}.xml"))).unwrap();
-    let platform = if FMI3.contains(&model) {
+    let platform = if fmi3_source(model).is_some() {
         "x86_64-linux"
     } else {
         "linux64"
