@@ -70,6 +70,14 @@ pub trait Component: Send + std::fmt::Debug {
     fn set_numbers(&mut self, access: Access, references: &[u32], values: &[f64]) -> Result<()>;
     /// Writes one scalar variable of any type (parameters, start values).
     fn set_value(&mut self, reference: u32, value: &Value) -> Result<()>;
+    /// Writes an integer past [`Value::Integer`]'s range (FMI 3.0 Int64, UInt64, UInt32);
+    /// refused by FMI 2.0 instances, whose Integer is 32 bits.
+    fn set_wide_integer(&mut self, reference: u32, value: i128) -> Result<()> {
+        Err(Error::Usage(format!(
+            "{}: value {value} for value reference {reference} is outside FMI 2.0's Integer range",
+            self.name()
+        )))
+    }
 }
 
 fn unsupported(name: &str, what: String) -> Error {
@@ -79,10 +87,54 @@ fn unsupported(name: &str, what: String) -> Error {
     }
 }
 
+/// The methods whose calls are the same in both standards: delegated to the instance's own.
+macro_rules! delegated {
+    ($instance:ident) => {
+        fn name(&self) -> &str {
+            $instance::name(self)
+        }
+        fn exit_initialization_mode(&mut self) -> Result<()> {
+            $instance::exit_initialization_mode(self)
+        }
+        fn do_step(&mut self, time: f64, step: f64, no_set_prior: bool) -> Result<()> {
+            $instance::do_step(self, time, step, no_set_prior)
+        }
+        fn terminate(&mut self) -> Result<()> {
+            $instance::terminate(self)
+        }
+        fn reset(&mut self) -> Result<()> {
+            $instance::reset(self)
+        }
+        fn set_value(&mut self, reference: u32, value: &Value) -> Result<()> {
+            $instance::set_value(self, reference, value)
+        }
+    };
+}
+
+/// Reads numbers through a buffer of `T` that `get` fills, each converted by `to`.
+pub(crate) fn read_via<T: Copy + Default>(
+    values: &mut [f64],
+    get: impl FnOnce(&mut [T]) -> Result<()>,
+    to: impl Fn(T) -> f64,
+) -> Result<()> {
+    let mut raw = vec![T::default(); values.len()];
+    get(&mut raw)?;
+    values.iter_mut().zip(raw).for_each(|(v, r)| *v = to(r));
+    Ok(())
+}
+
+/// Writes numbers through a buffer of `T`, each converted by `from`.
+pub(crate) fn write_via<T>(
+    values: &[f64],
+    set: impl FnOnce(&[T]) -> Result<()>,
+    from: impl Fn(f64) -> T,
+) -> Result<()> {
+    let raw: Vec<T> = values.iter().map(|&v| from(v)).collect();
+    set(&raw)
+}
+
 impl Component for Instance {
-    fn name(&self) -> &str {
-        Instance::name(self)
-    }
+    delegated!(Instance);
     fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -94,18 +146,6 @@ impl Component for Instance {
     fn enter_initialization_mode(&mut self) -> Result<()> {
         Instance::enter_initialization_mode(self)
     }
-    fn exit_initialization_mode(&mut self) -> Result<()> {
-        Instance::exit_initialization_mode(self)
-    }
-    fn do_step(&mut self, time: f64, step: f64, no_set_prior: bool) -> Result<()> {
-        Instance::do_step(self, time, step, no_set_prior)
-    }
-    fn terminate(&mut self) -> Result<()> {
-        Instance::terminate(self)
-    }
-    fn reset(&mut self) -> Result<()> {
-        Instance::reset(self)
-    }
     fn get_numbers(
         &mut self,
         access: Access,
@@ -114,24 +154,12 @@ impl Component for Instance {
     ) -> Result<()> {
         match access {
             Access::Float64 => self.get_real(references, values),
-            Access::Int32 => {
-                let mut raw = vec![0; references.len()];
-                self.get_integer(references, &mut raw)?;
-                values
-                    .iter_mut()
-                    .zip(raw)
-                    .for_each(|(v, r)| *v = f64::from(r));
-                Ok(())
-            }
-            Access::Boolean => {
-                let mut raw = vec![false; references.len()];
-                self.get_boolean(references, &mut raw)?;
-                values
-                    .iter_mut()
-                    .zip(raw)
-                    .for_each(|(v, r)| *v = f64::from(u8::from(r)));
-                Ok(())
-            }
+            Access::Int32 => read_via(values, |raw| self.get_integer(references, raw), f64::from),
+            Access::Boolean => read_via(
+                values,
+                |raw| self.get_boolean(references, raw),
+                |b| f64::from(u8::from(b)),
+            ),
             other => Err(unsupported(
                 self.name(),
                 format!("{other:?} values in FMI 2.0"),
@@ -141,22 +169,21 @@ impl Component for Instance {
     fn set_numbers(&mut self, access: Access, references: &[u32], values: &[f64]) -> Result<()> {
         match access {
             Access::Float64 => self.set_real(references, values),
-            Access::Int32 => {
-                let raw: Vec<i32> = values.iter().map(|&v| v as i32).collect();
-                self.set_integer(references, &raw)
-            }
-            Access::Boolean => {
-                let raw: Vec<bool> = values.iter().map(|&v| v != 0.0).collect();
-                self.set_boolean(references, &raw)
-            }
+            Access::Int32 => write_via(
+                values,
+                |raw| self.set_integer(references, raw),
+                |v| v as i32,
+            ),
+            Access::Boolean => write_via(
+                values,
+                |raw| self.set_boolean(references, raw),
+                |v| v != 0.0,
+            ),
             other => Err(unsupported(
                 self.name(),
                 format!("{other:?} values in FMI 2.0"),
             )),
         }
-    }
-    fn set_value(&mut self, reference: u32, value: &Value) -> Result<()> {
-        Instance::set_value(self, reference, value)
     }
 }
 
@@ -266,9 +293,7 @@ impl AnyFmu {
 }
 
 impl Component for Instance3 {
-    fn name(&self) -> &str {
-        Instance3::name(self)
-    }
+    delegated!(Instance3);
     fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
@@ -282,18 +307,6 @@ impl Component for Instance3 {
         let (tolerance, start, stop) = self.experiment();
         Instance3::enter_initialization_mode(self, tolerance, start, stop)
     }
-    fn exit_initialization_mode(&mut self) -> Result<()> {
-        Instance3::exit_initialization_mode(self)
-    }
-    fn do_step(&mut self, time: f64, step: f64, no_set_prior: bool) -> Result<()> {
-        Instance3::do_step(self, time, step, no_set_prior)
-    }
-    fn terminate(&mut self) -> Result<()> {
-        Instance3::terminate(self)
-    }
-    fn reset(&mut self) -> Result<()> {
-        Instance3::reset(self)
-    }
     fn get_numbers(
         &mut self,
         access: Access,
@@ -305,7 +318,7 @@ impl Component for Instance3 {
     fn set_numbers(&mut self, access: Access, references: &[u32], values: &[f64]) -> Result<()> {
         Instance3::set_numbers(self, access, references, values)
     }
-    fn set_value(&mut self, reference: u32, value: &Value) -> Result<()> {
-        Instance3::set_value(self, reference, value)
+    fn set_wide_integer(&mut self, reference: u32, value: i128) -> Result<()> {
+        Instance3::set_wide_integer(self, reference, value)
     }
 }

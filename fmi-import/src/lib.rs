@@ -356,6 +356,17 @@ fn rename(error: Error, path: &Path, shown_as: &Path) -> Error {
     }
 }
 
+/// Refuses a modelIdentifier that is empty or names a path (it becomes a file name in the archive).
+pub(crate) fn check_identifier(archive_path: &Path, identifier: &str) -> Result<()> {
+    if identifier.is_empty() || identifier.contains(['/', '\\']) || identifier.contains("..") {
+        return Err(Error::ModelDescription {
+            path: archive_path.to_path_buf(),
+            reason: format!("invalid modelIdentifier `{identifier}`"),
+        });
+    }
+    Ok(())
+}
+
 /// `file://` URI of a folder, percent-encoded, ending with `/`.
 pub fn file_uri(path: &Path) -> String {
     let mut uri = String::from("file://");
@@ -409,12 +420,7 @@ impl Fmu {
                 });
             }
         };
-        if identifier.is_empty() || identifier.contains(['/', '\\']) || identifier.contains("..") {
-            return Err(Error::ModelDescription {
-                path: archive_path,
-                reason: format!("invalid modelIdentifier `{identifier}`"),
-            });
-        }
+        check_identifier(&archive_path, &identifier)?;
         let library_path = dir
             .path()
             .join("binaries")

@@ -137,9 +137,11 @@ pub fn status_from_raw(status: fmi2Status) -> Status {
     }
 }
 
+/// The text of a C string, empty for null (every C string the importer copies out of an FMU).
+///
 /// # Safety
 /// Pointers must be null or NUL-terminated strings valid for the duration of the call.
-unsafe fn text(pointer: *const c_char) -> String {
+pub(crate) unsafe fn text(pointer: *const c_char) -> String {
     if pointer.is_null() {
         String::new()
     } else {

@@ -120,7 +120,7 @@ fn a_wrong_instantiation_token_fails_instantiation() {
         x.replace("{fmi-import-test-stair3}", "{another}")
     });
     let fmu = Fmu3::open(&fmu).unwrap();
-    let error = fmu.instantiate("stair", false).err().expect("refused");
+    let error = fmu.instantiate("stair", false).expect_err("refused");
     assert!(
         error.to_string().contains("fmi3InstantiateCoSimulation"),
         "{error}"

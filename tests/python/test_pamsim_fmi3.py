@@ -11,11 +11,8 @@
 
 The Python FMUs need the venv's libpython preloaded (docs/interop.md)."""
 
-import contextlib
 import pathlib
-import shutil
 import subprocess
-import time
 import zipfile
 
 import fmpy
@@ -25,6 +22,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
+from test_fmi3 import rig_emulator
 from test_pamsim_fmpy import pamsim_binary
 from test_pamsim_third_party import pamsim, read
 
@@ -148,24 +146,6 @@ def test_the_pythonfmu3_sensor_beside_an_fmi2_fmu_in_an_ssp_equals_fmpy_componen
             compared += 1
     assert compared >= 8, header
     assert np.any(ours[1:, header.index("sensor3.measured")] != 0), "the connection carried values"
-
-
-@contextlib.contextmanager
-def rig_emulator():
-    rig = subprocess.Popen([pamsim_binary(), "rig", "--bind", "127.0.0.1:0", "--mode", "nrt",
-                            "--transition-ms", "0.2"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        deadline, address = time.time() + 10, None
-        while time.time() < deadline and address is None:
-            line = rig.stdout.readline()
-            if "listening on" in line:
-                address = line.split("listening on")[1].split()[0]
-        if address is None:
-            pytest.fail("the rig emulator did not start")
-        yield address
-    finally:
-        rig.kill()
-        rig.wait(timeout=10)
 
 
 def with_fmi3(ssp, component, out):

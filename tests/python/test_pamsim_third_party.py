@@ -4,8 +4,8 @@ same grid (Co-Simulation: 1e-12 relative).
 
 PythonFMU's and pythonfmu3's binaries call into libpython without linking it (they expect to be
 loaded into a Python process, as in FMPy): pamsim is run with the venv's libpython preloaded
-(LD_PRELOAD), see docs/interop.md. FMI 3.0 FMUs (pythonfmu3) are opened and instantiated by
-`pamsim validate`; `pamsim run` does not drive FMI 3.0 yet, so their runs are not compared here."""
+(LD_PRELOAD), see docs/interop.md. The FMI 3.0 FMU (pythonfmu3) is validated here; its runs,
+alone and in an SSP, are compared with FMPy in test_pamsim_fmi3.py."""
 
 import csv
 import os

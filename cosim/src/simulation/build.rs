@@ -11,7 +11,7 @@ use super::{Column, RunOptions};
 use crate::algorithms::Grid;
 use crate::results::InputTable;
 use crate::{Error, Result};
-use fmi_import::{AnyFmu, Value};
+use fmi_import::{Access, AnyFmu, Value};
 use ssp::{Component, SspType, System, SystemFile};
 
 /// The run's time grid: the options, else the system's DefaultExperiment, else FMPy's defaults.
@@ -222,6 +222,12 @@ pub(super) fn component_parameters(
     }
     let mut settings: Vec<Setting> = Vec::new();
     for (variable, typed, text) in given {
+        let integer =
+            typed.is_none_or(|(t, _)| matches!(t, SspType::Integer | SspType::Enumeration));
+        if let Some(setting) = wide_integer(fmu, variable, text).filter(|_| integer) {
+            settings.push(setting);
+            continue;
+        }
         let (index, value) = parameter_value(fmu, name, variable, typed, text)?;
         let element = fmu.element(index);
         if element.count == 1 {
@@ -231,6 +237,23 @@ pub(super) fn component_parameters(
         }
     }
     Ok(settings)
+}
+
+/// An integer parameter past `Value::Integer`'s 32 bits for a scalar FMI 3.0 Int64, UInt64 or
+/// UInt32 variable (the instance checks the type's range); None for anything else.
+fn wide_integer(fmu: &AnyFmu, variable: &str, text: &str) -> Option<Setting> {
+    let variables = &fmu.description().model_variables;
+    let index = variables.iter().position(|v| v.name == variable)?;
+    let element = fmu.element(index);
+    let wide = matches!(
+        element.access,
+        Access::Int64 | Access::UInt64 | Access::UInt32
+    );
+    let text = text.trim();
+    if !wide || element.count != 1 || text.parse::<i32>().is_ok() {
+        return None;
+    }
+    Some(Setting::Wide(element.value_reference, text.parse().ok()?))
 }
 
 /// Replaces element `element.index` of the array setting of its variable (made from the start

@@ -22,6 +22,8 @@ pub(crate) enum Setting {
     Scalar(u32, Value),
     /// A whole array (an FMI 3.0 variable with dimensions): its type, value reference, values.
     Array(Access, u32, Vec<f64>),
+    /// An integer past FMI 2.0's Integer range (FMI 3.0 Int64, UInt64, UInt32).
+    Wide(u32, i128),
 }
 
 /// The ports of one type of a component: the value references (an array once), the slot (or
@@ -198,6 +200,9 @@ impl Network {
                 Setting::Scalar(reference, value) => node.instance.set_value(*reference, value)?,
                 Setting::Array(access, reference, values) => {
                     node.instance.set_numbers(*access, &[*reference], values)?
+                }
+                Setting::Wide(reference, value) => {
+                    node.instance.set_wide_integer(*reference, *value)?
                 }
             }
         }

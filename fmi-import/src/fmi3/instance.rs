@@ -1,7 +1,7 @@
 //! A safe FMI 3.0 Co-Simulation instance: every call through [`Instance3::call`] (the watchdog,
 //! the trace at `pamsim -vvv`, the status as `Result`), as on the FMI 2.0 side.
 
-use std::ffi::{CStr, CString, c_char, c_void};
+use std::ffi::{c_char, c_void};
 use std::sync::Arc;
 
 use fmi_sys::fmi3::{Fmi3Binding, fmi3Instance, fmi3Status};
@@ -34,16 +34,8 @@ unsafe extern "C" fn log_message(
     category: *const c_char,
     message: *const c_char,
 ) {
-    let text = |pointer: *const c_char| {
-        if pointer.is_null() {
-            String::new()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings valid for the call (FMI 3.0 2.3.1).
-            unsafe { CStr::from_ptr(pointer) }
-                .to_string_lossy()
-                .into_owned()
-        }
-    };
+    // SAFETY: the FMU passes NUL-terminated strings valid for the call (FMI 3.0 2.3.1).
+    let text = |pointer: *const c_char| unsafe { crate::logging::text(pointer) };
     // SAFETY: `environment` is the `LogTarget` box this instance owns, alive while it may log.
     let name = unsafe { (environment as *const LogTarget).as_ref() }
         .map(|t| t.name.as_str())
@@ -167,10 +159,7 @@ impl Instance3 {
     ) -> Result<Instance3> {
         settings.validate()?;
         let inner = Arc::clone(&fmu.inner);
-        let c = |text: &str| {
-            CString::new(text)
-                .map_err(|_| Error::Usage(format!("`{text}` contains a NUL character")))
-        };
+        let c = |text: &str| crate::instance::c_string(text, "text");
         let (c_name, token, resources) = (
             c(name)?,
             c(&inner.description.instantiation_token)?,

@@ -217,12 +217,7 @@ fn supported_identifier(archive_path: &Path, description: &Fmi3Description) -> R
             ),
         ));
     }
-    if identifier.is_empty() || identifier.contains(['/', '\\']) || identifier.contains("..") {
-        return Err(refuse(
-            archive_path,
-            format!("invalid modelIdentifier `{identifier}`"),
-        ));
-    }
+    crate::check_identifier(archive_path, &identifier)?;
     Ok(identifier)
 }
 

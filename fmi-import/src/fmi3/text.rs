@@ -1,7 +1,7 @@
 //! FMI 3.0 String and Binary values (fmi3GetString/SetString, fmi3GetBinary/SetBinary with
 //! their value sizes) and FMU states (fmi3Get/Set/FreeFMUState, serialisation).
 
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::{CString, c_char};
 
 use fmi_sys::fmi3::fmi3FMUState;
 
@@ -41,16 +41,8 @@ impl Instance3 {
         })?;
         Ok(raw
             .into_iter()
-            .map(|pointer| {
-                if pointer.is_null() {
-                    String::new()
-                } else {
-                    // SAFETY: a NUL-terminated string of the FMU, valid until the next call; copied now.
-                    unsafe { CStr::from_ptr(pointer) }
-                        .to_string_lossy()
-                        .into_owned()
-                }
-            })
+            // SAFETY: null or NUL-terminated strings of the FMU, valid until the next call; copied now.
+            .map(|pointer| unsafe { crate::logging::text(pointer) })
             .collect())
     }
 
@@ -60,10 +52,7 @@ impl Instance3 {
             return Ok(());
         }
         let owned: Vec<CString> = (values.iter())
-            .map(|v| {
-                CString::new(*v)
-                    .map_err(|_| Error::Usage(format!("string value `{v}` contains a NUL byte")))
-            })
+            .map(|v| crate::instance::c_string(v, "string value"))
             .collect::<Result<_>>()?;
         let pointers: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
         let (n, count) = (references.len(), pointers.len());

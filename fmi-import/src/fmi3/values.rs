@@ -3,28 +3,20 @@
 //! typed value of any type ([`Instance3::set_value`]).
 
 use super::Instance3;
-use crate::component::Access;
+use crate::component::{Access, read_via, write_via};
 use crate::{Error, Result, Value};
 
 /// `get_numbers`/`set_numbers` for the types that need a buffer of their own: one shape.
 macro_rules! converted {
     ($self:ident, $access:ident, $references:ident, $values:ident, get: $($kind:ident $get:ident $t:ty),*) => {
         match $access {
-            $(Access::$kind => {
-                let mut raw: Vec<$t> = vec![<$t>::default(); $values.len()];
-                $self.$get($references, &mut raw)?;
-                $values.iter_mut().zip(raw).for_each(|(v, r)| *v = r as f64);
-                Ok(())
-            })*
+            $(Access::$kind => read_via($values, |raw: &mut [$t]| $self.$get($references, raw), |r| r as f64),)*
             other => Err(not_numeric($self.name(), other)),
         }
     };
     ($self:ident, $access:ident, $references:ident, $values:ident, set: $($kind:ident $set:ident $t:ty),*) => {
         match $access {
-            $(Access::$kind => {
-                let raw: Vec<$t> = $values.iter().map(|&v| v as $t).collect();
-                $self.$set($references, &raw)
-            })*
+            $(Access::$kind => write_via($values, |raw: &[$t]| $self.$set($references, raw), |v| v as $t),)*
             other => Err(not_numeric($self.name(), other)),
         }
     };
@@ -57,15 +49,11 @@ impl Instance3 {
     ) -> Result<()> {
         match access {
             Access::Float64 => self.get_float64(references, values),
-            Access::Boolean => {
-                let mut raw = vec![false; values.len()];
-                self.get_boolean(references, &mut raw)?;
-                values
-                    .iter_mut()
-                    .zip(raw)
-                    .for_each(|(v, r)| *v = f64::from(u8::from(r)));
-                Ok(())
-            }
+            Access::Boolean => read_via(
+                values,
+                |raw| self.get_boolean(references, raw),
+                |b| f64::from(u8::from(b)),
+            ),
             _ => converted!(self, access, references, values, get:
                 Float32 get_float32 f32, Int8 get_int8 i8, UInt8 get_uint8 u8,
                 Int16 get_int16 i16, UInt16 get_uint16 u16, Int32 get_int32 i32,
@@ -82,10 +70,11 @@ impl Instance3 {
     ) -> Result<()> {
         match access {
             Access::Float64 => self.set_float64(references, values),
-            Access::Boolean => {
-                let raw: Vec<bool> = values.iter().map(|&v| v != 0.0).collect();
-                self.set_boolean(references, &raw)
-            }
+            Access::Boolean => write_via(
+                values,
+                |raw| self.set_boolean(references, raw),
+                |v| v != 0.0,
+            ),
             _ => converted!(self, access, references, values, set:
                 Float32 set_float32 f32, Int8 set_int8 i8, UInt8 set_uint8 u8,
                 Int16 set_int16 i16, UInt16 set_uint16 u16, Int32 set_int32 i32,
@@ -111,50 +100,52 @@ impl Instance3 {
     /// outside the type's range, naming it), a Boolean, a String.
     pub fn set_value(&mut self, reference: u32, value: &Value) -> Result<()> {
         let access = self.access_of(reference)?;
-        let name = self.name().to_string();
-        let integer = |v: i128| -> Result<f64> {
-            let (min, max): (i128, i128) = match access {
-                Access::Int8 => (i8::MIN.into(), i8::MAX.into()),
-                Access::UInt8 => (0, u8::MAX.into()),
-                Access::Int16 => (i16::MIN.into(), i16::MAX.into()),
-                Access::UInt16 => (0, u16::MAX.into()),
-                Access::Int32 => (i32::MIN.into(), i32::MAX.into()),
-                Access::UInt32 => (0, u32::MAX.into()),
-                Access::Int64 => (i64::MIN.into(), i64::MAX.into()),
-                _ => (0, u64::MAX.into()),
-            };
-            Ok(in_range(&name, reference, v, min, max)? as f64)
-        };
-        let mismatch = || {
-            Error::Usage(format!(
-                "{name}: a {} value `{value}` for a {access:?} variable (value reference {reference})",
+        match (value, access) {
+            (Value::Real(v), Access::Float64 | Access::Float32) => {
+                self.set_numbers(access, &[reference], &[*v])
+            }
+            (Value::Integer(v), _) => self.set_wide_integer(reference, i128::from(*v)),
+            (Value::Boolean(v), Access::Boolean) => self.set_boolean(&[reference], &[*v]),
+            (Value::String(v), Access::String) => self.set_string(&[reference], &[v.as_str()]),
+            _ => Err(Error::Usage(format!(
+                "{}: a {} value `{value}` for a {access:?} variable (value reference {reference})",
+                self.name(),
                 match value {
                     Value::Real(_) => "Real",
                     Value::Integer(_) => "Integer",
                     Value::Boolean(_) => "Boolean",
                     Value::String(_) => "String",
                 }
-            ))
+            ))),
+        }
+    }
+
+    /// Writes an integer to a scalar variable of any integer type (Int64, UInt64 and UInt32 take
+    /// values past FMI 2.0's Integer), refused outside the type's range, naming it.
+    pub fn set_wide_integer(&mut self, reference: u32, value: i128) -> Result<()> {
+        let access = self.access_of(reference)?;
+        let name = self.name().to_string();
+        let (min, max): (i128, i128) = match access {
+            Access::Int8 => (i8::MIN.into(), i8::MAX.into()),
+            Access::UInt8 => (0, u8::MAX.into()),
+            Access::Int16 => (i16::MIN.into(), i16::MAX.into()),
+            Access::UInt16 => (0, u16::MAX.into()),
+            Access::Int32 => (i32::MIN.into(), i32::MAX.into()),
+            Access::UInt32 => (0, u32::MAX.into()),
+            Access::Int64 => (i64::MIN.into(), i64::MAX.into()),
+            Access::UInt64 => (0, u64::MAX.into()),
+            other => {
+                return Err(Error::Usage(format!(
+                    "{name}: an integer {value} for a {other:?} variable (value reference {reference})"
+                )));
+            }
         };
-        match (value, access) {
-            (Value::Real(v), Access::Float64 | Access::Float32) => {
-                self.set_numbers(access, &[reference], &[*v])
-            }
-            (Value::Integer(v), Access::Int64) => self.set_int64(&[reference], &[i64::from(*v)]),
-            (Value::Integer(v), Access::UInt64) => {
-                let v = in_range(&name, reference, i128::from(*v), 0, u64::MAX.into())?;
-                self.set_uint64(&[reference], &[v as u64])
-            }
-            (Value::Integer(v), a)
-                if a.is_numeric()
-                    && !matches!(a, Access::Boolean | Access::Float32 | Access::Float64) =>
-            {
-                let number = integer(i128::from(*v))?;
-                self.set_numbers(access, &[reference], &[number])
-            }
-            (Value::Boolean(v), Access::Boolean) => self.set_boolean(&[reference], &[*v]),
-            (Value::String(v), Access::String) => self.set_string(&[reference], &[v.as_str()]),
-            _ => Err(mismatch()),
+        let value = in_range(&name, reference, value, min, max)?;
+        match access {
+            Access::Int64 => self.set_int64(&[reference], &[value as i64]),
+            Access::UInt64 => self.set_uint64(&[reference], &[value as u64]),
+            // Every other integer type is exact in an f64.
+            _ => self.set_numbers(access, &[reference], &[value as f64]),
         }
     }
 }

@@ -7,7 +7,7 @@
 //! states this instance saved and not yet freed, terminates (when initialised and not failed) and
 //! frees the instance.
 
-use std::ffi::{CStr, CString};
+use std::ffi::CString;
 use std::sync::Arc;
 
 use fmi_sys::fmi2::{
@@ -126,7 +126,7 @@ impl std::fmt::Debug for Instance {
 // Sync.
 unsafe impl Send for Instance {}
 
-fn c_string(text: &str, what: &str) -> Result<CString> {
+pub(crate) fn c_string(text: &str, what: &str) -> Result<CString> {
     CString::new(text).map_err(|_| Error::Usage(format!("{what} `{text}` contains a NUL byte")))
 }
 
@@ -541,16 +541,8 @@ impl Instance {
         )?;
         Ok(raw
             .into_iter()
-            .map(|pointer| {
-                if pointer.is_null() {
-                    String::new()
-                } else {
-                    // SAFETY: the FMU's strings stay valid until the next call into this instance; copied now.
-                    unsafe { CStr::from_ptr(pointer) }
-                        .to_string_lossy()
-                        .into_owned()
-                }
-            })
+            // SAFETY: null or the FMU's strings, valid until the next call into this instance; copied now.
+            .map(|pointer| unsafe { super::logging::text(pointer) })
             .collect())
     }
 

@@ -318,3 +318,35 @@ fn an_fmi3_model_exchange_fmu_is_integrated_with_its_state_events() {
     .unwrap();
     assert_eq!(result.results.names, ["bouncingball3.h", "bouncingball3.v"]);
 }
+
+#[test]
+fn int64_and_uint64_parameters_take_values_past_32_bits_and_ssv_names_array_elements() {
+    let fmu = test_fmu("types3");
+    let ssv = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="p">
+  <ssv:Parameters>
+    <ssv:Parameter name="types3.gains[3]"><ssv:Real value="4"/></ssv:Parameter>
+    <ssv:Parameter name="types3.i64_in"><ssv:Integer value="5000000000"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>"#;
+    let options = RunOptions {
+        parameter_set: ssp::read_ssv(ssv).unwrap(),
+        parameters: vec![("types3.u32_in".to_string(), "4000000000".to_string())],
+        ..RunOptions::default()
+    };
+    let (names, row) = last_row(&fmu, options).unwrap();
+    let v = |name: &str| value(&names, &row, &format!("types3.{name}"));
+    assert_eq!(v("i64_out"), 5e12);
+    assert_eq!(v("u32_out"), 4000000001.0);
+    assert_eq!(v("y[3]"), (0..10).fold(0.0, |y, _| y + 4.0 * 3.0 * 0.01));
+    // Past UInt32's range: refused by the instance, naming the range.
+    let options = RunOptions {
+        parameters: vec![("types3.u32_in".to_string(), "5000000000".to_string())],
+        ..RunOptions::default()
+    };
+    let error = last_row(&fmu, options).unwrap_err().to_string();
+    assert!(
+        error.contains("outside its type's range 0..=4294967295"),
+        "{error}"
+    );
+}

@@ -39,10 +39,8 @@ fn fmi3_source(model: &str) -> Option<&'static str> {
 pub fn build_library(model: &str, out: &Path) {
     let source = if MODEL_EXCHANGE.contains(&model) {
         "me_fmu.c"
-    } else if let Some(source) = fmi3_source(model) {
-        source
     } else {
-        "test_fmu.c"
+        fmi3_source(model).unwrap_or("test_fmu.c")
     };
     let status = std::process::Command::new("cc")
         .args(["-shared", "-fPIC", "-O2", "-Wall"])
