@@ -18,11 +18,8 @@ import zipfile
 import fmpy
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
-from fmpy.fmi3 import FMU3Slave
 
-from test_fmi3 import rig_emulator
+from test_fmi3 import Slave, rig_emulator
 from test_pamsim_fmpy import pamsim_binary
 from test_pamsim_third_party import pamsim, read
 
@@ -57,28 +54,17 @@ def test_the_pythonfmu3_sensor_alone_equals_fmpy(third_party_fmus, tmp_path):
     assert ours[-1, header.index("AngleSensor3.big")] == 50.0, "Int64 parameter applied"
 
 
-class Component:
-    """One FMU of the component-wise reference, stepped by FMPy."""
+class Component(Slave):
+    """One FMU of the component-wise reference, stepped by FMPy (test_fmi3.py's Slave), with
+    get/set by each variable's own type."""
 
     GET2 = {"Real": "getReal", "Integer": "getInteger", "Enumeration": "getInteger", "Boolean": "getBoolean"}
     GET3 = {"Float64": "getFloat64", "Int32": "getInt32", "Int64": "getInt64", "UInt64": "getUInt64",
             "Enumeration": "getInt64", "Boolean": "getBoolean"}
 
-    def __init__(self, name, path, tmp):
+    def __init__(self, name, path):
+        super().__init__(path, name)
         self.name = name
-        self.md = read_model_description(path)
-        self.fmi3 = self.md.fmiVersion.startswith("3")
-        unzipdir = extract(path, unzipdir=tmp / name)
-        kwargs = dict(guid=self.md.guid, unzipDirectory=unzipdir, instanceName=name,
-                      modelIdentifier=self.md.coSimulation.modelIdentifier)
-        self.fmu = FMU3Slave(**kwargs) if self.fmi3 else FMU2Slave(**kwargs)
-        self.fmu.instantiate()
-        if self.fmi3:
-            self.fmu.enterInitializationMode(startTime=0.0)
-        else:
-            self.fmu.setupExperiment(startTime=0.0)
-            self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
         self.variables = {v.name: v for v in self.md.modelVariables}
 
     def get(self, name):
@@ -97,11 +83,11 @@ class Component:
                 if v.causality == "output" and v.type not in ("String", "Binary")]
 
 
-def fmpy_jacobi(fmus, connections, steps, tmp):
+def fmpy_jacobi(fmus, connections, steps):
     """simulate_ssp's loop (FMPy 0.3.32) over FMU2Slave and FMU3Slave: every connection carries 0
     into the first step; each step sets the inputs from the values after the previous step, steps
     every component in order, then reads the outputs. The rows after each step, by column name."""
-    components = [Component(name, path, tmp) for name, path in fmus]
+    components = [Component(name, path) for name, path in fmus]
     by_name = {c.name: c for c in components}
     carried = {c: 0.0 for c in connections}
     rows = []
@@ -113,8 +99,7 @@ def fmpy_jacobi(fmus, connections, steps, tmp):
         rows.append({f"{c.name}.{o}": c.get(o) for c in components for o in c.outputs()})
         carried = {k: by_name[k[0]].get(k[1]) for k in connections}
     for c in components:
-        c.fmu.terminate()
-        c.fmu.freeInstance()
+        c.close()
     return rows
 
 
@@ -136,7 +121,7 @@ def test_the_pythonfmu3_sensor_beside_an_fmi2_fmu_in_an_ssp_equals_fmpy_componen
     code, stdout, stderr = pamsim("run", ssp, "--algorithm", "jacobi", "--out", out)
     assert code == 0, stdout + stderr
     header, ours = read(out)
-    theirs = fmpy_jacobi(fmus, connections, round(STOP / STEP), tmp_path)
+    theirs = fmpy_jacobi(fmus, connections, round(STOP / STEP))
     assert ours.shape[0] == len(theirs) + 1
     compared = 0
     for column, title in enumerate(header[1:], start=1):
