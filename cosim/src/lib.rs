@@ -1,4 +1,5 @@
-//! cosim: the co-simulation engine over FMI 2.0 Co-Simulation FMUs and SSP systems.
+//! cosim: the co-simulation engine over FMI 2.0 and 3.0 FMUs (Co-Simulation, or Model Exchange
+//! integrated by `fmi-import`) and SSP systems.
 //!
 //! - [`simulation`]: [`Simulation`] (initialize, step, step_until, reset, terminate), the
 //!   [`Network`](simulation::Network) of connected instances and the [`Observer`]s that watch a

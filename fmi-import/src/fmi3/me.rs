@@ -35,9 +35,18 @@ pub(crate) fn check_interface(fmu: &Fmu3, mode: Mode) -> Result<()> {
         Mode::ModelExchange => inner.description.model_exchange.is_some(),
     };
     if !declared {
+        let hint = match mode {
+            Mode::CoSimulation if inner.description.model_exchange.is_some() => {
+                " (it has Model Exchange: run it with --mode me)"
+            }
+            Mode::ModelExchange if inner.description.co_simulation.is_some() => {
+                " (it has Co-Simulation: run it with --mode cs)"
+            }
+            _ => "",
+        };
         return Err(refuse(
             &inner.archive_path,
-            format!("the FMU does not support {mode}"),
+            format!("the FMU does not support {mode}{hint}"),
         ));
     }
     let needed: &[&str] = match mode {
