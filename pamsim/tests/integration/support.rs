@@ -28,13 +28,27 @@ fn source_dir() -> PathBuf {
 /// The Model Exchange test models, built from `tests/c/me_fmu.c`.
 const MODEL_EXCHANGE: &[&str] = &["bouncingball", "vanderpol", "timer"];
 
-/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models) for `model` (lower
-/// case, e.g. "gain") into an `.so`.
+/// The FMI 3.0 test models and their sources (`ring3.c`: FMI 3.0 twins of gain and integrator).
+const FMI3: &[(&str, &str)] = &[
+    ("types3", "types3.c"),
+    ("bouncingball3", "bouncingball3.c"),
+    ("gain3", "ring3.c"),
+    ("integrator3", "ring3.c"),
+];
+
+fn fmi3_source(model: &str) -> Option<&'static str> {
+    FMI3.iter()
+        .find(|(m, _)| *m == model)
+        .map(|(_, source)| *source)
+}
+
+/// Compiles `tests/c/test_fmu.c` (or `me_fmu.c` for the Model Exchange models, the source of
+/// [`FMI3`] for the FMI 3.0 ones) for `model` (lower case, e.g. "gain") into an `.so`.
 pub fn build_library(model: &str, out: &Path) {
     let source = if MODEL_EXCHANGE.contains(&model) {
         "me_fmu.c"
     } else {
-        "test_fmu.c"
+        fmi3_source(model).unwrap_or("test_fmu.c")
     };
     let status = std::process::Command::new("cc")
         .args(["-shared", "-fPIC", "-O2", "-Wall"])
@@ -74,10 +88,15 @@ pub fn test_fmu(model: &str) -> PathBuf {
     let library = out_dir().join(format!("{model}.so"));
     build_library(model, &library);
     let xml = std::fs::read(source_dir().join(format!("{model}.xml"))).unwrap();
+    let platform = if fmi3_source(model).is_some() {
+        "x86_64-linux"
+    } else {
+        "linux64"
+    };
     let mut entries = vec![
         ("modelDescription.xml", xml),
         (
-            Box::leak(format!("binaries/linux64/{model}.so").into_boxed_str()) as &str,
+            Box::leak(format!("binaries/{platform}/{model}.so").into_boxed_str()) as &str,
             std::fs::read(&library).unwrap(),
         ),
     ];
