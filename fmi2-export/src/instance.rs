@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::CoSimModel;
 use crate::interface::{Context, ModelError, ModelStatus, Values};
 use crate::readable;
-use crate::state::{Function, State};
+use crate::state::State;
 
 /// The part of an instance that an FMU state saves and restores.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -64,7 +64,7 @@ impl Clock {
 
 /// How a Model Exchange instance brings its outputs up to date (the model's
 /// [`crate::ModelExchange::outputs`]); None for a Co-Simulation instance.
-pub(crate) type Refresh<M> = fn(&mut M, &mut Values) -> Result<(), ModelError>;
+pub type Refresh<M> = fn(&mut M, &mut Values) -> Result<(), ModelError>;
 
 /// An instance of model `M`.
 pub(crate) struct Instance<M> {
@@ -155,19 +155,6 @@ impl<M: CoSimModel> Instance<M> {
 
     pub fn state(&self) -> State {
         self.snapshot.state
-    }
-
-    /// The guard at the top of every function.
-    pub fn check(&self, function: Function) -> Result<(), Refusal> {
-        if function.allowed_in(self.snapshot.state) {
-            Ok(())
-        } else {
-            Err(Refusal::error(format!(
-                "{} is not allowed in state {:?}",
-                function.name(),
-                self.snapshot.state
-            )))
-        }
     }
 
     /// Whether a message of this category is to be sent to the logger.

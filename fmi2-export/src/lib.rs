@@ -19,11 +19,15 @@
 //!   ([`export_fmu!`] with `model_exchange`, functions in [`glue_me`]); the instance's type is chosen
 //!   by fmi2Instantiate and each function checks it.
 
+mod component;
+mod ffi;
 pub mod fmi3;
+pub mod fmu_state;
 pub mod glue;
 pub mod glue_me;
 mod instance;
 mod interface;
+pub mod me;
 pub mod parameters;
 mod snapshot;
 pub mod state;
@@ -167,8 +171,33 @@ pub trait CoSimModel:
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        $crate::__export_fmu_functions!($model, glue);
-        $crate::__export_fmi3_functions!($model);
+        $crate::__export_fmu_functions!($model, None);
+        $crate::__export_fmi2_directional_derivative!(
+            $model,
+            glue::directional_derivative_unsupported
+        );
+        $crate::__export_fmi3_functions!($model, None, enter_event_mode);
+        $crate::__export_fmi3_model_exchange_unsupported!($model);
+    };
+    ($model:ty, model_exchange) => {
+        $crate::__export_fmu_functions!($model, $crate::glue_me::model_exchange::<$model>());
+        $crate::__export_fmi2_directional_derivative!($model, glue_me::get_directional_derivative);
+        $crate::__export_model_exchange_functions!($model);
+        $crate::__export_fmi3_functions!(
+            $model,
+            $crate::glue_me::model_exchange::<$model>(),
+            enter_event_mode_me
+        );
+        $crate::__export_fmi3_model_exchange!($model);
+    };
+}
+
+/// fmi2GetDirectionalDerivative, whose body is `$module::$function` (Model Exchange's, or the
+/// refusal of an FMU that does not provide it).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi2_directional_derivative {
+    ($model:ty, $module:ident :: $function:ident) => {
         const _: () = {
             use $crate::sys::*;
             #[unsafe(no_mangle)]
@@ -181,20 +210,13 @@ macro_rules! export_fmu {
                 dv_known: *const fmi2Real,
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                let _ = (unknown, n_unknown, known, n_known, dv_known, dv_unknown);
                 unsafe {
-                    $crate::glue::unsupported::<$model>(
-                        c,
-                        $crate::glue::Function::GetDirectionalDerivative,
+                    $crate::$module::$function::<$model>(
+                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
                     )
                 }
             }
         };
-    };
-    ($model:ty, model_exchange) => {
-        $crate::__export_fmu_functions!($model, glue_me);
-        $crate::__export_model_exchange_functions!($model);
-        $crate::__export_fmi3_functions!($model);
     };
 }
 
@@ -206,22 +228,6 @@ macro_rules! __export_model_exchange_functions {
             use $crate::glue_me;
             use $crate::sys::*;
 
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                unknown: *const fmi2ValueReference,
-                n_unknown: usize,
-                known: *const fmi2ValueReference,
-                n_known: usize,
-                dv_known: *const fmi2Real,
-                dv_unknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    glue_me::get_directional_derivative::<$model>(
-                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
-                    )
-                }
-            }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
                 unsafe { glue_me::enter_event_mode::<$model>(c) }
@@ -304,7 +310,7 @@ macro_rules! __export_model_exchange_functions {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_fmu_functions {
-    ($model:ty, $instantiate:ident) => {
+    ($model:ty, $refresh:expr) => {
         const _: () = {
             use ::std::os::raw::c_char;
             use $crate::glue;
@@ -338,7 +344,7 @@ macro_rules! __export_fmu_functions {
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 unsafe {
-                    $crate::$instantiate::instantiate::<$model>(
+                    glue::instantiate::<$model>(
                         instance_name,
                         fmu_type,
                         guid,
@@ -346,6 +352,7 @@ macro_rules! __export_fmu_functions {
                         functions,
                         visible,
                         logging_on,
+                        $refresh,
                     )
                 }
             }

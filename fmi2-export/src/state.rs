@@ -36,7 +36,8 @@ pub enum State {
     ContinuousTimeMode = 1 << 10,
 }
 
-/// Every function of the Co-Simulation API that the guard checks.
+/// Every function that works on an instance, of both standards (FMI 3.0 names in
+/// [`crate::fmi3::state::name`]), that the guard checks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Function {
     SetDebugLogging,
@@ -76,19 +77,49 @@ pub enum Function {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    /// FMI 3.0: fmi3GetNumberOfContinuousStates.
+    GetNumberOfContinuousStates,
+    /// FMI 3.0: fmi3GetNumberOfEventIndicators.
+    GetNumberOfEventIndicators,
+    /// FMI 3.0: an fmi3Get{type} (its C name).
+    Get3(&'static str),
+    /// FMI 3.0: an fmi3Set{type} (its C name).
+    Set3(&'static str),
+    /// FMI 3.0: a function of a capability this FMU does not declare (its C name): refused in
+    /// every state.
+    Unsupported(&'static str),
 }
 
-const INSTANTIATED: u16 = State::Instantiated as u16;
-const INIT: u16 = State::InitializationMode as u16;
-const COMPLETE: u16 = State::StepComplete as u16;
-const IN_PROGRESS: u16 = State::StepInProgress as u16;
-const FAILED: u16 = State::StepFailed as u16;
-const CANCELED: u16 = State::StepCanceled as u16;
-const TERMINATED: u16 = State::Terminated as u16;
-const ERROR: u16 = State::Error as u16;
-const FATAL: u16 = State::Fatal as u16;
-const EVENT: u16 = State::EventMode as u16;
-const CONTINUOUS: u16 = State::ContinuousTimeMode as u16;
+/// Which standard's C API a call came through: names and tables of allowed states differ.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    /// `fmi2*`.
+    Fmi2,
+    /// `fmi3*`.
+    Fmi3,
+}
+
+impl Standard {
+    /// How the standard spells an FMU state in its messages.
+    pub fn fmu_state(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "FMUstate",
+            Standard::Fmi3 => "FMUState",
+        }
+    }
+}
+
+pub(crate) const INSTANTIATED: u16 = State::Instantiated as u16;
+pub(crate) const INIT: u16 = State::InitializationMode as u16;
+pub(crate) const COMPLETE: u16 = State::StepComplete as u16;
+pub(crate) const IN_PROGRESS: u16 = State::StepInProgress as u16;
+pub(crate) const FAILED: u16 = State::StepFailed as u16;
+pub(crate) const CANCELED: u16 = State::StepCanceled as u16;
+pub(crate) const TERMINATED: u16 = State::Terminated as u16;
+pub(crate) const ERROR: u16 = State::Error as u16;
+pub(crate) const FATAL: u16 = State::Fatal as u16;
+pub(crate) const EVENT: u16 = State::EventMode as u16;
+pub(crate) const CONTINUOUS: u16 = State::ContinuousTimeMode as u16;
 
 /// Where an instance may be freed, reset, or have its FMU state read or written.
 const SETTLED: u16 =
@@ -137,6 +168,47 @@ impl Function {
             Function::GetEventIndicators => "fmi2GetEventIndicators",
             Function::GetContinuousStates => "fmi2GetContinuousStates",
             Function::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            Function::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            Function::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+            Function::Get3(name) | Function::Set3(name) | Function::Unsupported(name) => name,
+        }
+    }
+
+    /// The C name in `standard`, for log messages.
+    pub fn name_in(self, standard: Standard) -> std::borrow::Cow<'static, str> {
+        match standard {
+            Standard::Fmi2 => self.name().into(),
+            Standard::Fmi3 => crate::fmi3::state::name(self),
+        }
+    }
+
+    /// The states in which `standard` allows this call.
+    pub fn states_in(self, standard: Standard) -> u16 {
+        match standard {
+            Standard::Fmi2 => self.allowed_states(),
+            Standard::Fmi3 => crate::fmi3::state::allowed_states(self),
+        }
+    }
+
+    /// The guard at the top of every function: a refusal naming the function and the state, or
+    /// "not supported" for a function no state allows.
+    pub(crate) fn check(
+        self,
+        standard: Standard,
+        state: State,
+    ) -> Result<(), crate::instance::Refusal> {
+        let allowed = self.states_in(standard);
+        if allowed & (state as u16) != 0 {
+            Ok(())
+        } else if allowed == 0 {
+            Err(crate::instance::Refusal::error(
+                "not supported by this FMU (see its capability flags in modelDescription.xml)",
+            ))
+        } else {
+            Err(crate::instance::Refusal::error(format!(
+                "{} is not allowed in state {state:?}",
+                self.name_in(standard)
+            )))
         }
     }
 
@@ -181,6 +253,12 @@ impl Function {
             Function::GetNominalsOfContinuousStates => {
                 INSTANTIATED | EVENT | CONTINUOUS | TERMINATED | ERROR
             }
+            // Not FMI 2.0 functions.
+            Function::GetNumberOfContinuousStates
+            | Function::GetNumberOfEventIndicators
+            | Function::Get3(_)
+            | Function::Set3(_)
+            | Function::Unsupported(_) => 0,
         }
     }
 

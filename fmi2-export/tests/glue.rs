@@ -166,6 +166,7 @@ fn instantiate_with(
             &*callbacks,
             0,
             0,
+            None,
         )
     };
     (recorder, callbacks, c)
@@ -299,6 +300,7 @@ fn wrong_guid_type_or_callbacks_give_null_with_a_reason() {
             std::ptr::null(),
             0,
             0,
+            None,
         )
     };
     assert!(c.is_null());
@@ -313,6 +315,7 @@ fn wrong_guid_type_or_callbacks_give_null_with_a_reason() {
             &no_logger,
             0,
             0,
+            None,
         )
     };
     assert!(c.is_null());

@@ -169,6 +169,7 @@ impl Fixture {
                 &*callbacks,
                 0,
                 0,
+                None,
             )
         };
         assert!(!c.is_null(), "{}", recorder.text());
@@ -216,7 +217,12 @@ impl Fixture {
     fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         let status = unsafe {
-            glue::deserialize_fmu_state::<M>(self.c, bytes.as_ptr().cast(), bytes.len(), &mut state)
+            glue::deserialize_fmu_state::<M>(
+                self.c,
+                bytes.as_ptr().cast::<fmi2Byte>(),
+                bytes.len(),
+                &mut state,
+            )
         };
         (status, state)
     }

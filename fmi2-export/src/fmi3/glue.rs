@@ -1,8 +1,10 @@
-//! The bodies of the exported `fmi3*` functions of a Co-Simulation FMU without Event Mode, generic over
-//! the model, over the same [`Instance`] as the FMI 2.0 glue. Pointer arguments are checked for NULL and
-//! turned into slices at the top of each function; every body runs under `catch_unwind`.
+//! The bodies of the exported `fmi3*` functions, generic over the model, over the same instance,
+//! guard, panic firewall and logging as the FMI 2.0 glue ([`crate::component`]): instantiation
+//! (Co-Simulation without Event Mode, early return or intermediate update; Model Exchange when the
+//! model offers it), the life cycle and `fmi3DoStep`. The functions whose bodies are the same in
+//! FMI 2.0 are the shared ones, re-exported here under their FMI 3.0 names.
 
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
@@ -10,261 +12,23 @@ use fmi_sys::fmi3::*;
 
 use super::state::Function;
 use crate::CoSimModel;
-use crate::instance::{Instance, Refusal, Snapshot};
-use crate::interface::{Context, ModelStatus, WARNING_CATEGORY};
-use crate::state::State;
-
-pub(crate) const OK: fmi3Status = fmi3Status_fmi3OK;
-const WARNING: fmi3Status = fmi3Status_fmi3Warning;
-const DISCARD: fmi3Status = fmi3Status_fmi3Discard;
-pub(crate) const ERROR: fmi3Status = fmi3Status_fmi3Error;
-const FATAL: fmi3Status = fmi3Status_fmi3Fatal;
-
-/// An FMI 3.0 instance as the importer holds it: its logger, the safe instance and the FMU states it
-/// handed out (freed with it; a pointer not in the list is refused).
-pub struct Component<M> {
-    environment: fmi3InstanceEnvironment,
-    log_message: fmi3LogMessageCallback,
-    pub(crate) inner: Instance<M>,
-    pub(crate) states: Vec<*mut Snapshot<M>>,
-}
-
-impl<M> Drop for Component<M> {
-    fn drop(&mut self) {
-        for state in self.states.drain(..) {
-            // SAFETY: every pointer in the list came from Box::into_raw in `adopt_state` and leaves the
-            // list when fmi3FreeFMUState frees it, so each is freed exactly once.
-            drop(unsafe { Box::from_raw(state) });
-        }
-    }
-}
-
-pub(crate) fn c_string(text: &str) -> CString {
-    CString::new(text.replace('\0', " ")).expect("NUL bytes were replaced")
-}
-
-/// Calls the importer's logger (FMI 3.0's is not variadic: the message is passed as it is).
-fn call_logger(
-    environment: fmi3InstanceEnvironment,
-    logger: fmi3LogMessageCallback,
-    status: fmi3Status,
-    category: &str,
-    message: &str,
-) {
-    if let Some(logger) = logger {
-        let category = c_string(category);
-        let message = c_string(message);
-        // SAFETY: the logger is the importer's function pointer given to fmi3InstantiateCoSimulation,
-        // valid until fmi3FreeInstance; both strings are NUL-terminated CStrings alive for the call.
-        unsafe { logger(environment, status, category.as_ptr(), message.as_ptr()) }
-    }
-}
-
-impl<M> Component<M> {
-    /// The state behind `pointer` when this instance made it; other pointers are refused.
-    pub(crate) fn own_state(&mut self, pointer: fmi3FMUState) -> Result<&mut Snapshot<M>, Refusal> {
-        let pointer = pointer.cast::<Snapshot<M>>();
-        if pointer.is_null() {
-            return Err(Refusal::error("FMUState is NULL"));
-        }
-        if !self.states.contains(&pointer) {
-            return Err(Refusal::error(
-                "FMUState was not made by this instance (or was freed already)",
-            ));
-        }
-        // SAFETY: the pointer is one of this instance's live states (checked above).
-        Ok(unsafe { &mut *pointer })
-    }
-
-    pub(crate) fn adopt_state(&mut self, snapshot: Snapshot<M>) -> fmi3FMUState {
-        let pointer = Box::into_raw(Box::new(snapshot));
-        self.states.push(pointer);
-        pointer.cast()
-    }
-}
-
-impl<M: CoSimModel> Component<M> {
-    pub(crate) fn log(&self, status: fmi3Status, category: &str, message: &str) {
-        call_logger(
-            self.environment,
-            self.log_message,
-            status,
-            category,
-            message,
-        );
-    }
-
-    /// Discards, errors and fatal errors are always logged. A Discard of fmi3DoStep leaves the
-    /// instance in StepFailed, of another function as it was; an Error moves it to Error, a Fatal
-    /// to Fatal.
-    fn log_refusal(&mut self, function: Function, refusal: &Refusal) -> fmi3Status {
-        let (status, category) = match refusal.status {
-            ModelStatus::Discard => (DISCARD, "logStatusDiscard"),
-            ModelStatus::Error => (ERROR, "logStatusError"),
-            ModelStatus::Fatal => (FATAL, "logStatusFatal"),
-        };
-        self.log(
-            status,
-            category,
-            &format!("{}: {}", function.name(), refusal.message),
-        );
-        let state = &mut self.inner.snapshot.state;
-        match refusal.status {
-            ModelStatus::Fatal => *state = State::Fatal,
-            _ if *state == State::Fatal => {}
-            ModelStatus::Discard if function == Function::DoStep => *state = State::StepFailed,
-            ModelStatus::Discard => {}
-            ModelStatus::Error => *state = State::Error,
-        }
-        status
-    }
-
-    /// Sends the queued messages; returns whether one was a warning.
-    fn flush_messages(&mut self) -> bool {
-        if self.inner.context.messages.borrow().is_empty() {
-            return false;
-        }
-        let messages: Vec<(&'static str, String)> =
-            self.inner.context.messages.borrow_mut().drain(..).collect();
-        let mut warned = false;
-        for (category, message) in messages {
-            if category == WARNING_CATEGORY {
-                warned = true;
-                self.log(WARNING, category, &message);
-            } else if self.inner.logs(category) {
-                self.log(OK, category, &message);
-            }
-        }
-        warned
-    }
-
-    pub(crate) fn log_event(&self, message: impl FnOnce() -> String) {
-        if self.inner.logs("logEvents") {
-            self.log(OK, "logEvents", &message());
-        }
-    }
-}
-
-pub(crate) fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "a panic without a message".into()
-    }
-}
-
-/// Runs `body` on the instance behind `instance`: NULL check, the state table's guard, panic
-/// firewall, status conversion.
-///
-/// # Safety
-/// `instance` is NULL or a pointer returned by [`instantiate_co_simulation`] for the same model type
-/// and not yet freed.
-pub(crate) unsafe fn with_instance<M: CoSimModel>(
-    instance: fmi3Instance,
-    function: Function,
-    body: impl FnOnce(&mut Component<M>) -> Result<fmi3Status, Refusal>,
-) -> fmi3Status {
-    if instance.is_null() {
-        return ERROR;
-    }
-    let component = instance.cast::<Component<M>>();
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: by the contract, `component` points to a live Component<M> that only this call
-        // uses (FMI forbids concurrent calls on one instance).
-        let comp = unsafe { &mut *component };
-        let state = comp.inner.state();
-        let allowed = if function.allowed_in(state) {
-            Ok(())
-        } else if function.allowed_states() == 0 {
-            Err(Refusal::error(
-                "not supported by this FMU (see its capability flags in modelDescription.xml: Co-Simulation without Event Mode, clocks or derivatives)",
-            ))
-        } else {
-            Err(Refusal::error(format!(
-                "{} is not allowed in state {state:?}",
-                function.name()
-            )))
-        };
-        let status = match allowed.and_then(|()| body(comp)) {
-            Ok(status) => status,
-            Err(refusal) => comp.log_refusal(function, &refusal),
-        };
-        if comp.flush_messages() && status == OK {
-            WARNING
-        } else {
-            status
-        }
-    }));
-    result.unwrap_or_else(|payload| {
-        // SAFETY: the borrow inside the closure ended with the unwind; the Component is still
-        // allocated. It may be inconsistent, which is why it goes to the Fatal state.
-        let comp = unsafe { &mut *component };
-        let refusal = Refusal::fatal(format!("panic: {}", panic_message(payload.as_ref())));
-        comp.log_refusal(function, &refusal)
-    })
-}
-
-/// A read-only slice from a C array; NULL is fine when `n` is 0.
-///
-/// # Safety
-/// When `n > 0` and `ptr` is not NULL, `ptr` points to `n` readable elements.
-pub(crate) unsafe fn input_slice<'a, T>(
-    ptr: *const T,
-    n: usize,
-    what: &str,
-) -> Result<&'a [T], Refusal> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if ptr.is_null() {
-        return Err(Refusal::error(format!("{what} is NULL for {n} elements")));
-    }
-    // SAFETY: non-NULL and, by the caller's contract, valid for n elements.
-    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-}
-
-/// A writable slice from a C array; NULL is fine when `n` is 0.
-///
-/// # Safety
-/// When `n > 0` and `ptr` is not NULL, `ptr` points to `n` writable elements.
-pub(crate) unsafe fn output_slice<'a, T>(
-    ptr: *mut T,
-    n: usize,
-    what: &str,
-) -> Result<&'a mut [T], Refusal> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if ptr.is_null() {
-        return Err(Refusal::error(format!("{what} is NULL for {n} elements")));
-    }
-    // SAFETY: non-NULL and, by the caller's contract, valid and writable for n elements.
-    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-}
-
-/// A Rust string from a C string argument.
-///
-/// # Safety
-/// `ptr` is NULL or a NUL-terminated string.
-pub(crate) unsafe fn text(ptr: fmi3String, what: &str) -> Result<String, Refusal> {
-    if ptr.is_null() {
-        return Err(Refusal::error(format!("{what} is NULL")));
-    }
-    // SAFETY: non-NULL and NUL-terminated by the caller's contract.
-    let c = unsafe { CStr::from_ptr(ptr) };
-    c.to_str()
-        .map(str::to_owned)
-        .map_err(|_| Refusal::error(format!("{what} is not UTF-8")))
-}
+use crate::component::{
+    Component, Logger, enter_initialization, refuse_instantiation, with_instance,
+};
+pub use crate::component::{
+    exit_initialization_mode, free_instance, reset, set_debug_logging, terminate,
+};
+use crate::ffi::{ERROR, FATAL, OK, panic_message, text};
+use crate::instance::{Refresh, Refusal};
+use crate::interface::Context;
 
 /// `fmi3GetVersion`.
 pub fn version() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// What fmi3InstantiateCoSimulation was given, besides the callbacks.
+/// What fmi3InstantiateCoSimulation and fmi3InstantiateModelExchange were given, besides the
+/// callbacks (Model Exchange has neither Event Mode nor intermediate variables to ask for: false, 0).
 pub struct InstantiateArguments {
     /// `instanceName`.
     pub instance_name: fmi3String,
@@ -280,7 +44,7 @@ pub struct InstantiateArguments {
     pub required_intermediate: usize,
 }
 
-/// Checks the arguments of fmi3InstantiateCoSimulation; the context of the instance or the reason.
+/// Checks the arguments of an instantiation; the context of the instance or the reason.
 ///
 /// # Safety
 /// The string arguments are NULL or NUL-terminated.
@@ -327,6 +91,42 @@ unsafe fn instantiation_context<M: CoSimModel>(
     })
 }
 
+/// An instance (Model Exchange when `refresh` is given), or NULL with the logged reason.
+///
+/// # Safety
+/// String arguments are NULL or NUL-terminated; `log_message` is NULL or a valid logger.
+unsafe fn instantiate<M: CoSimModel>(
+    function: &str,
+    args: InstantiateArguments,
+    logger: Logger,
+    refresh: Option<Refresh<M>>,
+) -> fmi3Instance {
+    let result = catch_unwind(AssertUnwindSafe(|| -> fmi3Instance {
+        // SAFETY: forwarded contract.
+        match unsafe { instantiation_context::<M>(&args) } {
+            Ok(context) => {
+                Component::<M>::new(logger, context, args.logging_on, refresh).into_raw(function)
+            }
+            Err(message) => refuse_instantiation(&logger, function, &message, ERROR),
+        }
+    }));
+    result.unwrap_or_else(|payload| {
+        let message = format!("panic: {}", panic_message(payload.as_ref()));
+        let logger = fmi3_logger(std::ptr::null_mut(), None);
+        refuse_instantiation(&logger, function, &message, FATAL)
+    })
+}
+
+fn fmi3_logger(
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> Logger {
+    Logger::Fmi3 {
+        environment,
+        log_message,
+    }
+}
+
 /// `fmi3InstantiateCoSimulation`: NULL, with a logged reason, for a wrong token, Event Mode or
 /// intermediate variables asked for, or no instance name.
 ///
@@ -337,131 +137,50 @@ pub unsafe fn instantiate_co_simulation<M: CoSimModel>(
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    let result = catch_unwind(AssertUnwindSafe(|| -> fmi3Instance {
-        // SAFETY: forwarded contract.
-        match unsafe { instantiation_context::<M>(&args) } {
-            Ok(context) => {
-                let component = Component::<M> {
-                    environment,
-                    log_message,
-                    inner: Instance::new(context, args.logging_on),
-                    states: Vec::new(),
-                };
-                component.log_event(|| {
-                    format!(
-                        "fmi3InstantiateCoSimulation: {} instantiated",
-                        M::interface().model_identifier
-                    )
-                });
-                Box::into_raw(Box::new(component)).cast()
-            }
-            Err(message) => {
-                call_logger(
-                    environment,
-                    log_message,
-                    ERROR,
-                    "logStatusError",
-                    &format!("fmi3InstantiateCoSimulation: {message}"),
-                );
-                std::ptr::null_mut()
-            }
-        }
-    }));
-    result.unwrap_or_else(|payload| {
-        call_logger(
-            environment,
-            log_message,
-            FATAL,
-            "logStatusFatal",
-            &format!(
-                "fmi3InstantiateCoSimulation: panic: {}",
-                panic_message(payload.as_ref())
-            ),
-        );
-        std::ptr::null_mut()
-    })
+    let logger = fmi3_logger(environment, log_message);
+    // SAFETY: forwarded contract.
+    unsafe { instantiate::<M>("fmi3InstantiateCoSimulation", args, logger, None) }
 }
 
-/// `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution`: this FMU is
-/// Co-Simulation only; NULL with a logged reason.
+/// `fmi3InstantiateModelExchange`: an instance when the model offers Model Exchange (`refresh`,
+/// from [`crate::me::model_exchange`]), else NULL with the reason; the same checks as
+/// Co-Simulation otherwise.
+///
+/// # Safety
+/// String arguments are NULL or NUL-terminated; `log_message` is NULL or a valid logger.
+pub unsafe fn instantiate_model_exchange<M: CoSimModel>(
+    args: InstantiateArguments,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    refresh: Option<Refresh<M>>,
+) -> fmi3Instance {
+    if refresh.is_none() {
+        return instantiate_unsupported::<M>("ModelExchange", environment, log_message);
+    }
+    let logger = fmi3_logger(environment, log_message);
+    // SAFETY: forwarded contract.
+    unsafe { instantiate::<M>("fmi3InstantiateModelExchange", args, logger, refresh) }
+}
+
+/// `fmi3InstantiateScheduledExecution`, and `fmi3InstantiateModelExchange` of a model without
+/// Model Exchange: NULL with a logged reason.
 pub fn instantiate_unsupported<M: CoSimModel>(
     interface_type: &str,
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    call_logger(
-        environment,
-        log_message,
-        ERROR,
-        "logStatusError",
-        &format!(
-            "fmi3Instantiate{interface_type}: {} supports Co-Simulation only",
-            M::interface().model_identifier
-        ),
+    let offered = if M::interface().model_exchange() {
+        "Co-Simulation and Model Exchange"
+    } else {
+        "Co-Simulation"
+    };
+    let message = format!(
+        "{} supports {offered} only",
+        M::interface().model_identifier
     );
-    std::ptr::null_mut()
-}
-
-/// `fmi3FreeInstance`.
-///
-/// # Safety
-/// `instance` is NULL or a live instance of this model; it is invalid afterwards.
-pub unsafe fn free_instance<M: CoSimModel>(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    // SAFETY: a live instance by the contract.
-    let comp = unsafe { &mut *instance.cast::<Component<M>>() };
-    if !Function::FreeInstance.allowed_in(comp.inner.state()) {
-        let refusal = Refusal::error(format!("not allowed in state {:?}", comp.inner.state()));
-        comp.log_refusal(Function::FreeInstance, &refusal);
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: `instance` came from Box::into_raw in instantiate and is freed exactly once, here.
-        drop(unsafe { Box::from_raw(instance.cast::<Component<M>>()) });
-    }));
-}
-
-/// `fmi3SetDebugLogging`: unknown categories are refused.
-///
-/// # Safety
-/// `instance` as in [`with_instance`]; `categories` NULL or `n` valid C strings.
-pub unsafe fn set_debug_logging<M: CoSimModel>(
-    instance: fmi3Instance,
-    logging_on: bool,
-    n: usize,
-    categories: *const fmi3String,
-) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        with_instance::<M>(instance, Function::SetDebugLogging, |comp| {
-            let known: Vec<String> = M::interface()
-                .log_categories()
-                .iter()
-                .map(|c| c.name.clone())
-                .collect();
-            let names = input_slice(categories, n, "categories")?
-                .iter()
-                .map(|&p| text(p, "a category"))
-                .collect::<Result<Vec<_>, _>>()?;
-            if let Some(unknown) = names.iter().find(|name| !known.contains(name)) {
-                return Err(Refusal::error(format!(
-                    "log category \"{unknown}\" is not declared; known: {}",
-                    known.join(", ")
-                )));
-            }
-            let selected = if names.is_empty() { known } else { names };
-            for name in selected {
-                if logging_on {
-                    comp.inner.enabled_categories.insert(name);
-                } else {
-                    comp.inner.enabled_categories.remove(&name);
-                }
-            }
-            Ok(OK)
-        })
-    }
+    let function = format!("fmi3Instantiate{interface_type}");
+    let logger = fmi3_logger(environment, log_message);
+    refuse_instantiation(&logger, &function, &message, ERROR)
 }
 
 /// `fmi3EnterInitializationMode`: the experiment's start and stop time, then Initialization Mode.
@@ -477,55 +196,7 @@ pub unsafe fn enter_initialization_mode<M: CoSimModel>(
     unsafe {
         with_instance::<M>(instance, Function::EnterInitializationMode, |comp| {
             comp.inner.setup_experiment(start_time, stop_time)?;
-            comp.inner.snapshot.state = State::InitializationMode;
-            comp.log_event(|| "entered initialization mode".into());
-            Ok(OK)
-        })
-    }
-}
-
-/// `fmi3ExitInitializationMode`: builds the model; without Event Mode the FMU is in Step Mode.
-///
-/// # Safety
-/// `instance` as in [`with_instance`].
-pub unsafe fn exit_initialization_mode<M: CoSimModel>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        with_instance::<M>(instance, Function::ExitInitializationMode, |comp| {
-            comp.inner.exit_initialization()?;
-            comp.log_event(|| "initialized; in Step Mode".into());
-            Ok(OK)
-        })
-    }
-}
-
-/// `fmi3Terminate`.
-///
-/// # Safety
-/// `instance` as in [`with_instance`].
-pub unsafe fn terminate<M: CoSimModel>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        with_instance::<M>(instance, Function::Terminate, |comp| {
-            // Terminated whatever the model says; a failed clean-up is reported.
-            comp.inner.snapshot.state = State::Terminated;
-            if let Some(model) = comp.inner.snapshot.model.as_mut() {
-                model.terminate()?;
-            }
-            Ok(OK)
-        })
-    }
-}
-
-/// `fmi3Reset`: back to the state after instantiation, with the start values.
-///
-/// # Safety
-/// `instance` as in [`with_instance`].
-pub unsafe fn reset<M: CoSimModel>(instance: fmi3Instance) -> fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        with_instance::<M>(instance, Function::Reset, |comp| {
-            comp.inner.reset();
+            enter_initialization(comp);
             Ok(OK)
         })
     }
@@ -584,11 +255,38 @@ pub unsafe fn unsupported<M: CoSimModel>(instance: fmi3Instance, name: &'static 
     unsafe { with_instance::<M>(instance, Function::Unsupported(name), |_| Ok(OK)) }
 }
 
-/// `fmi3EnterEventMode`: Event Mode is not used by this FMU.
+/// `fmi3EnterEventMode` of a Co-Simulation instance (which has no Event Mode), or of any instance
+/// of a model without Model Exchange: refused with the reason.
 ///
 /// # Safety
 /// `instance` as in [`with_instance`].
 pub unsafe fn enter_event_mode<M: CoSimModel>(instance: fmi3Instance) -> fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { with_instance::<M>(instance, Function::EnterEventMode, |_| Ok(OK)) }
+    unsafe {
+        with_instance::<M>(instance, Function::EnterEventMode, |_| {
+            Err(Refusal::error(
+                "not supported by this FMU's Co-Simulation (hasEventMode=\"false\")",
+            ))
+        })
+    }
+}
+
+/// `fmi3EnterEventMode` of an FMU with Model Exchange: Event Mode for a Model Exchange instance,
+/// refused for a Co-Simulation one.
+///
+/// # Safety
+/// `instance` as in [`with_instance`].
+pub unsafe fn enter_event_mode_me<M: crate::ModelExchange>(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: `instance` is NULL or a live Component<M> by the contract.
+    let model_exchange = !instance.is_null()
+        && unsafe { &*instance.cast::<Component<M>>() }
+            .inner
+            .model_exchange();
+    if model_exchange {
+        // SAFETY: forwarded contract.
+        unsafe { crate::me::enter_event_mode::<M>(instance) }
+    } else {
+        // SAFETY: forwarded contract.
+        unsafe { enter_event_mode::<M>(instance) }
+    }
 }

@@ -12,6 +12,7 @@
 
 pub mod fmu_state;
 pub mod glue;
+pub mod me;
 pub mod state;
 pub mod values;
 
@@ -73,50 +74,46 @@ macro_rules! __fmi3_unsupported {
 macro_rules! __fmi3_absent_types {
     ($model:ty; $($get:ident, $set:ident, $label:literal, $ty:ty;)*) => {
         $(
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn $get(
-                instance: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut $ty,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    $crate::fmi3::values::absent_type::<$model>(
-                        instance,
-                        $crate::fmi3::state::Function::Get($label),
-                        vr,
-                        nvr,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn $set(
-                instance: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const $ty,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    $crate::fmi3::values::absent_type::<$model>(
-                        instance,
-                        $crate::fmi3::state::Function::Set($label),
-                        vr,
-                        nvr,
-                    )
-                }
-            }
+            $crate::__fmi3_absent_type!($model, $get, Get3, concat!("fmi3Get", $label), *mut $ty);
+            $crate::__fmi3_absent_type!($model, $set, Set3, concat!("fmi3Set", $label), *const $ty);
         )*
     };
 }
 
-/// Emits every `fmi3*` function of a Co-Simulation FMU for the model type (called by
-/// [`crate::export_fmu!`]: one shared library carries both standards; their symbols do not clash).
+/// One fmi3Get/fmi3Set of an absent type (`$variant` is `Get3` or `Set3`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_absent_type {
+    ($model:ty, $name:ident, $variant:ident, $c_name:expr, $values:ty) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            instance: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            _values: $values,
+            _n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                $crate::fmi3::values::absent_type::<$model>(
+                    instance,
+                    $crate::state::Function::$variant($c_name),
+                    vr,
+                    nvr,
+                )
+            }
+        }
+    };
+}
+
+/// Emits the `fmi3*` functions every FMU has for the model type (called by [`crate::export_fmu!`]:
+/// one shared library carries both standards; their symbols do not clash): `$refresh` is the Model
+/// Exchange refresh (None without), `$enter_event_mode` the glue function of fmi3EnterEventMode.
+/// The Model Exchange functions are emitted by [`crate::__export_fmi3_model_exchange!`] or refused
+/// by [`crate::__export_fmi3_model_exchange_unsupported!`].
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __export_fmi3_functions {
-    ($model:ty) => {
+    ($model:ty, $refresh:expr, $enter_event_mode:ident) => {
         const _: () = {
             use ::std::os::raw::c_char;
             use $crate::fmi3::{fmu_state, glue, values};
@@ -137,15 +134,30 @@ macro_rules! __export_fmi3_functions {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                _instance_name: fmi3String,
-                _token: fmi3String,
-                _resource_path: fmi3String,
+                instance_name: fmi3String,
+                token: fmi3String,
+                resource_path: fmi3String,
                 _visible: fmi3Boolean,
-                _logging_on: fmi3Boolean,
+                logging_on: fmi3Boolean,
                 environment: fmi3InstanceEnvironment,
                 log_message: fmi3LogMessageCallback,
             ) -> fmi3Instance {
-                glue::instantiate_unsupported::<$model>("ModelExchange", environment, log_message)
+                let args = glue::InstantiateArguments {
+                    instance_name,
+                    token,
+                    resource_path,
+                    logging_on,
+                    event_mode_used: false,
+                    required_intermediate: 0,
+                };
+                unsafe {
+                    glue::instantiate_model_exchange::<$model>(
+                        args,
+                        environment,
+                        log_message,
+                        $refresh,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -220,7 +232,7 @@ macro_rules! __export_fmi3_functions {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { glue::enter_event_mode::<$model>(instance) }
+                unsafe { glue::$enter_event_mode::<$model>(instance) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
@@ -419,7 +431,6 @@ macro_rules! __export_fmi3_functions {
                 fmi3SetClock(vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3Clock);
                 fmi3GetNumberOfVariableDependencies(vr: fmi3ValueReference, n: *mut usize);
                 fmi3GetVariableDependencies(dependent: fmi3ValueReference, element_indices_of_dependent: *mut usize, independents: *mut fmi3ValueReference, element_indices_of_independents: *mut usize, kinds: *mut fmi3DependencyKind, n: usize);
-                fmi3GetDirectionalDerivative(unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sensitivity: *mut fmi3Float64, n_sensitivity: usize);
                 fmi3GetAdjointDerivative(unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sensitivity: *mut fmi3Float64, n_sensitivity: usize);
                 fmi3EnterConfigurationMode();
                 fmi3ExitConfigurationMode();
@@ -432,17 +443,6 @@ macro_rules! __export_fmi3_functions {
                 fmi3SetShiftDecimal(vr: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64);
                 fmi3SetShiftFraction(vr: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
                 fmi3EvaluateDiscreteStates();
-                fmi3UpdateDiscreteStates(discrete_states_need_update: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean, nominals_changed: *mut fmi3Boolean, values_changed: *mut fmi3Boolean, next_event_time_defined: *mut fmi3Boolean, next_event_time: *mut fmi3Float64);
-                fmi3EnterContinuousTimeMode();
-                fmi3CompletedIntegratorStep(no_set_fmu_state_prior: fmi3Boolean, enter_event_mode: *mut fmi3Boolean, terminate_simulation: *mut fmi3Boolean);
-                fmi3SetTime(time: fmi3Float64);
-                fmi3SetContinuousStates(states: *const fmi3Float64, n: usize);
-                fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, n: usize);
-                fmi3GetEventIndicators(indicators: *mut fmi3Float64, n: usize);
-                fmi3GetContinuousStates(states: *mut fmi3Float64, n: usize);
-                fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, n: usize);
-                fmi3GetNumberOfEventIndicators(n: *mut usize);
-                fmi3GetNumberOfContinuousStates(n: *mut usize);
                 fmi3EnterStepMode();
                 fmi3GetOutputDerivatives(vr: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32, values: *mut fmi3Float64, n_values: usize);
                 fmi3ActivateModelPartition(clock_reference: fmi3ValueReference, activation_time: fmi3Float64);

@@ -7,10 +7,11 @@ use fmi_sys::fmi3::*;
 use model_description::BaseType;
 use model_description::fmi3::{Fmi3Target, Fmi3Type};
 
-use super::glue::{OK, c_string, input_slice, output_slice, text, with_instance};
-use super::state::Function;
 use crate::CoSimModel;
+use crate::component::with_instance;
+use crate::ffi::{OK, c_string, input_slice, output_slice, texts};
 use crate::instance::{Refusal, check_integer, check_real};
+use crate::state::Function;
 
 /// Where each value reference of `vrs` points: `None` for `time`, else the FMI 2.0 value reference.
 /// Refuses an unknown value reference or one of another type, naming it.
@@ -73,22 +74,26 @@ macro_rules! getter {
         ) -> fmi3Status {
             // SAFETY: forwarded contract.
             unsafe {
-                with_instance::<M>(instance, Function::Get($label), |comp| {
-                    scalars(nvr, n_values)?;
-                    let vrs = input_slice(vr, nvr, "valueReferences")?;
-                    let out = output_slice(value, nvr, "values")?;
-                    let targets = targets::<M>(vrs, $kind)?;
-                    comp.inner.prepare_read()?;
-                    let time = comp.inner.snapshot.clock.time();
-                    let values = &comp.inner.snapshot.values.$field;
-                    for (slot, target) in out.iter_mut().zip(targets) {
-                        *slot = match target {
-                            Some(vr) => $convert(values[vr as usize].clone()),
-                            None => $convert(time_as(time)),
-                        };
-                    }
-                    Ok(OK)
-                })
+                with_instance::<M>(
+                    instance,
+                    Function::Get3(concat!("fmi3Get", $label)),
+                    |comp| {
+                        scalars(nvr, n_values)?;
+                        let vrs = input_slice(vr, nvr, "valueReferences")?;
+                        let out = output_slice(value, nvr, "values")?;
+                        let targets = targets::<M>(vrs, $kind)?;
+                        comp.inner.prepare_read()?;
+                        let time = comp.inner.snapshot.clock.time();
+                        let values = &comp.inner.snapshot.values.$field;
+                        for (slot, target) in out.iter_mut().zip(targets) {
+                            *slot = match target {
+                                Some(vr) => $convert(values[vr as usize].clone()),
+                                None => $convert(time_as(time)),
+                            };
+                        }
+                        Ok(OK)
+                    },
+                )
             }
         }
     };
@@ -164,7 +169,7 @@ pub unsafe fn get_string<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Get("String"), |comp| {
+        with_instance::<M>(instance, Function::Get3("fmi3GetString"), |comp| {
             scalars(nvr, n_values)?;
             let vrs = input_slice(vr, nvr, "valueReferences")?;
             let out = output_slice(value, nvr, "values")?;
@@ -193,10 +198,11 @@ pub unsafe fn absent_type<M: CoSimModel>(
     vr: *const fmi3ValueReference,
     nvr: usize,
 ) -> fmi3Status {
-    let label = match function {
-        Function::Get(label) | Function::Set(label) => label,
-        _ => "?",
-    };
+    let name = function.name();
+    let label = name
+        .strip_prefix("fmi3Get")
+        .or_else(|| name.strip_prefix("fmi3Set"))
+        .unwrap_or(name);
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(instance, function, |_| {
@@ -229,7 +235,7 @@ pub unsafe fn set_float64<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Float64"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetFloat64"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::Float64)?;
@@ -270,7 +276,7 @@ pub unsafe fn set_int32<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Int32"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetInt32"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::Int32)?;
@@ -300,7 +306,7 @@ pub unsafe fn set_int64<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Int64"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetInt64"), |comp| {
             scalars(nvr, n_values)?;
             let vrs = settable_targets::<M>(
                 input_slice(vr, nvr, "valueReferences")?,
@@ -336,7 +342,7 @@ pub unsafe fn set_boolean<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Boolean"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetBoolean"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::Boolean)?;
@@ -367,14 +373,11 @@ pub unsafe fn set_string<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("String"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetString"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::String)?;
-            let new = input_slice(value, nvr, "values")?
-                .iter()
-                .map(|&p| text(p, "a string value"))
-                .collect::<Result<Vec<_>, _>>()?;
+            let new = texts(value, nvr, "values", "a string value")?;
             comp.inner.set_values(
                 BaseType::String,
                 &vrs,
