@@ -62,9 +62,23 @@ impl Clock {
     }
 }
 
-/// How a Model Exchange instance brings its outputs up to date (the model's
-/// [`crate::ModelExchange::outputs`]); None for a Co-Simulation instance.
-pub type Refresh<M> = fn(&mut M, &mut Values) -> Result<(), ModelError>;
+/// What a Model Exchange instance calls of its model besides the Co-Simulation interface, as
+/// plain functions (the instance is generic over [`CoSimModel`] only): how its outputs are brought
+/// up to date ([`crate::ModelExchange::outputs`]) and its event indicators computed (for FMI 3.0,
+/// where they are variables too). None for a Co-Simulation instance.
+pub struct Refresh<M> {
+    /// The model's outputs at the current time, state and inputs.
+    pub outputs: fn(&mut M, &mut Values) -> Result<(), ModelError>,
+    /// The model's event indicators.
+    pub event_indicators: fn(&mut M, &Values, &mut [f64]) -> Result<(), ModelError>,
+}
+
+impl<M> Clone for Refresh<M> {
+    fn clone(&self) -> Refresh<M> {
+        *self
+    }
+}
+impl<M> Copy for Refresh<M> {}
 
 /// An instance of model `M`.
 pub(crate) struct Instance<M> {
@@ -147,10 +161,26 @@ impl<M: CoSimModel> Instance<M> {
     /// Model Exchange: the outputs are computed again before they are read.
     pub fn refresh_outputs(&mut self) -> Result<(), Refusal> {
         if let (Some(refresh), Some(model)) = (self.refresh, self.snapshot.model.as_mut()) {
-            refresh(model, &mut self.snapshot.values)?;
+            (refresh.outputs)(model, &mut self.snapshot.values)?;
         }
         self.stale = false;
         Ok(())
+    }
+
+    /// Model Exchange: the event indicators at the time, state and inputs last set.
+    pub fn event_indicators(&mut self) -> Result<Vec<f64>, Refusal> {
+        let n = M::interface().event_indicator_count();
+        let mut z = vec![0.0; n];
+        let (refresh, model) = match (self.refresh, self.snapshot.model.as_mut()) {
+            (Some(refresh), Some(model)) => (refresh, model),
+            _ => {
+                return Err(Refusal::error(
+                    "event indicators are computed after initialization of a Model Exchange instance",
+                ));
+            }
+        };
+        (refresh.event_indicators)(model, &self.snapshot.values, &mut z)?;
+        Ok(z)
     }
 
     pub fn state(&self) -> State {

@@ -54,15 +54,13 @@ fn check_length(what: &str, given: usize, expected: usize) -> Result<(), Refusal
     }
 }
 
-/// The outputs `refresh` of a Model Exchange instance ([`ModelExchange::outputs`]).
-fn refresh<M: ModelExchange>(model: &mut M, values: &mut Values) -> Result<(), crate::ModelError> {
-    model.outputs(values)
-}
-
-/// How a Model Exchange instance of `M` computes its outputs: given to the instantiate
+/// How a Model Exchange instance of `M` computes its outputs and event indicators: given to the instantiate
 /// functions of an FMU that offers Model Exchange ([`crate::export_fmu!`] with `model_exchange`).
 pub fn model_exchange<M: ModelExchange>() -> Option<Refresh<M>> {
-    Some(refresh::<M>)
+    Some(Refresh {
+        outputs: M::outputs,
+        event_indicators: M::event_indicators,
+    })
 }
 
 /// `fmi2EnterEventMode` / `fmi3EnterEventMode` (Model Exchange).

@@ -2,14 +2,16 @@
 //! give the same bits, an FMU state serialized through FMI 2.0 restores through FMI 3.0, and calls out
 //! of order or with bad arguments are refused with a logged message naming the function.
 
-use std::ffi::{CStr, CString, c_void};
-use std::sync::Mutex;
+use std::ffi::{CStr, CString};
 
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::fmi2Status_fmi2OK;
 use fmi2_export::sys3::*;
 use fmi2_testkit::Instance as Fmi2Instance;
 use fmu_plant as _;
+
+mod common;
+use common::{Log, record};
 
 unsafe extern "C" {
     fn fmi3GetVersion() -> *const std::ffi::c_char;
@@ -78,22 +80,6 @@ unsafe extern "C" {
     fn fmi3SetFMUState(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status;
 }
 
-/// What the FMU logged: (status, message). The environment pointer is the log of one instance.
-type Log = Mutex<Vec<(fmi3Status, String)>>;
-
-unsafe extern "C" fn record(
-    environment: *mut c_void,
-    status: fmi3Status,
-    _: fmi3String,
-    message: fmi3String,
-) {
-    // SAFETY: the environment is the `Log` the test passed; the message is NUL-terminated (FMI 3.0).
-    let (log, text) = unsafe { (&*(environment as *const Log), CStr::from_ptr(message)) };
-    log.lock()
-        .unwrap()
-        .push((status, text.to_string_lossy().into_owned()));
-}
-
 struct Fmu3 {
     instance: fmi3Instance,
     log: Box<Log>,
@@ -116,7 +102,7 @@ impl Fmu3 {
                 false,
                 std::ptr::null(),
                 0,
-                (&*log as *const Log).cast_mut().cast(),
+                common::environment(&log),
                 Some(record),
                 None,
             )
@@ -128,11 +114,7 @@ impl Fmu3 {
         }
     }
     fn text(&self) -> String {
-        let log = self.log.lock().unwrap();
-        log.iter()
-            .map(|(_, m)| m.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
+        common::text(&self.log)
     }
     fn step(&self, t: f64, h: f64) -> fmi3Status {
         let (mut event, mut terminate, mut early, mut last) = (true, true, true, -1.0);

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" instantiationToken="{5a6107c0-ad9e-d1b4-7a92-d06cf503f745}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" instantiationToken="{ca418033-0146-709e-15f3-3746c91f53ea}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="pam_arm_plant" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="pam_arm_plant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -129,10 +130,10 @@
     <Float64 name="joint[2].angle" valueReference="6" description="angle of joint 2 (paper&apos;s axis numbering)" causality="output" variability="continuous" declaredType="rad in deg"/>
     <Float64 name="joint[3].angle" valueReference="7" description="angle of joint 3 (paper&apos;s axis numbering)" causality="output" variability="continuous" declaredType="rad in deg"/>
     <Float64 name="joint[4].angle" valueReference="8" description="angle of joint 4 (paper&apos;s axis numbering)" causality="output" variability="continuous" declaredType="rad in deg"/>
-    <Float64 name="joint[1].velocity" valueReference="9" description="angular velocity of joint 1" causality="output" variability="continuous" declaredType="rad/s in deg/s"/>
-    <Float64 name="joint[2].velocity" valueReference="10" description="angular velocity of joint 2" causality="output" variability="continuous" declaredType="rad/s in deg/s"/>
-    <Float64 name="joint[3].velocity" valueReference="11" description="angular velocity of joint 3" causality="output" variability="continuous" declaredType="rad/s in deg/s"/>
-    <Float64 name="joint[4].velocity" valueReference="12" description="angular velocity of joint 4" causality="output" variability="continuous" declaredType="rad/s in deg/s"/>
+    <Float64 name="joint[1].velocity" valueReference="9" description="angular velocity of joint 1" causality="output" variability="continuous" declaredType="rad/s in deg/s" derivative="5"/>
+    <Float64 name="joint[2].velocity" valueReference="10" description="angular velocity of joint 2" causality="output" variability="continuous" declaredType="rad/s in deg/s" derivative="6"/>
+    <Float64 name="joint[3].velocity" valueReference="11" description="angular velocity of joint 3" causality="output" variability="continuous" declaredType="rad/s in deg/s" derivative="7"/>
+    <Float64 name="joint[4].velocity" valueReference="12" description="angular velocity of joint 4" causality="output" variability="continuous" declaredType="rad/s in deg/s" derivative="8"/>
     <Float64 name="muscle[1].a.pressure" valueReference="13" description="absolute pressure in muscle a of axis 1 (pulls toward +angle)" causality="output" variability="continuous" declaredType="Pa in bar"/>
     <Float64 name="muscle[2].a.pressure" valueReference="14" description="absolute pressure in muscle a of axis 2 (pulls toward +angle)" causality="output" variability="continuous" declaredType="Pa in bar"/>
     <Float64 name="muscle[3].a.pressure" valueReference="15" description="absolute pressure in muscle a of axis 3 (pulls toward +angle)" causality="output" variability="continuous" declaredType="Pa in bar"/>
@@ -265,28 +266,48 @@
     <Float64 name="muscle[2].b.hysteresis" valueReference="142" description="Bouc-Wen state of muscle b of axis 2 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
     <Float64 name="muscle[3].b.hysteresis" valueReference="143" description="Bouc-Wen state of muscle b of axis 3 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
     <Float64 name="muscle[4].b.hysteresis" valueReference="144" description="Bouc-Wen state of muscle b of axis 4 (-1..1; constant while hysteresis is off)" causality="local" variability="continuous" declaredType="1"/>
-    <Float64 name="der(joint[1].velocity)" valueReference="145" description="time derivative of joint[1].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="der(joint[2].velocity)" valueReference="146" description="time derivative of joint[2].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="der(joint[3].velocity)" valueReference="147" description="time derivative of joint[3].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="der(joint[4].velocity)" valueReference="148" description="time derivative of joint[4].velocity" causality="local" variability="continuous" declaredType="rad/s2"/>
-    <Float64 name="der(muscle[1].a.pressure)" valueReference="149" description="time derivative of muscle[1].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(muscle[2].a.pressure)" valueReference="150" description="time derivative of muscle[2].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(muscle[3].a.pressure)" valueReference="151" description="time derivative of muscle[3].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(muscle[4].a.pressure)" valueReference="152" description="time derivative of muscle[4].a.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(muscle[2].b.pressure)" valueReference="153" description="time derivative of muscle[2].b.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(muscle[3].b.pressure)" valueReference="154" description="time derivative of muscle[3].b.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(muscle[4].b.pressure)" valueReference="155" description="time derivative of muscle[4].b.pressure" causality="local" variability="continuous" declaredType="Pa/s"/>
-    <Float64 name="der(valve[1].spool)" valueReference="156" description="time derivative of valve[1].spool" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(valve[2].spool)" valueReference="157" description="time derivative of valve[2].spool" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(valve[3].spool)" valueReference="158" description="time derivative of valve[3].spool" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(valve[4].spool)" valueReference="159" description="time derivative of valve[4].spool" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[1].a.hysteresis)" valueReference="160" description="time derivative of muscle[1].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[2].a.hysteresis)" valueReference="161" description="time derivative of muscle[2].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[3].a.hysteresis)" valueReference="162" description="time derivative of muscle[3].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[4].a.hysteresis)" valueReference="163" description="time derivative of muscle[4].a.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[2].b.hysteresis)" valueReference="164" description="time derivative of muscle[2].b.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[3].b.hysteresis)" valueReference="165" description="time derivative of muscle[3].b.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
-    <Float64 name="der(muscle[4].b.hysteresis)" valueReference="166" description="time derivative of muscle[4].b.hysteresis" causality="local" variability="continuous" declaredType="1/s"/>
+    <Float64 name="der(joint[1].velocity)" valueReference="145" description="time derivative of joint[1].velocity" causality="local" variability="continuous" declaredType="rad/s2" derivative="9"/>
+    <Float64 name="der(joint[2].velocity)" valueReference="146" description="time derivative of joint[2].velocity" causality="local" variability="continuous" declaredType="rad/s2" derivative="10"/>
+    <Float64 name="der(joint[3].velocity)" valueReference="147" description="time derivative of joint[3].velocity" causality="local" variability="continuous" declaredType="rad/s2" derivative="11"/>
+    <Float64 name="der(joint[4].velocity)" valueReference="148" description="time derivative of joint[4].velocity" causality="local" variability="continuous" declaredType="rad/s2" derivative="12"/>
+    <Float64 name="der(muscle[1].a.pressure)" valueReference="149" description="time derivative of muscle[1].a.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="13"/>
+    <Float64 name="der(muscle[2].a.pressure)" valueReference="150" description="time derivative of muscle[2].a.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="14"/>
+    <Float64 name="der(muscle[3].a.pressure)" valueReference="151" description="time derivative of muscle[3].a.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="15"/>
+    <Float64 name="der(muscle[4].a.pressure)" valueReference="152" description="time derivative of muscle[4].a.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="16"/>
+    <Float64 name="der(muscle[2].b.pressure)" valueReference="153" description="time derivative of muscle[2].b.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="17"/>
+    <Float64 name="der(muscle[3].b.pressure)" valueReference="154" description="time derivative of muscle[3].b.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="18"/>
+    <Float64 name="der(muscle[4].b.pressure)" valueReference="155" description="time derivative of muscle[4].b.pressure" causality="local" variability="continuous" declaredType="Pa/s" derivative="19"/>
+    <Float64 name="der(valve[1].spool)" valueReference="156" description="time derivative of valve[1].spool" causality="local" variability="continuous" declaredType="1/s" derivative="134"/>
+    <Float64 name="der(valve[2].spool)" valueReference="157" description="time derivative of valve[2].spool" causality="local" variability="continuous" declaredType="1/s" derivative="135"/>
+    <Float64 name="der(valve[3].spool)" valueReference="158" description="time derivative of valve[3].spool" causality="local" variability="continuous" declaredType="1/s" derivative="136"/>
+    <Float64 name="der(valve[4].spool)" valueReference="159" description="time derivative of valve[4].spool" causality="local" variability="continuous" declaredType="1/s" derivative="137"/>
+    <Float64 name="der(muscle[1].a.hysteresis)" valueReference="160" description="time derivative of muscle[1].a.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="138"/>
+    <Float64 name="der(muscle[2].a.hysteresis)" valueReference="161" description="time derivative of muscle[2].a.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="139"/>
+    <Float64 name="der(muscle[3].a.hysteresis)" valueReference="162" description="time derivative of muscle[3].a.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="140"/>
+    <Float64 name="der(muscle[4].a.hysteresis)" valueReference="163" description="time derivative of muscle[4].a.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="141"/>
+    <Float64 name="der(muscle[2].b.hysteresis)" valueReference="164" description="time derivative of muscle[2].b.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="142"/>
+    <Float64 name="der(muscle[3].b.hysteresis)" valueReference="165" description="time derivative of muscle[3].b.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="143"/>
+    <Float64 name="der(muscle[4].b.hysteresis)" valueReference="166" description="time derivative of muscle[4].b.hysteresis" causality="local" variability="continuous" declaredType="1/s" derivative="144"/>
+    <Float64 name="event_indicator[1]" valueReference="167" description="event indicator 1 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[2]" valueReference="168" description="event indicator 2 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[3]" valueReference="169" description="event indicator 3 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[4]" valueReference="170" description="event indicator 4 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[5]" valueReference="171" description="event indicator 5 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[6]" valueReference="172" description="event indicator 6 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[7]" valueReference="173" description="event indicator 7 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[8]" valueReference="174" description="event indicator 8 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[9]" valueReference="175" description="event indicator 9 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[10]" valueReference="176" description="event indicator 10 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[11]" valueReference="177" description="event indicator 11 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[12]" valueReference="178" description="event indicator 12 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[13]" valueReference="179" description="event indicator 13 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[14]" valueReference="180" description="event indicator 14 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[15]" valueReference="181" description="event indicator 15 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[16]" valueReference="182" description="event indicator 16 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[17]" valueReference="183" description="event indicator 17 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[18]" valueReference="184" description="event indicator 18 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[19]" valueReference="185" description="event indicator 19 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
+    <Float64 name="event_indicator[20]" valueReference="186" description="event indicator 20 (an event where it changes sign; fmi3GetEventIndicators)" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
@@ -318,6 +339,32 @@
     <Output valueReference="31" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
     <Output valueReference="32" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
     <Output valueReference="33" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
+    <ContinuousStateDerivative valueReference="9"/>
+    <ContinuousStateDerivative valueReference="10"/>
+    <ContinuousStateDerivative valueReference="11"/>
+    <ContinuousStateDerivative valueReference="12"/>
+    <ContinuousStateDerivative valueReference="145"/>
+    <ContinuousStateDerivative valueReference="146"/>
+    <ContinuousStateDerivative valueReference="147"/>
+    <ContinuousStateDerivative valueReference="148"/>
+    <ContinuousStateDerivative valueReference="149"/>
+    <ContinuousStateDerivative valueReference="150"/>
+    <ContinuousStateDerivative valueReference="151"/>
+    <ContinuousStateDerivative valueReference="152"/>
+    <ContinuousStateDerivative valueReference="153"/>
+    <ContinuousStateDerivative valueReference="154"/>
+    <ContinuousStateDerivative valueReference="155"/>
+    <ContinuousStateDerivative valueReference="156"/>
+    <ContinuousStateDerivative valueReference="157"/>
+    <ContinuousStateDerivative valueReference="158"/>
+    <ContinuousStateDerivative valueReference="159"/>
+    <ContinuousStateDerivative valueReference="160"/>
+    <ContinuousStateDerivative valueReference="161"/>
+    <ContinuousStateDerivative valueReference="162"/>
+    <ContinuousStateDerivative valueReference="163"/>
+    <ContinuousStateDerivative valueReference="164"/>
+    <ContinuousStateDerivative valueReference="165"/>
+    <ContinuousStateDerivative valueReference="166"/>
     <InitialUnknown valueReference="5" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="6" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
@@ -347,5 +394,58 @@
     <InitialUnknown valueReference="31" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="32" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="33" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="134" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="135" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="136" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="137" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="138" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="139" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="140" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="141" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="142" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="143" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="144" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="145" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="146" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="147" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="148" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="149" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="150" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="151" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="152" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="153" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="154" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="155" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="156" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="157" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="158" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="159" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="160" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="161" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="162" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="163" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="164" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="165" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <InitialUnknown valueReference="166" dependencies="1 2 3 4 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
+    <EventIndicator valueReference="167"/>
+    <EventIndicator valueReference="168"/>
+    <EventIndicator valueReference="169"/>
+    <EventIndicator valueReference="170"/>
+    <EventIndicator valueReference="171"/>
+    <EventIndicator valueReference="172"/>
+    <EventIndicator valueReference="173"/>
+    <EventIndicator valueReference="174"/>
+    <EventIndicator valueReference="175"/>
+    <EventIndicator valueReference="176"/>
+    <EventIndicator valueReference="177"/>
+    <EventIndicator valueReference="178"/>
+    <EventIndicator valueReference="179"/>
+    <EventIndicator valueReference="180"/>
+    <EventIndicator valueReference="181"/>
+    <EventIndicator valueReference="182"/>
+    <EventIndicator valueReference="183"/>
+    <EventIndicator valueReference="184"/>
+    <EventIndicator valueReference="185"/>
+    <EventIndicator valueReference="186"/>
   </ModelStructure>
 </fmiModelDescription>

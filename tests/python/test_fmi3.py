@@ -81,7 +81,10 @@ def test_same_variables_in_both_standards(name):
     md2, md3 = read_model_description(fmu(name, 2)), read_model_description(fmu(name, 3))
     v2 = {v.name: v for v in md2.modelVariables}
     v3 = {v.name: v for v in md3.modelVariables}
-    assert set(v3) == set(v2) | {"time"}
+    # FMI 3.0 declares the event indicators of Model Exchange as variables (FMI 2.0 by their number).
+    indicators = {f"event_indicator[{k}]" for k in range(1, md2.numberOfEventIndicators + 1)}
+    assert {u.variable.name for u in md3.eventIndicators} == indicators
+    assert set(v3) == set(v2) | {"time"} | indicators
     assert v3["time"].causality == "independent" and v3["time"].valueReference == 0
     kinds = {"Real": "Float64", "Integer": "Int32", "Enumeration": "Enumeration", "Boolean": "Boolean",
              "String": "String"}

@@ -13,9 +13,20 @@ use crate::ffi::{OK, c_string, input_slice, output_slice, texts};
 use crate::instance::{Refusal, check_integer, check_real};
 use crate::state::Function;
 
-/// Where each value reference of `vrs` points: `None` for `time`, else the FMI 2.0 value reference.
-/// Refuses an unknown value reference or one of another type, naming it.
-fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Option<u32>>, Refusal> {
+/// Where an FMI 3.0 value reference points, for reading and writing.
+#[derive(Clone, Copy)]
+enum Slot {
+    /// `time` (Float64).
+    Time,
+    /// The FMI 2.0 value reference of a variable of the table.
+    Value(u32),
+    /// Event indicator k of a Model Exchange FMU (Float64).
+    EventIndicator(usize),
+}
+
+/// Where each value reference of `vrs` points. Refuses an unknown value reference or one of another
+/// type, naming it.
+fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Slot>, Refusal> {
     let references = M::interface().fmi3_value_references();
     vrs.iter()
         .map(|&vr| match references.target(vr) {
@@ -23,7 +34,15 @@ fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Option<u32>
                 "unknown value reference {vr} (this FMU has 0..{})",
                 references.len() - 1
             ))),
-            Some(Fmi3Target::Time) if kind == Fmi3Type::Float64 => Ok(None),
+            Some(Fmi3Target::Time) if kind == Fmi3Type::Float64 => Ok(Slot::Time),
+            Some(Fmi3Target::EventIndicator(k)) if kind == Fmi3Type::Float64 => {
+                Ok(Slot::EventIndicator(k as usize))
+            }
+            Some(Fmi3Target::EventIndicator(k)) => Err(Refusal::error(format!(
+                "value reference {vr} is the Float64 event indicator {}, not {}",
+                k + 1,
+                kind.name()
+            ))),
             Some(Fmi3Target::Time) => Err(Refusal::error(format!(
                 "value reference {vr} is the Float64 time, not {}",
                 kind.name()
@@ -44,7 +63,7 @@ fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Option<u32>
             }
             Some(Fmi3Target::Variable {
                 value_reference, ..
-            }) => Ok(Some(value_reference)),
+            }) => Ok(Slot::Value(value_reference)),
         })
         .collect()
 }
@@ -84,11 +103,18 @@ macro_rules! getter {
                         let targets = targets::<M>(vrs, $kind)?;
                         comp.inner.prepare_read()?;
                         let time = comp.inner.snapshot.clock.time();
+                        let indicators =
+                            if targets.iter().any(|t| matches!(t, Slot::EventIndicator(_))) {
+                                comp.inner.event_indicators()?
+                            } else {
+                                Vec::new()
+                            };
                         let values = &comp.inner.snapshot.values.$field;
                         for (slot, target) in out.iter_mut().zip(targets) {
                             *slot = match target {
-                                Some(vr) => $convert(values[vr as usize].clone()),
-                                None => $convert(time_as(time)),
+                                Slot::Value(vr) => $convert(values[vr as usize].clone()),
+                                Slot::Time => $convert(float_as(time)),
+                                Slot::EventIndicator(k) => $convert(float_as(indicators[k])),
                             };
                         }
                         Ok(OK)
@@ -99,27 +125,28 @@ macro_rules! getter {
     };
 }
 
-/// Only Float64 reads of `time` reach this (the other types refuse value reference 0).
-fn time_as<T: FromTime>(time: f64) -> T {
-    T::from_time(time)
+/// Only Float64 reads of `time` and the event indicators reach this (the other types refuse their
+/// value references).
+fn float_as<T: FromFloat>(value: f64) -> T {
+    T::from_float(value)
 }
 
-trait FromTime {
-    fn from_time(time: f64) -> Self;
+trait FromFloat {
+    fn from_float(value: f64) -> Self;
 }
-impl FromTime for f64 {
-    fn from_time(time: f64) -> f64 {
-        time
+impl FromFloat for f64 {
+    fn from_float(value: f64) -> f64 {
+        value
     }
 }
-impl FromTime for i32 {
-    fn from_time(_: f64) -> i32 {
-        unreachable!("targets() refuses time for Int32")
+impl FromFloat for i32 {
+    fn from_float(_: f64) -> i32 {
+        unreachable!("targets() refuses time and event indicators for Int32")
     }
 }
-impl FromTime for bool {
-    fn from_time(_: f64) -> bool {
-        unreachable!("targets() refuses time for Boolean")
+impl FromFloat for bool {
+    fn from_float(_: f64) -> bool {
+        unreachable!("targets() refuses time and event indicators for Boolean")
     }
 }
 
@@ -175,7 +202,10 @@ pub unsafe fn get_string<M: CoSimModel>(
             let out = output_slice(value, nvr, "values")?;
             let fmi2: Vec<u32> = targets::<M>(vrs, Fmi3Type::String)?
                 .into_iter()
-                .flatten()
+                .filter_map(|t| match t {
+                    Slot::Value(vr) => Some(vr),
+                    _ => None,
+                })
                 .collect();
             let strings = comp.inner.get_strings(&fmi2)?;
             comp.inner.string_buffer = strings.iter().map(|s| c_string(s)).collect();
@@ -253,12 +283,15 @@ pub unsafe fn set_float64<M: CoSimModel>(
 fn settable_targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<u32>, Refusal> {
     targets::<M>(vrs, kind)?
         .into_iter()
-        .map(|t| {
-            t.ok_or_else(|| {
-                Refusal::error(
-                    "time (value reference 0) is the independent variable; it is not set",
-                )
-            })
+        .map(|t| match t {
+            Slot::Value(vr) => Ok(vr),
+            Slot::Time => Err(Refusal::error(
+                "time (value reference 0) is the independent variable; it is not set",
+            )),
+            Slot::EventIndicator(k) => Err(Refusal::error(format!(
+                "event indicator {} is computed by the model; it is not set",
+                k + 1
+            ))),
         })
         .collect()
 }

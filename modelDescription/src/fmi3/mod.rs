@@ -106,6 +106,9 @@ pub enum Fmi3Target {
         /// The FMI 2.0 value reference.
         value_reference: u32,
     },
+    /// Event indicator k (0-based) of a Model Exchange FMU: a Float64 local of the FMI 3.0
+    /// description only (FMI 3.0 declares event indicators as variables, FMI 2.0 by their number).
+    EventIndicator(u32),
 }
 
 /// The map from FMI 3.0 value references to the FMI 2.0 table (built once per interface).
@@ -123,6 +126,7 @@ impl Fmi3ValueReferences {
             base: v.value.base_type(),
             value_reference: v.value_reference,
         }));
+        targets.extend((0..event_indicator_count(md)).map(Fmi3Target::EventIndicator));
         Fmi3ValueReferences { targets }
     }
     /// What a value reference points to (None: no such value reference).
@@ -137,6 +141,21 @@ impl Fmi3ValueReferences {
     pub fn is_empty(&self) -> bool {
         self.targets.is_empty()
     }
+}
+
+/// The number of event indicators the FMI 3.0 description declares as variables: FMI 2.0's
+/// `numberOfEventIndicators` when the FMU offers Model Exchange, else none.
+pub fn event_indicator_count(md: &ModelDescription) -> u32 {
+    if md.model_exchange.is_some() {
+        md.number_of_event_indicators.unwrap_or(0)
+    } else {
+        0
+    }
+}
+
+/// The FMI 3.0 value reference of event indicator `k` (0-based): after every variable of the table.
+pub fn event_indicator_value_reference(md: &ModelDescription, k: u32) -> u32 {
+    md.model_variables.len() as u32 + 1 + k
 }
 
 fn fmi3_type(value: &VariableType) -> Fmi3Type {
@@ -223,9 +242,11 @@ pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDesc
         variability: Some(schema::Variability::Continuous),
         ..Default::default()
     })];
+    let with_states = md.model_exchange.is_some();
     for (i, v) in md.model_variables.iter().enumerate() {
-        variables.push(variable(v, i as u32 + 1, &mut types));
+        variables.push(variable(v, i as u32 + 1, with_states, &mut types));
     }
+    variables.extend(event_indicators(md));
     let mut type_definitions = types.definitions;
     type_definitions.extend(enumeration_types(md));
     let mut fmi3 = Fmi3ModelDescription {
@@ -237,7 +258,10 @@ pub fn from_fmi2(md: &ModelDescription, model_identifier: &str) -> Fmi3ModelDesc
         version: md.version.clone(),
         generation_tool: md.generation_tool.clone(),
         variable_naming_convention: md.variable_naming_convention.clone(),
-        model_exchange: None,
+        model_exchange: md
+            .model_exchange
+            .as_ref()
+            .map(|me| model_exchange(me, model_identifier)),
         co_simulation: md
             .co_simulation
             .as_ref()
@@ -301,6 +325,36 @@ fn enumeration_types(md: &ModelDescription) -> Vec<schema::TypeDefinition> {
         }
     }
     definitions
+}
+
+/// ModelExchange with the FMI 2.0 interface's capabilities.
+fn model_exchange(me: &crate::ModelExchange, model_identifier: &str) -> schema::Fmi3ModelExchange {
+    schema::Fmi3ModelExchange {
+        model_identifier: model_identifier.into(),
+        can_get_and_set_fmu_state: Some(me.can_get_and_set_fmu_state),
+        can_serialize_fmu_state: Some(me.can_serialize_fmu_state),
+        provides_directional_derivatives: Some(me.provides_directional_derivative),
+        needs_completed_integrator_step: Some(!me.completed_integrator_step_not_needed),
+        ..Default::default()
+    }
+}
+
+/// The event indicators of a Model Exchange FMU as Float64 locals (FMI 3.0 section 2.4.8,
+/// `EventIndicator`): `event_indicator[k]`, read with fmi3GetEventIndicators or fmi3GetFloat64.
+fn event_indicators(md: &ModelDescription) -> impl Iterator<Item = Variable> + '_ {
+    (0..event_indicator_count(md)).map(|k| {
+        Variable::Float64(schema::FmiFloat64 {
+            name: format!("event_indicator[{}]", k + 1),
+            value_reference: event_indicator_value_reference(md, k),
+            description: Some(format!(
+                "event indicator {} (an event where it changes sign; fmi3GetEventIndicators)",
+                k + 1
+            )),
+            causality: Some(schema::Causality::Local),
+            variability: Some(schema::Variability::Continuous),
+            ..Default::default()
+        })
+    })
 }
 
 /// CoSimulation without Event Mode, early return or intermediate update.
@@ -405,7 +459,14 @@ fn initial(i: Option<Initial>) -> Option<schema::Initial> {
     })
 }
 
-fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTypes) -> Variable {
+/// One variable of the table; `with_states`: a state derivative keeps its `derivative` (the FMI 2.0
+/// index of its state is the state's FMI 3.0 value reference).
+fn variable(
+    v: &crate::ScalarVariable,
+    value_reference: u32,
+    with_states: bool,
+    types: &mut FloatTypes,
+) -> Variable {
     let name = v.name.clone();
     let description = v.description.clone();
     let (cause, vary) = (causality(v.causality), variability(v.variability));
@@ -423,6 +484,7 @@ fn variable(v: &crate::ScalarVariable, value_reference: u32, types: &mut FloatTy
             initial: init,
             min: r.min,
             max: r.max,
+            derivative: r.derivative.filter(|_| with_states),
             ..Default::default()
         }),
         VariableType::Integer(i) => Variable::Int32(schema::FmiInt32 {
@@ -494,10 +556,12 @@ fn unit(u: &crate::Unit) -> Unit {
     }
 }
 
-/// ModelStructure: FMI 2.0 indices are FMI 3.0 value references (see the module documentation). The
-/// FMI 3.0 FMUs declare Co-Simulation only, so the state derivatives of the FMI 2.0 Model Exchange
-/// interface are not `ContinuousStateDerivative`s here, and InitialUnknowns are the outputs and
-/// calculated parameters of FMI 2.0's list (FMI 3.0 section 2.4.8 without continuous states).
+/// ModelStructure: FMI 2.0 indices are FMI 3.0 value references (see the module documentation).
+/// FMI 3.0 section 2.4.8: the outputs; with Model Exchange the state derivatives as
+/// `ContinuousStateDerivative`s (FMI 2.0's `Derivatives`, dependencies included) and the event
+/// indicators; InitialUnknowns are the outputs and calculated parameters of FMI 2.0's list, and with
+/// Model Exchange also its continuous states and derivatives (the same rule as FMI 2.0 section 2.2.8
+/// for Model Exchange, so the whole list). A Co-Simulation-only FMU declares no states.
 fn structure(md: &ModelDescription) -> schema::ModelStructure {
     let unknown = |u: &crate::Unknown| schema::Fmi3Unknown {
         annotations: None,
@@ -505,27 +569,43 @@ fn structure(md: &ModelDescription) -> schema::ModelStructure {
         dependencies: u.dependencies.clone().map(AttrList),
         dependencies_kind: None,
     };
-    let output_or_calculated = |u: &&crate::Unknown| {
-        (u.index as usize)
-            .checked_sub(1)
-            .and_then(|i| md.model_variables.get(i))
-            .is_some_and(|v| {
-                matches!(
-                    v.causality,
-                    crate::Causality::Output | crate::Causality::CalculatedParameter
-                )
-            })
+    let with_states = md.model_exchange.is_some();
+    let initial = |u: &&crate::Unknown| {
+        with_states
+            || (u.index as usize)
+                .checked_sub(1)
+                .and_then(|i| md.model_variables.get(i))
+                .is_some_and(|v| {
+                    matches!(
+                        v.causality,
+                        crate::Causality::Output | crate::Causality::CalculatedParameter
+                    )
+                })
     };
-    let mut unknowns: Vec<schema::VariableDependency> = md
-        .model_structure
+    let ms = &md.model_structure;
+    let mut unknowns: Vec<schema::VariableDependency> = ms
         .outputs
         .iter()
         .map(|u| schema::VariableDependency::Output(unknown(u)))
         .collect();
+    if with_states {
+        unknowns.extend(
+            (ms.derivatives.iter())
+                .map(|u| schema::VariableDependency::ContinuousStateDerivative(unknown(u))),
+        );
+    }
     unknowns.extend(
-        (md.model_structure.initial_unknowns.iter())
-            .filter(output_or_calculated)
+        (ms.initial_unknowns.iter())
+            .filter(initial)
             .map(|u| schema::VariableDependency::InitialUnknown(unknown(u))),
     );
+    unknowns.extend((0..event_indicator_count(md)).map(|k| {
+        schema::VariableDependency::EventIndicator(schema::Fmi3Unknown {
+            annotations: None,
+            value_reference: event_indicator_value_reference(md, k),
+            dependencies: None,
+            dependencies_kind: None,
+        })
+    }));
     schema::ModelStructure { unknowns }
 }
