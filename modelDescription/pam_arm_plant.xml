@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{d43ac5dd-7aab-f817-731b-ac9ed8d6f066}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="20">
+<fmiModelDescription fmiVersion="2.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" guid="{4390243d-b1ef-df43-ebd8-786ee090a97b}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="20">
   <ModelExchange modelIdentifier="pam_arm_plant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="pam_arm_plant" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
   <UnitDefinitions>
@@ -626,32 +626,32 @@
       <Unknown index="33" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
+      <Unknown index="9" dependencies="9"/>
+      <Unknown index="10" dependencies="10"/>
+      <Unknown index="11" dependencies="11"/>
+      <Unknown index="12" dependencies="12"/>
+      <Unknown index="145" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+      <Unknown index="146" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+      <Unknown index="147" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+      <Unknown index="148" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+      <Unknown index="149" dependencies="5 9 13 134 138"/>
+      <Unknown index="150" dependencies="6 10 14 17 135 139 142"/>
+      <Unknown index="151" dependencies="7 11 15 18 136 140 143"/>
+      <Unknown index="152" dependencies="8 12 16 19 137 141 144"/>
+      <Unknown index="153" dependencies="6 10 14 17 135 139 142"/>
+      <Unknown index="154" dependencies="7 11 15 18 136 140 143"/>
+      <Unknown index="155" dependencies="8 12 16 19 137 141 144"/>
+      <Unknown index="156" dependencies="1 134"/>
+      <Unknown index="157" dependencies="2 135"/>
+      <Unknown index="158" dependencies="3 136"/>
+      <Unknown index="159" dependencies="4 137"/>
+      <Unknown index="160" dependencies="9 138"/>
+      <Unknown index="161" dependencies="10 139"/>
+      <Unknown index="162" dependencies="11 140"/>
+      <Unknown index="163" dependencies="12 141"/>
+      <Unknown index="164" dependencies="10 142"/>
+      <Unknown index="165" dependencies="11 143"/>
+      <Unknown index="166" dependencies="12 144"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>

@@ -62,6 +62,8 @@ pub struct InterfaceBuilder {
     state_refusal_reason: Option<String>,
     dependencies: OutputDependencies,
     states: Vec<(RealVar, RealVar)>,
+    /// Declared `dependencies` of state derivatives: (derivative, the Reals it reads).
+    derivative_dependencies: Vec<(RealVar, Vec<RealVar>)>,
 }
 
 /// The log categories every FMU of this glue declares (the names FMI tools expect).
@@ -124,6 +126,7 @@ impl InterfaceBuilder {
             units: Vec::new(),
             state_refusal_reason: None,
             dependencies: OutputDependencies::Undeclared,
+            derivative_dependencies: Vec::new(),
             states: Vec::new(),
             counts: [0; 4],
             start: Values {
@@ -211,11 +214,7 @@ impl InterfaceBuilder {
     /// of the state vector (fmi2GetContinuousStates, fmi2GetDerivatives, `<Derivatives>`), so the
     /// derivatives must be declared in the table in that order too.
     pub fn derivative(&mut self, derivative: RealVar, state: RealVar) -> &mut Self {
-        let index_of = |vars: &[ScalarVariable], v: RealVar| {
-            vars.iter()
-                .position(|s| s.value.base_type() == BaseType::Real && s.value_reference == v.0)
-                .expect("a Real declared in this table")
-        };
+        let index_of = real_position;
         let vars = &self.description.model_variables;
         let (d, x) = (index_of(vars, derivative), index_of(vars, state));
         if let Some(&(_, last)) = self.states.last() {
@@ -228,6 +227,14 @@ impl InterfaceBuilder {
             r.derivative = Some(x as u32 + 1);
         }
         self.states.push((state, derivative));
+        self
+    }
+
+    /// Declares what the state derivative `derivative` (declared with [`InterfaceBuilder::derivative`])
+    /// reads: continuous states and inputs (FMI 2.0 `<Derivatives>` `dependencies`, FMI 3.0
+    /// `ContinuousStateDerivative`). Without this the list is absent: "depends on every known".
+    pub fn derivative_dependencies(&mut self, derivative: RealVar, on: &[RealVar]) -> &mut Self {
+        self.derivative_dependencies.push((derivative, on.to_vec()));
         self
     }
 
@@ -471,6 +478,13 @@ impl InterfaceBuilder {
             .collect();
         self.description
             .compute_model_structure_with(&self.dependencies);
+        let index_of = |vars: &[ScalarVariable], v: RealVar| real_position(vars, v) as u32 + 1;
+        for (derivative, on) in &self.derivative_dependencies {
+            let vars = &self.description.model_variables;
+            let on = on.iter().map(|&v| index_of(vars, v)).collect();
+            let index = index_of(vars, *derivative);
+            self.description.declare_derivative_dependencies(index, on);
+        }
         self.description.guid =
             model_description::guid_for(self.model_identifier, &self.description);
         let mut index: [Vec<usize>; 4] = Default::default();
@@ -495,6 +509,13 @@ impl InterfaceBuilder {
             states: self.states,
         }
     }
+}
+
+/// The position of a Real of the table in ModelVariables (0-based).
+fn real_position(vars: &[ScalarVariable], v: RealVar) -> usize {
+    vars.iter()
+        .position(|s| s.value.base_type() == BaseType::Real && s.value_reference == v.0)
+        .expect("a Real declared in this table")
 }
 
 /// The columns every variable of the table has, whatever its type.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" instantiationToken="{ca418033-0146-709e-15f3-3746c91f53ea}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PAM rehabilitation arm (Chu, Lin &amp; Chen 2022): 4 joints, 7 Festo PAMs, MPYE valves" instantiationToken="{33a73aa6-9949-8acd-cb3a-17148a7d1725}" description="The 4-DOF wearable rehabilitation arm driven by pneumatic artificial muscles: Tondu-Lopez muscle force, polytropic chamber pressures, ISO 6358 valve flow, coupled rigid-body dynamics with gravity, loads, friction and joint limits, sensors and forward kinematics." author="PAM arm toolkit" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="pam_arm_plant" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" needsCompletedIntegratorStep="true"/>
   <CoSimulation modelIdentifier="pam_arm_plant" canGetAndSetFMUState="true" canSerializeFMUState="true" canHandleVariableCommunicationStepSize="true" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -339,32 +339,32 @@
     <Output valueReference="31" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
     <Output valueReference="32" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
     <Output valueReference="33" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 134 135 136 137 138 139 140 141 142 143 144"/>
-    <ContinuousStateDerivative valueReference="9"/>
-    <ContinuousStateDerivative valueReference="10"/>
-    <ContinuousStateDerivative valueReference="11"/>
-    <ContinuousStateDerivative valueReference="12"/>
-    <ContinuousStateDerivative valueReference="145"/>
-    <ContinuousStateDerivative valueReference="146"/>
-    <ContinuousStateDerivative valueReference="147"/>
-    <ContinuousStateDerivative valueReference="148"/>
-    <ContinuousStateDerivative valueReference="149"/>
-    <ContinuousStateDerivative valueReference="150"/>
-    <ContinuousStateDerivative valueReference="151"/>
-    <ContinuousStateDerivative valueReference="152"/>
-    <ContinuousStateDerivative valueReference="153"/>
-    <ContinuousStateDerivative valueReference="154"/>
-    <ContinuousStateDerivative valueReference="155"/>
-    <ContinuousStateDerivative valueReference="156"/>
-    <ContinuousStateDerivative valueReference="157"/>
-    <ContinuousStateDerivative valueReference="158"/>
-    <ContinuousStateDerivative valueReference="159"/>
-    <ContinuousStateDerivative valueReference="160"/>
-    <ContinuousStateDerivative valueReference="161"/>
-    <ContinuousStateDerivative valueReference="162"/>
-    <ContinuousStateDerivative valueReference="163"/>
-    <ContinuousStateDerivative valueReference="164"/>
-    <ContinuousStateDerivative valueReference="165"/>
-    <ContinuousStateDerivative valueReference="166"/>
+    <ContinuousStateDerivative valueReference="9" dependencies="9"/>
+    <ContinuousStateDerivative valueReference="10" dependencies="10"/>
+    <ContinuousStateDerivative valueReference="11" dependencies="11"/>
+    <ContinuousStateDerivative valueReference="12" dependencies="12"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 138 139 140 141 142 143 144"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="5 9 13 134 138"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="6 10 14 17 135 139 142"/>
+    <ContinuousStateDerivative valueReference="151" dependencies="7 11 15 18 136 140 143"/>
+    <ContinuousStateDerivative valueReference="152" dependencies="8 12 16 19 137 141 144"/>
+    <ContinuousStateDerivative valueReference="153" dependencies="6 10 14 17 135 139 142"/>
+    <ContinuousStateDerivative valueReference="154" dependencies="7 11 15 18 136 140 143"/>
+    <ContinuousStateDerivative valueReference="155" dependencies="8 12 16 19 137 141 144"/>
+    <ContinuousStateDerivative valueReference="156" dependencies="1 134"/>
+    <ContinuousStateDerivative valueReference="157" dependencies="2 135"/>
+    <ContinuousStateDerivative valueReference="158" dependencies="3 136"/>
+    <ContinuousStateDerivative valueReference="159" dependencies="4 137"/>
+    <ContinuousStateDerivative valueReference="160" dependencies="9 138"/>
+    <ContinuousStateDerivative valueReference="161" dependencies="10 139"/>
+    <ContinuousStateDerivative valueReference="162" dependencies="11 140"/>
+    <ContinuousStateDerivative valueReference="163" dependencies="12 141"/>
+    <ContinuousStateDerivative valueReference="164" dependencies="10 142"/>
+    <ContinuousStateDerivative valueReference="165" dependencies="11 143"/>
+    <ContinuousStateDerivative valueReference="166" dependencies="12 144"/>
     <InitialUnknown valueReference="5" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="6" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>
     <InitialUnknown valueReference="7" dependencies="34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133"/>

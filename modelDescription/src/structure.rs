@@ -251,6 +251,20 @@ impl ModelDescription {
         self.model_structure = ModelStructure::from_variables(&self.model_variables);
     }
 
+    /// Declares the `dependencies` of the state derivative at `index` (1-based, one of
+    /// `<Derivatives>`): the 1-based indices of the knowns it reads (FMI 2.0 section 2.2.8: in Model
+    /// Exchange the continuous states and the inputs). Call after the structure is computed; the
+    /// description's validation then checks the list names only knowns. Panics when `index` is not
+    /// a state derivative of the structure (a mistake in the model's own table).
+    pub fn declare_derivative_dependencies(&mut self, index: u32, mut on: Vec<u32>) {
+        on.sort_unstable();
+        on.dedup();
+        let derivative = (self.model_structure.derivatives.iter_mut())
+            .find(|u| u.index == index)
+            .unwrap_or_else(|| panic!("index {index} is not a state derivative of <Derivatives>"));
+        derivative.dependencies = Some(on);
+    }
+
     /// Recomputes the ModelStructure with declared dependencies (see
     /// [`ModelStructure::from_variables_with`]).
     /// With `<ModelExchange>` the states are knowns too ([`ModelStructure::for_variables`]).

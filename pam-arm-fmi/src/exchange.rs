@@ -99,6 +99,10 @@ pub fn declare_state_variables(b: &mut InterfaceBuilder, vars: &PlantVariables) 
     for i in 0..AXES {
         b.derivative(vars.velocity[i], vars.angle[i]);
     }
+    // The state vector in its order, for the dependency lists.
+    let vector: Vec<RealVar> = (vars.angle.iter().copied())
+        .chain(states.iter().map(|(state, _, _)| *state))
+        .collect();
     for (state, name, unit) in states {
         let der = local(
             b,
@@ -110,6 +114,18 @@ pub fn declare_state_variables(b: &mut InterfaceBuilder, vars: &PlantVariables) 
         derivatives.push(der);
     }
     debug_assert_eq!(derivatives.len(), CONTINUOUS_STATES);
+    // `<Derivatives>` dependencies from the right-hand side's structure: states and valve commands.
+    for (derivative, on) in derivatives.iter().zip(Plant::derivative_dependencies()) {
+        let knowns: Vec<RealVar> = (on.iter())
+            .map(|&j| {
+                vector
+                    .get(j)
+                    .copied()
+                    .unwrap_or_else(|| vars.valve_u[j - CONTINUOUS_STATES])
+            })
+            .collect();
+        b.derivative_dependencies(*derivative, &knowns);
+    }
     StateVariables {
         spool,
         hysteresis_a,

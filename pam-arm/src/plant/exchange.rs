@@ -166,6 +166,45 @@ impl Plant {
         dx
     }
 
+    /// What each state derivative depends on, read off the right-hand side ([`Model::derivative`]
+    /// and the spool lag): for derivative k, the knowns it reads, ascending: j < 26 is continuous
+    /// state j (layout in the module documentation), 26 + i the valve command of axis i. A superset
+    /// where an equation may read a value (the muscle forces are taken to read both chambers and both
+    /// Bouc-Wen states of their axis); never less than the equations read (checked against a
+    /// finite-difference Jacobian at random states in `fmu-plant/tests/dependencies.rs`).
+    /// * q̇_i = v_i: the velocity of axis i;
+    /// * v̇ (all axes): M(q)⁻¹ (τ − bias(q, v)) couples every axis: every angle, velocity, pressure and
+    ///   Bouc-Wen state (the torques read the muscle forces); no spool, no command;
+    /// * Ṗ_a,i, Ṗ_b,i: the axis' angle and velocity (volume and its rate), both chambers, its spool
+    ///   (the valve paths) and its Bouc-Wen states (the forces the chamber model reads);
+    /// * ẋ_i (spool lag): its spool and its command;
+    /// * ż_a,i, ż_b,i (Bouc-Wen): the axis' velocity and the state itself.
+    pub fn derivative_dependencies() -> [Vec<usize>; CONTINUOUS_STATES] {
+        let valve = |i: usize| CONTINUOUS_STATES + i;
+        let pressure_b = |i: usize| (i > 0).then(|| X_PRESSURE_B + i - 1);
+        let hysteresis_b = |i: usize| (i > 0).then(|| X_HYSTERESIS_B + i - 1);
+        let coupled: Vec<usize> = (X_ANGLE..X_SPOOL)
+            .chain(X_HYSTERESIS_A..CONTINUOUS_STATES)
+            .collect();
+        let chamber = |i: usize| -> Vec<usize> {
+            let mut on = vec![X_ANGLE + i, X_VELOCITY + i, X_PRESSURE_A + i, X_SPOOL + i];
+            on.extend(pressure_b(i));
+            on.push(X_HYSTERESIS_A + i);
+            on.extend(hysteresis_b(i));
+            on.sort_unstable();
+            on
+        };
+        std::array::from_fn(|k| match k {
+            k if k < X_VELOCITY => vec![X_VELOCITY + k],
+            k if k < X_PRESSURE_A => coupled.clone(),
+            k if k < X_PRESSURE_B => chamber(k - X_PRESSURE_A),
+            k if k < X_SPOOL => chamber(k - X_PRESSURE_B + 1),
+            k if k < X_HYSTERESIS_A => vec![k, valve(k - X_SPOOL)],
+            k if k < X_HYSTERESIS_B => vec![X_VELOCITY + k - X_HYSTERESIS_A, k],
+            k => vec![X_VELOCITY + k - X_HYSTERESIS_B + 1, k],
+        })
+    }
+
     /// The event indicators at the current state (layout in the module documentation).
     pub fn event_indicators(&self) -> [f64; EVENT_INDICATORS] {
         let p = &self.params;
