@@ -4,7 +4,9 @@
 //! * `fmi2GetDerivatives`: the derivatives at the state last set (the arm in motion: valves stepped
 //!   from the holding inputs, 0.2 s into the transient);
 //! * `fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives`: what one CVode right-hand-side
-//!   callback of FMPy does.
+//!   callback of FMPy does;
+//! * `fmi3GetContinuousStateDerivatives` and its callback triple: the same through FMI 3.0 (the same
+//!   shared body).
 //!
 //! The measurement is this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, crate `cpu-time`), as in
 //! `pam-arm/benches/plant.rs`: on the shared machine a wall clock also counts other processes.
@@ -14,6 +16,7 @@ use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::*;
+use fmi2_export::sys3::{fmi3Instance, fmi3LogMessageCallback, fmi3Status, fmi3String};
 use fmi2_testkit::Recorder;
 use fmi2_testkit::exports::*;
 use fmu_plant as _;
@@ -25,7 +28,52 @@ unsafe extern "C" {
     fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status;
     fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status;
     fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status;
+    fn fmi3InstantiateModelExchange(
+        name: fmi3String,
+        token: fmi3String,
+        resource_path: fmi3String,
+        visible: bool,
+        logging_on: bool,
+        environment: *mut std::ffi::c_void,
+        log: fmi3LogMessageCallback,
+    ) -> fmi3Instance;
+    fn fmi3EnterInitializationMode(
+        instance: fmi3Instance,
+        tolerance_defined: bool,
+        tolerance: f64,
+        start: f64,
+        stop_defined: bool,
+        stop: f64,
+    ) -> fmi3Status;
+    fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status;
+    fn fmi3UpdateDiscreteStates(
+        instance: fmi3Instance,
+        needed: *mut bool,
+        terminate: *mut bool,
+        nominals: *mut bool,
+        values: *mut bool,
+        next_defined: *mut bool,
+        next: *mut f64,
+    ) -> fmi3Status;
+    fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status;
+    fn fmi3SetFloat64(
+        i: fmi3Instance,
+        vr: *const u32,
+        n: usize,
+        v: *const f64,
+        nv: usize,
+    ) -> fmi3Status;
+    fn fmi3SetTime(instance: fmi3Instance, t: f64) -> fmi3Status;
+    fn fmi3SetContinuousStates(instance: fmi3Instance, x: *const f64, n: usize) -> fmi3Status;
+    fn fmi3GetContinuousStateDerivatives(
+        instance: fmi3Instance,
+        dx: *mut f64,
+        n: usize,
+    ) -> fmi3Status;
+    fn fmi3FreeInstance(instance: fmi3Instance);
 }
+
+const COMMANDS: [f64; 4] = [7.0, 6.0, 4.0, 6.5];
 
 const NX: usize = 26;
 
@@ -72,7 +120,7 @@ fn bench(c: &mut Criterion<ThreadCpuTime>) {
     let md = interface.model_description();
     // The state of a moving arm: the plant advanced 0.2 s after a valve step.
     let mut plant = pam_arm::Plant::new(pam_arm::PlantParameters::default()).unwrap();
-    plant.advance([7.0, 6.0, 4.0, 6.5], 0.2).unwrap();
+    plant.advance(COMMANDS, 0.2).unwrap();
     let x = plant.continuous_states();
     let mut dx = [0.0; NX];
     // SAFETY: valid strings and callbacks that outlive the instance; buffers of the stated lengths.
@@ -92,7 +140,7 @@ fn bench(c: &mut Criterion<ThreadCpuTime>) {
             fmi2Status_fmi2OK
         );
         assert_eq!(fmi2EnterInitializationMode(inst), fmi2Status_fmi2OK);
-        for (i, u) in [7.0, 6.0, 4.0, 6.5].iter().enumerate() {
+        for (i, u) in COMMANDS.iter().enumerate() {
             let vr = md
                 .variable(&format!("valve[{}].u", i + 1))
                 .unwrap()
@@ -130,6 +178,73 @@ fn bench(c: &mut Criterion<ThreadCpuTime>) {
             },
         );
         fmi2FreeInstance(inst);
+    }
+    bench_fmi3(c, &x);
+}
+
+/// The FMI 3.0 Model Exchange instance of the same plant at the same state, in Continuous-Time Mode.
+fn fmi3_instance(x: &[f64; NX]) -> fmi3Instance {
+    let interface = pam_arm_fmi::PlantModel::interface();
+    let token = std::ffi::CString::new(interface.instantiation_token()).unwrap();
+    let (mut a, mut b, mut c, mut d, mut e, mut t) = (false, false, false, false, false, 0.0);
+    // SAFETY: valid strings; no logger is needed (NULL: messages dropped); buffers of the stated lengths.
+    unsafe {
+        let inst = fmi3InstantiateModelExchange(
+            c"bench3".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            false,
+            std::ptr::null_mut(),
+            None,
+        );
+        assert!(!inst.is_null());
+        assert_eq!(
+            fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+            0
+        );
+        for i in 0..4 {
+            let name = format!("valve[{}].u", i + 1);
+            let position = (interface.variables().iter())
+                .position(|v| v.name == name)
+                .unwrap();
+            let vr = position as u32 + 1;
+            assert_eq!(fmi3SetFloat64(inst, &vr, 1, &COMMANDS[i], 1), 0);
+        }
+        assert_eq!(fmi3ExitInitializationMode(inst), 0);
+        let status = fmi3UpdateDiscreteStates(inst, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t);
+        assert_eq!(status, 0);
+        assert_eq!(fmi3EnterContinuousTimeMode(inst), 0);
+        assert_eq!(fmi3SetContinuousStates(inst, x.as_ptr(), NX), 0);
+        inst
+    }
+}
+
+fn bench_fmi3(c: &mut Criterion<ThreadCpuTime>, x: &[f64; NX]) {
+    let inst = fmi3_instance(x);
+    let mut dx = [0.0; NX];
+    // SAFETY: a live instance and buffers of NX elements.
+    unsafe {
+        c.bench_function("fmi3GetContinuousStateDerivatives", |b| {
+            b.iter(|| {
+                fmi3GetContinuousStateDerivatives(black_box(inst), dx.as_mut_ptr(), NX);
+                black_box(dx[5])
+            })
+        });
+        let mut t = 0.2;
+        c.bench_function(
+            "fmi3SetTime + fmi3SetContinuousStates + fmi3GetContinuousStateDerivatives",
+            |b| {
+                b.iter(|| {
+                    t += 1e-6;
+                    fmi3SetTime(inst, t);
+                    fmi3SetContinuousStates(inst, black_box(x.as_ptr()), NX);
+                    fmi3GetContinuousStateDerivatives(inst, dx.as_mut_ptr(), NX);
+                    black_box(dx[5])
+                })
+            },
+        );
+        fmi3FreeInstance(inst);
     }
 }
 

@@ -3,6 +3,7 @@ against Co-Simulation, the same FMU, output every 10 ms in both. Prints wall and
 and the ratio ME / CS, for `--repeat` runs.
 
 Run: .venv/bin/python fmu-plant/benches/fmpy_me_vs_cs.py dist/pam_arm_plant.fmu --repeat 3
+(or dist/fmi3/pam_arm_plant.fmu: the FMI 3.0 plant, the same script)
 """
 import argparse
 import time
