@@ -16,11 +16,15 @@ use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::*;
-use fmi2_export::sys3::{fmi3Instance, fmi3LogMessageCallback, fmi3Status, fmi3String};
+use fmi2_export::sys3::fmi3Instance;
 use fmi2_testkit::Recorder;
 use fmi2_testkit::exports::*;
 use fmu_plant as _;
 use std::hint::black_box;
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::*;
 
 unsafe extern "C" {
     fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status;
@@ -28,49 +32,6 @@ unsafe extern "C" {
     fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status;
     fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status;
     fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status;
-    fn fmi3InstantiateModelExchange(
-        name: fmi3String,
-        token: fmi3String,
-        resource_path: fmi3String,
-        visible: bool,
-        logging_on: bool,
-        environment: *mut std::ffi::c_void,
-        log: fmi3LogMessageCallback,
-    ) -> fmi3Instance;
-    fn fmi3EnterInitializationMode(
-        instance: fmi3Instance,
-        tolerance_defined: bool,
-        tolerance: f64,
-        start: f64,
-        stop_defined: bool,
-        stop: f64,
-    ) -> fmi3Status;
-    fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3UpdateDiscreteStates(
-        instance: fmi3Instance,
-        needed: *mut bool,
-        terminate: *mut bool,
-        nominals: *mut bool,
-        values: *mut bool,
-        next_defined: *mut bool,
-        next: *mut f64,
-    ) -> fmi3Status;
-    fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3SetFloat64(
-        i: fmi3Instance,
-        vr: *const u32,
-        n: usize,
-        v: *const f64,
-        nv: usize,
-    ) -> fmi3Status;
-    fn fmi3SetTime(instance: fmi3Instance, t: f64) -> fmi3Status;
-    fn fmi3SetContinuousStates(instance: fmi3Instance, x: *const f64, n: usize) -> fmi3Status;
-    fn fmi3GetContinuousStateDerivatives(
-        instance: fmi3Instance,
-        dx: *mut f64,
-        n: usize,
-    ) -> fmi3Status;
-    fn fmi3FreeInstance(instance: fmi3Instance);
 }
 
 const COMMANDS: [f64; 4] = [7.0, 6.0, 4.0, 6.5];
@@ -203,13 +164,13 @@ fn fmi3_instance(x: &[f64; NX]) -> fmi3Instance {
             fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
             0
         );
-        for i in 0..4 {
+        for (i, u) in COMMANDS.iter().enumerate() {
             let name = format!("valve[{}].u", i + 1);
             let position = (interface.variables().iter())
                 .position(|v| v.name == name)
                 .unwrap();
             let vr = position as u32 + 1;
-            assert_eq!(fmi3SetFloat64(inst, &vr, 1, &COMMANDS[i], 1), 0);
+            assert_eq!(fmi3SetFloat64(inst, &vr, 1, u, 1), 0);
         }
         assert_eq!(fmi3ExitInitializationMode(inst), 0);
         let status = fmi3UpdateDiscreteStates(inst, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t);

@@ -68,11 +68,11 @@ fn random_point(
         x[i] = random.between(low - 0.01, high + 0.01);
         x[4 + i] = random.between(-1.0, 1.0);
     }
-    for k in 8..15 {
-        x[k] = random.between(1.5e5, 6.5e5);
+    for pressure in &mut x[8..15] {
+        *pressure = random.between(1.5e5, 6.5e5);
     }
-    for k in 15..CONTINUOUS_STATES {
-        x[k] = random.between(-0.9, 0.9);
+    for spool_or_hysteresis in &mut x[15..] {
+        *spool_or_hysteresis = random.between(-0.9, 0.9);
     }
     let u = std::array::from_fn(|_| random.between(0.0, 10.0));
     (x, u)

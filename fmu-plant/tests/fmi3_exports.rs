@@ -11,7 +11,7 @@ use fmi2_testkit::Instance as Fmi2Instance;
 use fmu_plant as _;
 
 mod common;
-use common::{Log, record};
+use common::*;
 
 unsafe extern "C" {
     fn fmi3GetVersion() -> *const std::ffi::c_char;
@@ -29,47 +29,12 @@ unsafe extern "C" {
         log: fmi3LogMessageCallback,
         intermediate: fmi3IntermediateUpdateCallback,
     ) -> fmi3Instance;
-    fn fmi3FreeInstance(instance: fmi3Instance);
-    fn fmi3EnterInitializationMode(
-        instance: fmi3Instance,
-        tolerance_defined: bool,
-        tolerance: f64,
-        start: f64,
-        stop_defined: bool,
-        stop: f64,
-    ) -> fmi3Status;
-    fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3GetFloat64(
-        i: fmi3Instance,
-        vr: *const u32,
-        n: usize,
-        v: *mut f64,
-        nv: usize,
-    ) -> fmi3Status;
-    fn fmi3SetFloat64(
-        i: fmi3Instance,
-        vr: *const u32,
-        n: usize,
-        v: *const f64,
-        nv: usize,
-    ) -> fmi3Status;
     fn fmi3GetInt32(
         i: fmi3Instance,
         vr: *const u32,
         n: usize,
         v: *mut i32,
         nv: usize,
-    ) -> fmi3Status;
-    fn fmi3DoStep(
-        instance: fmi3Instance,
-        t: f64,
-        h: f64,
-        no_set_prior: bool,
-        event_handling_needed: *mut bool,
-        terminate: *mut bool,
-        early_return: *mut bool,
-        last_successful_time: *mut f64,
     ) -> fmi3Status;
     fn fmi3DeserializeFMUState(
         instance: fmi3Instance,

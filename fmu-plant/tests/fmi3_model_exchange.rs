@@ -12,57 +12,13 @@ use fmi2_export::sys3::*;
 use fmu_plant as _;
 
 mod common;
-use common::{Log, record};
+use common::*;
 
 unsafe extern "C" {
-    fn fmi3InstantiateModelExchange(
-        name: fmi3String,
-        token: fmi3String,
-        resource_path: fmi3String,
-        visible: bool,
-        logging_on: bool,
-        environment: fmi3InstanceEnvironment,
-        log: fmi3LogMessageCallback,
-    ) -> fmi3Instance;
-    fn fmi3FreeInstance(instance: fmi3Instance);
-    fn fmi3EnterInitializationMode(
-        instance: fmi3Instance,
-        tolerance_defined: bool,
-        tolerance: f64,
-        start: f64,
-        stop_defined: bool,
-        stop: f64,
-    ) -> fmi3Status;
-    fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3UpdateDiscreteStates(
-        instance: fmi3Instance,
-        needed: *mut bool,
-        terminate: *mut bool,
-        nominals: *mut bool,
-        values: *mut bool,
-        next_defined: *mut bool,
-        next: *mut f64,
-    ) -> fmi3Status;
-    fn fmi3SetTime(instance: fmi3Instance, t: f64) -> fmi3Status;
-    fn fmi3SetContinuousStates(instance: fmi3Instance, x: *const f64, n: usize) -> fmi3Status;
     fn fmi3GetContinuousStates(instance: fmi3Instance, x: *mut f64, n: usize) -> fmi3Status;
-    fn fmi3GetContinuousStateDerivatives(
-        instance: fmi3Instance,
-        dx: *mut f64,
-        n: usize,
-    ) -> fmi3Status;
     fn fmi3GetEventIndicators(instance: fmi3Instance, z: *mut f64, n: usize) -> fmi3Status;
     fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, n: *mut usize) -> fmi3Status;
     fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, n: *mut usize) -> fmi3Status;
-    fn fmi3GetFloat64(
-        i: fmi3Instance,
-        vr: *const u32,
-        n: usize,
-        v: *mut f64,
-        nv: usize,
-    ) -> fmi3Status;
     #[allow(clippy::too_many_arguments)]
     fn fmi3GetDirectionalDerivative(
         instance: fmi3Instance,
@@ -74,16 +30,6 @@ unsafe extern "C" {
         n_seed: usize,
         sensitivity: *mut f64,
         n_sensitivity: usize,
-    ) -> fmi3Status;
-    fn fmi3DoStep(
-        instance: fmi3Instance,
-        t: f64,
-        h: f64,
-        no_set_prior: bool,
-        event_handling_needed: *mut bool,
-        terminate: *mut bool,
-        early_return: *mut bool,
-        last_successful_time: *mut f64,
     ) -> fmi3Status;
 }
 
@@ -217,45 +163,38 @@ fn counts_states_derivatives_and_event_indicators() {
     assert_eq!(read, z);
 }
 
+/// d(der(joint[1].angle)) / d(joint[1].velocity), with a seed whose length is given as `n_seed`.
+fn velocity_sensitivity(me: &Me3, n_seed: usize) -> (fmi3Status, f64) {
+    let unknown = [vr3("joint[1].velocity")];
+    let known = [vr3("joint[1].velocity")];
+    let (seed, mut out) = ([1.0, 0.0], [0.0]);
+    // SAFETY: a live instance; arrays at least as long as the lengths passed (a seed length other
+    // than the knowns' is refused before use).
+    let status = unsafe {
+        fmi3GetDirectionalDerivative(
+            me.instance,
+            unknown.as_ptr(),
+            1,
+            known.as_ptr(),
+            1,
+            seed.as_ptr(),
+            n_seed,
+            out.as_mut_ptr(),
+            1,
+        )
+    };
+    (status, out[0])
+}
+
 #[test]
 fn directional_derivatives_by_fmi3_value_reference() {
     let me = Me3::continuous();
-    // d(der(joint[1].angle)) / d(joint[1].velocity) = 1: the angle's derivative is the velocity.
-    let unknown = [vr3("joint[1].velocity")];
-    let known = [vr3("joint[1].velocity")];
-    let (seed, mut out) = ([1.0], [0.0]);
-    // SAFETY: a live instance and arrays of the given lengths.
-    let status = unsafe {
-        fmi3GetDirectionalDerivative(
-            me.instance,
-            unknown.as_ptr(),
-            1,
-            known.as_ptr(),
-            1,
-            seed.as_ptr(),
-            1,
-            out.as_mut_ptr(),
-            1,
-        )
-    };
+    // The angle's derivative is the velocity: the sensitivity is 1.
+    let (status, value) = velocity_sensitivity(&me, 1);
     assert_eq!(status, OK, "{}", me.text());
-    assert!((out[0] - 1.0).abs() < 1e-9, "{}", out[0]);
-    // A seed of the wrong length and an event indicator as a known are refused by name.
-    // SAFETY: as above; the lengths passed are those of the arrays or refused before use.
-    let status = unsafe {
-        fmi3GetDirectionalDerivative(
-            me.instance,
-            unknown.as_ptr(),
-            1,
-            known.as_ptr(),
-            1,
-            seed.as_ptr(),
-            2,
-            out.as_mut_ptr(),
-            1,
-        )
-    };
-    assert_eq!(status, ERROR);
+    assert!((value - 1.0).abs() < 1e-9, "{value}");
+    // A seed of the wrong length is refused by name.
+    assert_eq!(velocity_sensitivity(&me, 2).0, ERROR);
     assert!(
         me.text().contains("seed's length is 2, this FMU has 1"),
         "{}",
