@@ -2,14 +2,16 @@
 //! give the same bits, an FMU state serialized through FMI 2.0 restores through FMI 3.0, and calls out
 //! of order or with bad arguments are refused with a logged message naming the function.
 
-use std::ffi::{CStr, CString, c_void};
-use std::sync::Mutex;
+use std::ffi::{CStr, CString};
 
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::fmi2Status_fmi2OK;
 use fmi2_export::sys3::*;
 use fmi2_testkit::Instance as Fmi2Instance;
 use fmu_plant as _;
+
+mod common;
+use common::*;
 
 unsafe extern "C" {
     fn fmi3GetVersion() -> *const std::ffi::c_char;
@@ -27,47 +29,12 @@ unsafe extern "C" {
         log: fmi3LogMessageCallback,
         intermediate: fmi3IntermediateUpdateCallback,
     ) -> fmi3Instance;
-    fn fmi3FreeInstance(instance: fmi3Instance);
-    fn fmi3EnterInitializationMode(
-        instance: fmi3Instance,
-        tolerance_defined: bool,
-        tolerance: f64,
-        start: f64,
-        stop_defined: bool,
-        stop: f64,
-    ) -> fmi3Status;
-    fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status;
-    fn fmi3GetFloat64(
-        i: fmi3Instance,
-        vr: *const u32,
-        n: usize,
-        v: *mut f64,
-        nv: usize,
-    ) -> fmi3Status;
-    fn fmi3SetFloat64(
-        i: fmi3Instance,
-        vr: *const u32,
-        n: usize,
-        v: *const f64,
-        nv: usize,
-    ) -> fmi3Status;
     fn fmi3GetInt32(
         i: fmi3Instance,
         vr: *const u32,
         n: usize,
         v: *mut i32,
         nv: usize,
-    ) -> fmi3Status;
-    fn fmi3DoStep(
-        instance: fmi3Instance,
-        t: f64,
-        h: f64,
-        no_set_prior: bool,
-        event_handling_needed: *mut bool,
-        terminate: *mut bool,
-        early_return: *mut bool,
-        last_successful_time: *mut f64,
     ) -> fmi3Status;
     fn fmi3DeserializeFMUState(
         instance: fmi3Instance,
@@ -76,22 +43,6 @@ unsafe extern "C" {
         state: *mut fmi3FMUState,
     ) -> fmi3Status;
     fn fmi3SetFMUState(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status;
-}
-
-/// What the FMU logged: (status, message). The environment pointer is the log of one instance.
-type Log = Mutex<Vec<(fmi3Status, String)>>;
-
-unsafe extern "C" fn record(
-    environment: *mut c_void,
-    status: fmi3Status,
-    _: fmi3String,
-    message: fmi3String,
-) {
-    // SAFETY: the environment is the `Log` the test passed; the message is NUL-terminated (FMI 3.0).
-    let (log, text) = unsafe { (&*(environment as *const Log), CStr::from_ptr(message)) };
-    log.lock()
-        .unwrap()
-        .push((status, text.to_string_lossy().into_owned()));
 }
 
 struct Fmu3 {
@@ -116,7 +67,7 @@ impl Fmu3 {
                 false,
                 std::ptr::null(),
                 0,
-                (&*log as *const Log).cast_mut().cast(),
+                common::environment(&log),
                 Some(record),
                 None,
             )
@@ -128,11 +79,7 @@ impl Fmu3 {
         }
     }
     fn text(&self) -> String {
-        let log = self.log.lock().unwrap();
-        log.iter()
-            .map(|(_, m)| m.as_str())
-            .collect::<Vec<_>>()
-            .join("\n")
+        common::text(&self.log)
     }
     fn step(&self, t: f64, h: f64) -> fmi3Status {
         let (mut event, mut terminate, mut early, mut last) = (true, true, true, -1.0);

@@ -7,14 +7,26 @@ use fmi_sys::fmi3::*;
 use model_description::BaseType;
 use model_description::fmi3::{Fmi3Target, Fmi3Type};
 
-use super::glue::{OK, c_string, input_slice, output_slice, text, with_instance};
-use super::state::Function;
 use crate::CoSimModel;
+use crate::component::with_instance;
+use crate::ffi::{OK, c_string, input_slice, output_slice, texts};
 use crate::instance::{Refusal, check_integer, check_real};
+use crate::state::Function;
 
-/// Where each value reference of `vrs` points: `None` for `time`, else the FMI 2.0 value reference.
-/// Refuses an unknown value reference or one of another type, naming it.
-fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Option<u32>>, Refusal> {
+/// Where an FMI 3.0 value reference points, for reading and writing.
+#[derive(Clone, Copy)]
+enum Slot {
+    /// `time` (Float64).
+    Time,
+    /// The FMI 2.0 value reference of a variable of the table.
+    Value(u32),
+    /// Event indicator k of a Model Exchange FMU (Float64).
+    EventIndicator(usize),
+}
+
+/// Where each value reference of `vrs` points. Refuses an unknown value reference or one of another
+/// type, naming it.
+fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Slot>, Refusal> {
     let references = M::interface().fmi3_value_references();
     vrs.iter()
         .map(|&vr| match references.target(vr) {
@@ -22,7 +34,15 @@ fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Option<u32>
                 "unknown value reference {vr} (this FMU has 0..{})",
                 references.len() - 1
             ))),
-            Some(Fmi3Target::Time) if kind == Fmi3Type::Float64 => Ok(None),
+            Some(Fmi3Target::Time) if kind == Fmi3Type::Float64 => Ok(Slot::Time),
+            Some(Fmi3Target::EventIndicator(k)) if kind == Fmi3Type::Float64 => {
+                Ok(Slot::EventIndicator(k as usize))
+            }
+            Some(Fmi3Target::EventIndicator(k)) => Err(Refusal::error(format!(
+                "value reference {vr} is the Float64 event indicator {}, not {}",
+                k + 1,
+                kind.name()
+            ))),
             Some(Fmi3Target::Time) => Err(Refusal::error(format!(
                 "value reference {vr} is the Float64 time, not {}",
                 kind.name()
@@ -43,7 +63,7 @@ fn targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<Option<u32>
             }
             Some(Fmi3Target::Variable {
                 value_reference, ..
-            }) => Ok(Some(value_reference)),
+            }) => Ok(Slot::Value(value_reference)),
         })
         .collect()
 }
@@ -73,48 +93,60 @@ macro_rules! getter {
         ) -> fmi3Status {
             // SAFETY: forwarded contract.
             unsafe {
-                with_instance::<M>(instance, Function::Get($label), |comp| {
-                    scalars(nvr, n_values)?;
-                    let vrs = input_slice(vr, nvr, "valueReferences")?;
-                    let out = output_slice(value, nvr, "values")?;
-                    let targets = targets::<M>(vrs, $kind)?;
-                    comp.inner.prepare_read()?;
-                    let time = comp.inner.snapshot.clock.time();
-                    let values = &comp.inner.snapshot.values.$field;
-                    for (slot, target) in out.iter_mut().zip(targets) {
-                        *slot = match target {
-                            Some(vr) => $convert(values[vr as usize].clone()),
-                            None => $convert(time_as(time)),
-                        };
-                    }
-                    Ok(OK)
-                })
+                with_instance::<M>(
+                    instance,
+                    Function::Get3(concat!("fmi3Get", $label)),
+                    |comp| {
+                        scalars(nvr, n_values)?;
+                        let vrs = input_slice(vr, nvr, "valueReferences")?;
+                        let out = output_slice(value, nvr, "values")?;
+                        let targets = targets::<M>(vrs, $kind)?;
+                        comp.inner.prepare_read()?;
+                        let time = comp.inner.snapshot.clock.time();
+                        let indicators =
+                            if targets.iter().any(|t| matches!(t, Slot::EventIndicator(_))) {
+                                comp.inner.event_indicators()?
+                            } else {
+                                Vec::new()
+                            };
+                        let values = &comp.inner.snapshot.values.$field;
+                        for (slot, target) in out.iter_mut().zip(targets) {
+                            *slot = match target {
+                                Slot::Value(vr) => $convert(values[vr as usize].clone()),
+                                Slot::Time => $convert(float_as(time)),
+                                Slot::EventIndicator(k) => $convert(float_as(indicators[k])),
+                            };
+                        }
+                        Ok(OK)
+                    },
+                )
             }
         }
     };
 }
 
-/// Only Float64 reads of `time` reach this (the other types refuse value reference 0).
-fn time_as<T: FromTime>(time: f64) -> T {
-    T::from_time(time)
+/// Only Float64 reads of `time` and the event indicators reach this (the other types refuse their
+/// value references).
+fn float_as<T: FromFloat>(value: f64) -> T {
+    T::from_float(value)
 }
 
-trait FromTime {
-    fn from_time(time: f64) -> Self;
+trait FromFloat {
+    fn from_float(value: f64) -> Self;
 }
-impl FromTime for f64 {
-    fn from_time(time: f64) -> f64 {
-        time
+impl FromFloat for f64 {
+    fn from_float(value: f64) -> f64 {
+        value
     }
 }
-impl FromTime for i32 {
-    fn from_time(_: f64) -> i32 {
-        unreachable!("targets() refuses time for Int32")
+impl FromFloat for i32 {
+    fn from_float(_: f64) -> i32 {
+        unreachable!("targets() refuses time and event indicators for Int32")
     }
 }
-impl FromTime for bool {
-    fn from_time(_: f64) -> bool {
-        unreachable!("targets() refuses time for Boolean")
+impl FromFloat for bool {
+    fn from_float(_: f64) -> bool {
+        unreachable!("targets() refuses time and event indicators for Boolean")
     }
 }
 
@@ -164,13 +196,16 @@ pub unsafe fn get_string<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Get("String"), |comp| {
+        with_instance::<M>(instance, Function::Get3("fmi3GetString"), |comp| {
             scalars(nvr, n_values)?;
             let vrs = input_slice(vr, nvr, "valueReferences")?;
             let out = output_slice(value, nvr, "values")?;
             let fmi2: Vec<u32> = targets::<M>(vrs, Fmi3Type::String)?
                 .into_iter()
-                .flatten()
+                .filter_map(|t| match t {
+                    Slot::Value(vr) => Some(vr),
+                    _ => None,
+                })
                 .collect();
             let strings = comp.inner.get_strings(&fmi2)?;
             comp.inner.string_buffer = strings.iter().map(|s| c_string(s)).collect();
@@ -193,10 +228,11 @@ pub unsafe fn absent_type<M: CoSimModel>(
     vr: *const fmi3ValueReference,
     nvr: usize,
 ) -> fmi3Status {
-    let label = match function {
-        Function::Get(label) | Function::Set(label) => label,
-        _ => "?",
-    };
+    let name = function.name();
+    let label = name
+        .strip_prefix("fmi3Get")
+        .or_else(|| name.strip_prefix("fmi3Set"))
+        .unwrap_or(name);
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(instance, function, |_| {
@@ -229,7 +265,7 @@ pub unsafe fn set_float64<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Float64"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetFloat64"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::Float64)?;
@@ -247,12 +283,15 @@ pub unsafe fn set_float64<M: CoSimModel>(
 fn settable_targets<M: CoSimModel>(vrs: &[u32], kind: Fmi3Type) -> Result<Vec<u32>, Refusal> {
     targets::<M>(vrs, kind)?
         .into_iter()
-        .map(|t| {
-            t.ok_or_else(|| {
-                Refusal::error(
-                    "time (value reference 0) is the independent variable; it is not set",
-                )
-            })
+        .map(|t| match t {
+            Slot::Value(vr) => Ok(vr),
+            Slot::Time => Err(Refusal::error(
+                "time (value reference 0) is the independent variable; it is not set",
+            )),
+            Slot::EventIndicator(k) => Err(Refusal::error(format!(
+                "event indicator {} is computed by the model; it is not set",
+                k + 1
+            ))),
         })
         .collect()
 }
@@ -270,7 +309,7 @@ pub unsafe fn set_int32<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Int32"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetInt32"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::Int32)?;
@@ -300,7 +339,7 @@ pub unsafe fn set_int64<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Int64"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetInt64"), |comp| {
             scalars(nvr, n_values)?;
             let vrs = settable_targets::<M>(
                 input_slice(vr, nvr, "valueReferences")?,
@@ -336,7 +375,7 @@ pub unsafe fn set_boolean<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("Boolean"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetBoolean"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::Boolean)?;
@@ -367,14 +406,11 @@ pub unsafe fn set_string<M: CoSimModel>(
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with_instance::<M>(instance, Function::Set("String"), |comp| {
+        with_instance::<M>(instance, Function::Set3("fmi3SetString"), |comp| {
             scalars(nvr, n_values)?;
             let vrs =
                 settable_targets::<M>(input_slice(vr, nvr, "valueReferences")?, Fmi3Type::String)?;
-            let new = input_slice(value, nvr, "values")?
-                .iter()
-                .map(|&p| text(p, "a string value"))
-                .collect::<Result<Vec<_>, _>>()?;
+            let new = texts(value, nvr, "values", "a string value")?;
             comp.inner.set_values(
                 BaseType::String,
                 &vrs,

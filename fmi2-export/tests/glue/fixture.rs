@@ -166,6 +166,7 @@ pub fn instantiate_with(
             &*callbacks,
             0,
             0,
+            None,
         )
     };
     (recorder, callbacks, c)

@@ -90,6 +90,7 @@ fn wrong_guid_type_or_callbacks_give_null_with_a_reason() {
             std::ptr::null(),
             0,
             0,
+            None,
         )
     };
     assert!(c.is_null());
@@ -104,6 +105,7 @@ fn wrong_guid_type_or_callbacks_give_null_with_a_reason() {
             &no_logger,
             0,
             0,
+            None,
         )
     };
     assert!(c.is_null());
