@@ -90,86 +90,17 @@ pub fn remove_all_temp_folders() {
     remove_temp_root();
 }
 
-/// Opens `path` (an archive, a system or parameter file, an input CSV) for reading if it is a
-/// regular file. Opened without blocking (O_NONBLOCK), so that
-/// a FIFO is refused rather than waited on; a folder, FIFO, device or socket gets an error that says
-/// what it is.
+/// Opens `path` (an archive, or any file a user names) by the one rule of [`crate::user_file`]:
+/// a regular file (a FIFO, device, socket or folder is refused, never waited on) of at most
+/// [`ARCHIVE_FILE_LIMIT`] bytes that is no output of the running command.
 pub fn open_regular_file(path: &Path) -> Result<fs::File, Error> {
-    use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
-    let refuse = |what: &str| {
-        Error::io(
-            path,
-            std::io::Error::new(
-                std::io::ErrorKind::InvalidInput,
-                format!("is {what}, not a regular file"),
-            ),
-        )
-    };
-    let metadata = fs::metadata(path).map_err(|e| Error::io(path, e))?;
-    let kind = metadata.file_type();
-    if kind.is_dir() {
-        return Err(refuse("a directory"));
-    }
-    if kind.is_fifo() {
-        return Err(refuse("a FIFO (named pipe)"));
-    }
-    if kind.is_char_device() || kind.is_block_device() {
-        return Err(refuse("a device"));
-    }
-    if kind.is_socket() {
-        return Err(refuse("a socket"));
-    }
-    let file = fs::OpenOptions::new()
-        .read(true)
-        .custom_flags(libc::O_NONBLOCK)
-        .open(path)
-        .map_err(|e| Error::io(path, e))?;
-    // The path may have been replaced between the two looks: decide on the opened file.
-    let opened = file.metadata().map_err(|e| Error::io(path, e))?;
-    if !opened.is_file() {
-        return Err(refuse("something else"));
-    }
-    Ok(file)
+    user_file::open(path, ARCHIVE_FILE_LIMIT)
 }
 
-/// The one rule for every file a user names to be read (a parameter set, a calibration config or
-/// log, a shard summary, an input or measured CSV): a regular file (a FIFO, device, socket or folder
-/// is refused, never waited on; see [`open_regular_file`]) of at most `limit` bytes, read whole.
-/// The error names the path, the size and the limit.
-pub fn read_user_file(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
-    use std::io::Read;
-    let file = open_regular_file(path)?;
-    let mut bytes = Vec::new();
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| Error::io(path, e))?;
-    if bytes.len() as u64 > limit {
-        return Err(Error::io(
-            path,
-            std::io::Error::new(
-                std::io::ErrorKind::InvalidInput,
-                format!("is larger than the limit of {limit} bytes"),
-            ),
-        ));
-    }
-    Ok(bytes)
-}
-
-/// [`read_user_file`] as UTF-8 text.
-pub fn read_user_text(path: &Path, limit: u64) -> Result<String, Error> {
-    String::from_utf8(read_user_file(path, limit)?).map_err(|e| {
-        Error::io(
-            path,
-            std::io::Error::new(
-                std::io::ErrorKind::InvalidData,
-                format!("is not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
-            ),
-        )
-    })
-}
-
-/// The size limit of a user's text file (parameter set, config, log, summary): 256 MiB.
-pub const USER_FILE_LIMIT: u64 = 256 << 20;
+use crate::user_file;
+pub use crate::user_file::{
+    ARCHIVE_FILE_LIMIT, USER_FILE_LIMIT, read as read_user_file, read_text as read_user_text,
+};
 
 /// Limits applied while extracting an archive.
 #[derive(Debug, Clone, Copy)]
@@ -249,8 +180,16 @@ fn extract_file_into(
         path: archive_path.to_path_buf(),
         reason,
     };
+    let directory = file.try_clone().map_err(|e| Error::io(archive_path, e))?;
     let mut archive =
         zip::ZipArchive::new(file).map_err(|e| refuse(format!("not a zip archive: {e}")))?;
+    // The zip crate keeps the last of entries with the same name: two `modelDescription.xml`
+    // would be read as one, silently (issue 20 finding 18).
+    if let Some(name) = duplicate_entry(directory, &archive, limits.max_entries) {
+        return Err(refuse(format!(
+            "entry `{name}` is in the archive more than once"
+        )));
+    }
     if archive.len() > limits.max_entries {
         return Err(refuse(format!(
             "{} entries, more than the limit of {}",
@@ -326,6 +265,51 @@ fn extract_file_into(
         output.flush().map_err(entry_error)?;
     }
     Ok(())
+}
+
+/// The first entry name that the central directory of `archive` (read from `file`) holds twice,
+/// `.` parts ignored (`a/./b` is `a/b`); at most `max_entries` + 1 records are read.
+fn duplicate_entry(
+    file: fs::File,
+    archive: &zip::ZipArchive<fs::File>,
+    max_entries: usize,
+) -> Option<String> {
+    use std::io::{BufReader, Seek, SeekFrom};
+    let mut reader = BufReader::new(file);
+    let starts = [
+        archive.central_directory_start(),
+        archive.offset() + archive.central_directory_start(),
+    ];
+    let signature = |reader: &mut BufReader<fs::File>, at: u64| {
+        let mut magic = [0u8; 4];
+        reader.seek(SeekFrom::Start(at)).ok()?;
+        reader.read_exact(&mut magic).ok()?;
+        (magic == [0x50, 0x4b, 0x01, 0x02]).then_some(())
+    };
+    let start = starts
+        .into_iter()
+        .find(|&at| signature(&mut reader, at).is_some())?;
+    reader.seek(SeekFrom::Start(start)).ok()?;
+    let mut seen = std::collections::HashSet::new();
+    for _ in 0..=max_entries {
+        let mut header = [0u8; 46];
+        if reader.read_exact(&mut header).is_err() || header[..4] != [0x50, 0x4b, 0x01, 0x02] {
+            return None;
+        }
+        let field = |at: usize| u16::from_le_bytes([header[at], header[at + 1]]) as usize;
+        let mut name = vec![0u8; field(28)];
+        reader.read_exact(&mut name).ok()?;
+        reader.seek_relative((field(30) + field(32)) as i64).ok()?;
+        let name = String::from_utf8_lossy(&name).into_owned();
+        let key: PathBuf = Path::new(&name)
+            .components()
+            .filter(|c| !matches!(c, Component::CurDir))
+            .collect();
+        if !seen.insert(key) {
+            return Some(name);
+        }
+    }
+    None
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ mod instance;
 pub mod logging;
 mod me;
 mod me_step;
+pub mod user_file;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};

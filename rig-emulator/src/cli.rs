@@ -186,6 +186,8 @@ pub fn run_cli(args: &[String]) -> ExitCode {
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
+    // The one rule for a user's file: the parameter set must not be the `.dcpx` this run writes.
+    fmi_import::user_file::declare_outputs(parsed.dcpx.iter().map(|p| ("--dcpx", p.as_path())));
     let options = match parsed.options() {
         Ok(o) => o,
         Err(message) => {

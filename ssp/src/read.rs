@@ -374,25 +374,20 @@ pub(super) fn open(path: &Path) -> Result<SystemFile> {
     };
     // Errors name the .ssp and the entry, not the temporary folder.
     let entry_error =
-        |entry: &str, e: std::io::Error| Error::System(format!("{}: {entry}: {e}", path.display()));
-    let xml = std::fs::read_to_string(&ssd_path).map_err(|e| {
-        if is_archive {
-            entry_error("SystemStructure.ssd", e)
-        } else {
-            Error::io(&ssd_path, e)
-        }
-    })?;
+        |entry: &str, e: std::io::Error| Error::System(format!("{}:{entry}: {e}", path.display()));
+    // The one rule for a user's file (regular, at most USER_FILE_LIMIT, not an output); an entry
+    // of an archive is named as `X.ssp:entry`, never by its temporary path.
+    let read_text = |file: &Path, entry: Option<&str>| -> Result<String> {
+        let limit = fmi_import::user_file::USER_FILE_LIMIT;
+        fmi_import::user_file::read_text(file, limit).map_err(|e| match (entry, e) {
+            (Some(entry), fmi_import::Error::Io { source, .. }) => entry_error(entry, source),
+            (_, e) => Error::Import(e),
+        })
+    };
+    let xml = read_text(&ssd_path, is_archive.then_some("SystemStructure.ssd"))?;
     let read_source = |source: &str| -> Result<String> {
         let relative = fmi_import::archive::safe_entry_path(source).map_err(Error::System)?;
-        let file = base.join(relative);
-        let mut text = String::new();
-        // A regular file only: a FIFO named as a parameter file would block the read forever.
-        use std::io::Read;
-        fmi_import::archive::open_regular_file(&file)
-            .map_err(|e| Error::System(format!("{}: {source}: {e}", path.display())))?
-            .read_to_string(&mut text)
-            .map_err(|e| entry_error(source, e))?;
-        Ok(text)
+        read_text(&base.join(relative), Some(source))
     };
     let (system, mut problems) =
         read_ssd_text_with_problems(&xml, &read_source).map_err(|e| match e {

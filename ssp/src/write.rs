@@ -389,7 +389,8 @@ impl SspWriter {
         for (name, path, _) in &self.fmus {
             zip.start_file(format!("resources/{name}.fmu"), stored)
                 .map_err(zip_error)?;
-            let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+            let bytes =
+                fmi_import::user_file::read(path, fmi_import::user_file::ARCHIVE_FILE_LIMIT)?;
             zip.write_all(&bytes).map_err(|e| Error::io(out, e))?;
         }
         zip.finish().map_err(zip_error)?;

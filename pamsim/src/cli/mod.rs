@@ -4,6 +4,7 @@
 mod calibrate_cmd;
 mod design_cmd;
 mod info;
+mod paths;
 mod run;
 mod ssp_cmd;
 mod sweep;
@@ -324,6 +325,8 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
 }
 
 fn run_command(command: Command) -> Result<i32> {
+    // Outputs declared and the named inputs checked against them before anything is read.
+    paths::guard(&command)?;
     match command {
         Command::Info { fmu } => info::command(&fmu),
         Command::Validate { fmu, strict } => validate::command(&fmu, strict),

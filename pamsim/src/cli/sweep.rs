@@ -59,7 +59,9 @@ fn sweep_command(args: SweepArgs) -> Result<i32> {
     )?;
     let mut summary = String::new();
     if let Some(shard) = args.shard {
-        let read = |path: &Path| std::fs::read(path).map_err(|e| Error::io(path, e));
+        let read = |path: &Path| {
+            fmi_import::user_file::read(path, fmi_import::user_file::ARCHIVE_FILE_LIMIT)
+        };
         let input = args.run.input.as_deref().map(read).transpose()?;
         let fingerprint =
             sweep_fingerprint(&read(&system)?, input.as_deref(), &options, &args.sweep);

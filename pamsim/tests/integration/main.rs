@@ -14,6 +14,7 @@ mod hardening;
 mod model_exchange;
 mod omsimulator;
 mod review2;
+mod review3;
 mod simulation;
 mod ssp;
 mod support;

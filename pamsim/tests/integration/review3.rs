@@ -1,0 +1,161 @@
+//! Regression tests of issue 20's remaining findings (engineer h20r) against `pamsim` as a
+//! process: the one rule for a user's file (10), closed stdout (9), signals during a rig run (15),
+//! messages (16), the rig's `--allow` (17), smaller refusals (18). Each test names its finding.
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use crate::hardening::{Outcome, pamsim_within};
+use crate::support::{out_dir, test_fmu};
+
+fn pamsim(args: &[&str]) -> Outcome {
+    pamsim_within(args, None, Duration::from_secs(30))
+}
+
+fn unique(name: &str) -> PathBuf {
+    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let serial = COUNTER.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    out_dir().join(format!("review3-{}-{serial}-{name}", std::process::id()))
+}
+
+fn s(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+/// Every command line that reads a user's file `X`, with `dir` for its outputs.
+fn readers(x: &str, fmu: &str, dir: &str) -> Vec<Vec<String>> {
+    let out = format!("{dir}/out.csv");
+    let component = format!("a={x}");
+    let lines: Vec<Vec<&str>> = vec![
+        vec!["info", x],
+        vec!["validate", x],
+        vec!["run", x, "--out", &out],
+        vec!["run", fmu, "--input", x, "--out", &out],
+        vec!["run", fmu, "--parameter-set", x, "--out", &out],
+        vec![
+            "sweep",
+            fmu,
+            "--param",
+            "integrator.x0=1,2",
+            "--parameter-set",
+            x,
+            "--out-dir",
+            dir,
+        ],
+        vec!["sweep", "merge", x, "--out", &out],
+        vec!["ssp", "show", x],
+        vec!["ssp", "create", &out, "--fmu", &component],
+        vec!["rig", "--parameter-set", x, "--bind", "127.0.0.1:0"],
+        vec!["calibrate", x],
+        vec!["design", x],
+    ];
+    (lines.into_iter())
+        .map(|l| l.into_iter().map(String::from).collect())
+        .collect()
+}
+
+/// Finding 10: a FIFO as `--parameter-set` (run and rig), the calibrate config or the `--resume`
+/// log blocked forever. Every path a user gives goes through one rule: a FIFO, a folder, a device
+/// and a file above the size limit are refused at once by every command, the message naming what
+/// the path is or the limit.
+#[test]
+fn bug10_every_input_path_is_a_regular_file_under_the_size_limit() {
+    let fmu = test_fmu("integrator");
+    let dir = unique("rule");
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("fifo");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    let folder = dir.join("folder");
+    std::fs::create_dir_all(&folder).unwrap();
+    // Sparse: 5 GiB on paper, nothing on disk; above the text (256 MiB) and archive (4 GiB) limits.
+    let big = dir.join("big");
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(5 << 30)
+        .unwrap();
+    for (path, needle) in [
+        (fifo.as_path(), "is a FIFO (named pipe), not a regular file"),
+        (folder.as_path(), "is a directory, not a regular file"),
+        (Path::new("/dev/zero"), "is a device, not a regular file"),
+        (big.as_path(), "bytes, larger than the limit of"),
+    ] {
+        for line in readers(s(path), s(&fmu), s(&dir)) {
+            let args: Vec<&str> = line.iter().map(String::as_str).collect();
+            let run = pamsim_within(&args, None, Duration::from_secs(20));
+            assert!(
+                matches!(run.code, Some(2..=5)),
+                "{args:?}: exit {:?}: {}",
+                run.code,
+                run.stderr
+            );
+            // `validate` lists its findings on stdout.
+            let said = format!("{}{}", run.stdout, run.stderr);
+            assert!(said.contains(needle), "{args:?}: {said}");
+        }
+    }
+}
+
+/// Finding 10 (not an output): an input that is an output of the same command, by path (through
+/// `..`) or by inode (a hard link), is refused before anything is written: the input is intact.
+#[test]
+fn bug10_an_input_that_is_an_output_of_the_same_command_is_refused_before_writing() {
+    let fmu = test_fmu("integrator");
+    let dir = unique("same");
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    let keep = "time,integrator.u\n0,1\n1,1\n";
+    let file = dir.join("data.csv");
+    let link = dir.join("link.csv");
+    let climbing = format!("{}/sub/../data.csv", s(&dir));
+    let d = s(&dir);
+    let f = s(&file);
+    let component = format!("b={f}");
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["run", s(&fmu), "--input", f, "--out", f],
+        vec!["run", s(&fmu), "--input", s(&link), "--out", f],
+        vec!["run", s(&fmu), "--parameter-set", &climbing, "--out", f],
+        vec!["run", s(&fmu), "--input", f, "--plot", f],
+        vec!["run", f, "--out", f],
+        vec!["sweep", "merge", f, "--out", &climbing],
+        vec!["ssp", "create", f, "--fmu", "a=x.fmu", "--fmu", &component],
+        vec!["rig", "--parameter-set", f, "--dcpx", s(&link)],
+    ];
+    for args in cases {
+        std::fs::write(&file, keep).unwrap();
+        let _ = std::fs::remove_file(&link);
+        std::fs::hard_link(&file, &link).unwrap();
+        let run = pamsim(&args);
+        assert_eq!(run.code, Some(2), "{args:?}: {}", run.stderr);
+        assert!(
+            run.stderr.contains("is also the output"),
+            "{args:?}: {}",
+            run.stderr
+        );
+        assert_eq!(std::fs::read_to_string(&file).unwrap(), keep, "{args:?}");
+    }
+    // A sweep's input named like one of its run CSVs, in its output folder.
+    let run_csv = dir.join("run-002.csv");
+    std::fs::write(&run_csv, keep).unwrap();
+    let run = pamsim(&[
+        "sweep",
+        s(&fmu),
+        "--param",
+        "integrator.x0=1,2",
+        "--input",
+        s(&run_csv),
+        "--out-dir",
+        d,
+    ]);
+    assert_eq!(run.code, Some(2), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("is also the output run CSV"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(std::fs::read_to_string(&run_csv).unwrap(), keep);
+}
