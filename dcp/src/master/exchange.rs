@@ -109,15 +109,13 @@ impl DcpMaster {
 
     pub(super) fn send_input(&mut self, bytes: &[u8]) -> Result<(), DcpError> {
         let to = self.input_address();
-        self.link
-            .send_to(bytes, to)
+        retry_interrupted(|| self.link.send_to(bytes, to))
             .map_err(|e| DcpError::io(format!("sending inputs to slave {to}"), e))
     }
 
     pub(super) fn send(&mut self, bytes: &[u8]) -> Result<(), DcpError> {
         let to = self.config.slave;
-        self.link
-            .send_to(bytes, to)
+        retry_interrupted(|| self.link.send_to(bytes, to))
             .map_err(|e| DcpError::io(format!("sending to slave {to}"), e))
     }
 
@@ -463,10 +461,16 @@ impl DcpMaster {
         let deadline = Instant::now() + wait;
         loop {
             let left = deadline.saturating_duration_since(Instant::now());
-            let got = self
+            // A signal (Ctrl-C, SIGTERM) interrupts a socket wait with a timeout even under
+            // SA_RESTART: wait on for the rest of the time, the host sees its stop flag at the
+            // step's end (issue 20 finding 15: "Interrupted system call (os error 4)", exit 1).
+            let got = match self
                 .link
                 .recv_timeout(left.max(Duration::from_micros(100)), &mut self.buf)
-                .map_err(|e| DcpError::io("receiving from slave", e))?;
+            {
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                got => got.map_err(|e| DcpError::io("receiving from slave", e))?,
+            };
             let Some((n, from)) = got else {
                 if Instant::now() >= deadline {
                     return Ok(None);
@@ -484,6 +488,16 @@ impl DcpMaster {
             if Instant::now() >= deadline {
                 return Ok(None);
             }
+        }
+    }
+}
+
+/// `io` again while it fails with EINTR (a signal arrived; a datagram not sent is sent again).
+fn retry_interrupted<T>(mut io: impl FnMut() -> std::io::Result<T>) -> std::io::Result<T> {
+    loop {
+        match io() {
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            other => return other,
         }
     }
 }

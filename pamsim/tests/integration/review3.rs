@@ -159,3 +159,72 @@ fn bug10_an_input_that_is_an_output_of_the_same_command_is_refused_before_writin
     );
     assert_eq!(std::fs::read_to_string(&run_csv).unwrap(), keep);
 }
+
+/// Runs pamsim with its stdout a pipe whose reader has already gone; (exit code, stderr).
+fn with_closed_stdout(args: &[&str]) -> (Option<i32>, String) {
+    use std::io::Read;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_pamsim"))
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    (child.wait().unwrap().code(), stderr)
+}
+
+/// Finding 9: `pamsim ssp show X | head -1` panicked on the broken pipe (exit 101 with a
+/// backtrace). Every printing subcommand with a closed stdout exits 0 quietly and still writes its
+/// files.
+#[test]
+fn bug9_a_closed_stdout_is_not_a_panic() {
+    let fmu = test_fmu("integrator");
+    let dir = unique("closed");
+    std::fs::create_dir_all(&dir).unwrap();
+    let ssp = dir.join("one.ssp");
+    let out = dir.join("out.csv");
+    let sweep = dir.join("sweep");
+    let component = format!("integrator={}", s(&fmu));
+    for (args, written) in [
+        (
+            vec!["ssp", "create", s(&ssp), "--fmu", &component],
+            Some(&ssp),
+        ),
+        (vec!["ssp", "show", s(&ssp)], None),
+        (vec!["info", s(&fmu)], None),
+        (vec!["validate", s(&ssp)], None),
+        (vec!["--help"], None),
+        (
+            vec!["run", s(&ssp), "--out", s(&out), "--no-progress"],
+            Some(&out),
+        ),
+        (
+            vec![
+                "sweep",
+                s(&fmu),
+                "--param",
+                "integrator.x0=1,2",
+                "--out-dir",
+                s(&sweep),
+                "--no-progress",
+            ],
+            None,
+        ),
+    ] {
+        let (code, stderr) = with_closed_stdout(&args);
+        assert_eq!(code, Some(0), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        if let Some(path) = written {
+            assert!(path.is_file(), "{args:?} wrote {}", path.display());
+        }
+    }
+    assert!(sweep.join("summary.csv").is_file(), "the sweep's summary");
+}
