@@ -191,11 +191,13 @@ pub fn run_cli(args: &[String]) -> ExitCode {
     let options = match parsed.options() {
         Ok(o) => o,
         Err(message) => {
-            eprintln!("pamsim rig: {message}");
+            eprintln!("pamsim rig: {}", fmi2_export::compact_numbers(&message));
             return ExitCode::from(2);
         }
     };
     let dcpx = options.emulator.dcpx.clone();
+    // Before the address is printed: a signal from then on ends the session cleanly.
+    let signals = signals();
     let handle = match Emulator::start(options.emulator) {
         Ok(h) => h,
         Err(e) => {
@@ -210,14 +212,50 @@ pub fn run_cli(args: &[String]) -> ExitCode {
     // Line-buffered stdout may sit in a pipe: flush so that a parent sees the address now.
     use std::io::Write;
     let _ = std::io::stdout().flush();
-    match options.duration {
-        Some(d) => std::thread::sleep(d),
-        None => loop {
-            std::thread::sleep(Duration::from_secs(3600));
-        },
+    if wait_for_signal(signals, options.duration) {
+        let status = handle.status();
+        drop(handle);
+        eprintln!(
+            "pamsim rig: interrupted at t = {} s of session {} (valves centred)",
+            fmi2_export::readable(status.time_s),
+            status.sessions
+        );
+        return ExitCode::from(INTERRUPTED);
     }
     drop(handle);
     ExitCode::SUCCESS
+}
+
+/// The exit code of `pamsim rig` ended by Ctrl-C, SIGTERM or SIGHUP (as `pamsim run`'s).
+pub const INTERRUPTED: u8 = 130;
+
+/// The signals (Ctrl-C, SIGTERM, SIGHUP) as a channel; `None` when the host program has its own
+/// handler (then its behaviour stands).
+fn signals() -> Option<std::sync::mpsc::Receiver<()>> {
+    let (signal, signalled) = std::sync::mpsc::channel();
+    ctrlc::set_handler(move || {
+        let _ = signal.send(());
+    })
+    .ok()
+    .map(|()| signalled)
+}
+
+/// Waits `duration` (`None`: for ever); whether a signal ended the wait.
+fn wait_for_signal(
+    signals: Option<std::sync::mpsc::Receiver<()>>,
+    duration: Option<Duration>,
+) -> bool {
+    match (signals, duration) {
+        (Some(signalled), Some(d)) => signalled.recv_timeout(d).is_ok(),
+        (Some(signalled), None) => signalled.recv().is_ok(),
+        (None, Some(d)) => {
+            std::thread::sleep(d);
+            false
+        }
+        (None, None) => loop {
+            std::thread::sleep(Duration::from_secs(3600));
+        },
+    }
 }
 
 #[cfg(test)]

@@ -372,22 +372,25 @@ pub(super) fn open(path: &Path) -> Result<SystemFile> {
     } else {
         path.to_path_buf()
     };
-    // Errors name the .ssp and the entry, not the temporary folder.
-    let entry_error =
-        |entry: &str, e: std::io::Error| Error::System(format!("{}:{entry}: {e}", path.display()));
-    // The one rule for a user's file (regular, at most USER_FILE_LIMIT, not an output); an entry
-    // of an archive is named as `X.ssp:entry`, never by its temporary path.
-    let read_text = |file: &Path, entry: Option<&str>| -> Result<String> {
+    // The one rule for a user's file (regular, at most USER_FILE_LIMIT, not an output). An entry
+    // of an archive is named as `X.ssp: entry`, never by its temporary path (issue 20 finding 16).
+    let in_archive = |entry: &str| is_archive.then(|| entry.to_string());
+    let read_text = |file: &Path, entry: Option<String>| -> Result<String> {
         let limit = fmi_import::user_file::USER_FILE_LIMIT;
         fmi_import::user_file::read_text(file, limit).map_err(|e| match (entry, e) {
-            (Some(entry), fmi_import::Error::Io { source, .. }) => entry_error(entry, source),
+            (Some(entry), fmi_import::Error::Io { source, .. }) => {
+                Error::System(format!("{entry}: {source}"))
+            }
             (_, e) => Error::Import(e),
         })
     };
-    let xml = read_text(&ssd_path, is_archive.then_some("SystemStructure.ssd"))?;
+    let xml = read_text(&ssd_path, in_archive("SystemStructure.ssd")).map_err(|e| match e {
+        Error::System(reason) => Error::System(format!("{}: {reason}", path.display())),
+        other => other,
+    })?;
     let read_source = |source: &str| -> Result<String> {
         let relative = fmi_import::archive::safe_entry_path(source).map_err(Error::System)?;
-        read_text(&base.join(relative), Some(source))
+        read_text(&base.join(relative), in_archive(source))
     };
     let (system, mut problems) =
         read_ssd_text_with_problems(&xml, &read_source).map_err(|e| match e {

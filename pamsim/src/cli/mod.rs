@@ -273,7 +273,8 @@ impl log::Log for StderrLogger {
     }
     fn log(&self, record: &log::Record) {
         if self.enabled(record.metadata()) {
-            eprintln!("{:<5} {}", record.level(), record.args());
+            let text = fmi2_export::compact_numbers(&record.args().to_string());
+            eprintln!("{:<5} {text}", record.level());
         }
     }
     fn flush(&self) {}
@@ -318,7 +319,11 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
     match run_command(cli.command) {
         Ok(code) => code,
         Err(error) => {
-            eprintln!("error: {error}");
+            // Numbers short: no 300-digit number in any message (issue 20 finding 16).
+            eprintln!(
+                "error: {}",
+                fmi2_export::compact_numbers(&error.to_string())
+            );
             exit_code(&error)
         }
     }

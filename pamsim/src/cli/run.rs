@@ -73,61 +73,24 @@ pub(super) fn command(
         outputs.push(("--plot", plot.to_path_buf()));
         outputs.push(("--plot (RMSE figure)", plot::rmse_plot_path(plot)));
     }
-    check_outputs(&outputs, &input_paths(&file, run.input.as_deref()))?;
+    check_outputs(&outputs)?;
     let mut simulation = Simulation::new(&file, options)?;
     run_and_report(&mut simulation, run, out, plot)
 }
 
+/// The outcome in one line, numbers short (issue 20 finding 16).
 pub(super) fn stop_text(stop: &Stop) -> String {
-    stop.describe()
+    fmi2_export::compact_numbers(&stop.describe())
 }
 
-/// Every file a run reads: the system, its components' FMUs and the input table.
-pub(super) fn input_paths(file: &SystemFile, input: Option<&Path>) -> Vec<PathBuf> {
-    let mut inputs = vec![file.path.clone()];
-    inputs.extend(
-        file.system
-            .components
-            .iter()
-            .map(|c| file.component_path(c)),
-    );
-    inputs.extend(input.map(Path::to_path_buf));
-    inputs
-}
-
-fn same_file(a: &Path, b: &Path) -> bool {
-    use std::os::unix::fs::MetadataExt;
-    match (std::fs::metadata(a), std::fs::metadata(b)) {
-        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
-        _ => false,
-    }
-}
-
-/// The path as it will be opened: absolute, with `.` and `..` resolved through the real parent.
-fn resolved(path: &Path) -> PathBuf {
-    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
-    match (absolute.parent(), absolute.file_name()) {
-        (Some(parent), Some(name)) => std::fs::canonicalize(parent)
-            .map(|p| p.join(name))
-            .unwrap_or(absolute),
-        _ => absolute,
-    }
-}
-
-/// Checks every output path before anything runs (issue 9 item 9): none is an input or another
-/// output, none is a folder, each one's folder exists and takes a new file.
-pub(super) fn check_outputs(outputs: &[(&str, PathBuf)], inputs: &[PathBuf]) -> Result<()> {
+/// Checks every output path before anything runs (issue 9 item 9): none is another output, none
+/// is a folder, each one's folder exists and takes a new file. (That no input is an output is the
+/// one rule for a user's file, `fmi_import::user_file`, with the outputs declared by `paths`.)
+pub(super) fn check_outputs(outputs: &[(&str, PathBuf)]) -> Result<()> {
     let mut probed: Vec<PathBuf> = Vec::new();
     let mut seen: std::collections::HashMap<PathBuf, &str> = std::collections::HashMap::new();
     for (flag, path) in outputs {
-        if let Some(input) = inputs.iter().find(|input| same_file(path, input)) {
-            return Err(Error::Usage(format!(
-                "{flag} {} is an input of the run ({}); refusing to overwrite it",
-                path.display(),
-                input.display()
-            )));
-        }
-        if let Some(other) = seen.insert(resolved(path), flag) {
+        if let Some(other) = seen.insert(fmi_import::user_file::resolved(path), flag) {
             return Err(Error::Usage(format!(
                 "{flag} {} is also the path of {other}",
                 path.display()
@@ -246,8 +209,24 @@ fn report_outcome(outcome: &Outcome, accept_discard: bool) -> Result<i32> {
             );
             Ok(1)
         }
+        // Ctrl-C while a step waited (a rig that does not answer): the step's failure is the
+        // interruption's (issue 20 finding 15), exit 130.
+        Stop::Failed {
+            error,
+            last_good_time,
+        } if cosim::interrupt::requested() => {
+            eprintln!(
+                "error: interrupted at t = {} (the step under way failed: {})",
+                fmi2_export::readable(*last_good_time),
+                fmi2_export::compact_numbers(&error.to_string())
+            );
+            Ok(interrupt::EXIT_CODE)
+        }
         Stop::Failed { error, .. } => {
-            eprintln!("error: {error}");
+            eprintln!(
+                "error: {}",
+                fmi2_export::compact_numbers(&error.to_string())
+            );
             Ok(cosim_exit_code(error))
         }
         Stop::Interrupted { .. } => {

@@ -1,7 +1,7 @@
 //! `pamsim sweep`: a parameter sweep (or one shard of it), and `pamsim sweep merge`.
 
 use super::*;
-use run::{check_outputs, input_paths, stop_text};
+use run::{check_outputs, stop_text};
 
 pub(super) fn command(command: SweepCommand) -> Result<i32> {
     match command.merge {
@@ -10,7 +10,7 @@ pub(super) fn command(command: SweepCommand) -> Result<i32> {
             out,
             allow_incomplete,
         }) => {
-            check_outputs(&[("--out", out.clone())], &summaries)?;
+            check_outputs(&[("--out", out.clone())])?;
             let merged = merge_summaries(&summaries, allow_incomplete)?;
             std::fs::write(&out, merged).map_err(|e| Error::io(&out, e))?;
             println!("wrote {}", out.display());
@@ -25,8 +25,8 @@ fn sweep_command(args: SweepArgs) -> Result<i32> {
         .system
         .ok_or_else(|| Error::Usage("sweep: the system is missing".into()))?;
     let options = args.run.options(&args.fixed)?;
-    let file = SystemFile::open_any(&system)?;
-    let inputs = input_paths(&file, args.run.input.as_deref());
+    // The system is checked before anything is written.
+    SystemFile::open_any(&system)?;
     let total = cosim::sweep::combinations(&args.sweep).len();
     let summary_path = args.out_dir.join(match args.shard {
         Some(shard) => shard.summary_name(),
@@ -45,7 +45,7 @@ fn sweep_command(args: SweepArgs) -> Result<i32> {
             .filter(|n| args.shard.is_none_or(|s| s.contains(*n)))
             .map(|n| ("run CSV", args.out_dir.join(run_csv_name(n)))),
     );
-    check_outputs(&outputs, &inputs)?;
+    check_outputs(&outputs)?;
     let runs = run_sweep_with(
         &system,
         &options,

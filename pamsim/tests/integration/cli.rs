@@ -175,7 +175,7 @@ fn outputs_that_are_inputs_or_unwritable_are_refused_before_the_run() {
     for flag in ["--out", "--plot"] {
         let (code, out, err) = pamsim(&["run", ssp.to_str().unwrap(), flag, ssp.to_str().unwrap()]);
         assert_eq!(code, 2, "{flag}: {out}{err}");
-        assert!(err.contains("is an input of the run"), "{flag}: {err}");
+        assert!(err.contains("is also the output"), "{flag}: {err}");
         assert!(!out.contains("steps in"), "{flag}: ran anyway: {out}");
         assert_eq!(
             std::fs::read(&ssp).unwrap(),

@@ -87,7 +87,11 @@ fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
 }
 
 /// A copy of the archive at `from` with `change` applied to its entries.
-fn rewrite_zip(from: &Path, to: &Path, change: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) {
+pub(crate) fn rewrite_zip(
+    from: &Path,
+    to: &Path,
+    change: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>,
+) {
     let entries: Vec<(String, Vec<u8>)> = read_zip(from)
         .into_iter()
         .filter_map(|(name, bytes)| change(&name, bytes).map(|b| (name, b)))
@@ -100,7 +104,7 @@ fn rewrite_zip(from: &Path, to: &Path, change: impl Fn(&str, Vec<u8>) -> Option<
 }
 
 /// Whether a message names one of pamsim's extraction folders (`$TMPDIR/pamsim-XXXX`).
-fn names_a_temporary_folder(text: &str) -> bool {
+pub(crate) fn names_a_temporary_folder(text: &str) -> bool {
     let without_test_files = text.replace(&out_dir().display().to_string(), "");
     without_test_files.contains(&std::env::temp_dir().join("pamsim-").display().to_string())
 }
@@ -365,7 +369,7 @@ fn info_and_run_apply_the_model_description_validation() {
 }
 
 /// A good two-component SSP (gain -> integrator -> gain) to break.
-fn good_ssp() -> PathBuf {
+pub(crate) fn good_ssp() -> PathBuf {
     let path = unique("good.ssp");
     let mut writer = SspWriter::new("loop");
     writer

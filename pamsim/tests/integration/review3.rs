@@ -228,3 +228,120 @@ fn bug9_a_closed_stdout_is_not_a_panic() {
     }
     assert!(sweep.join("summary.csv").is_file(), "the sweep's summary");
 }
+
+/// Finding 15: `pamsim rig` ended by Ctrl-C or SIGTERM died of the signal (no word, 143 for
+/// SIGTERM). It ends its session (valves centred), says "interrupted at t = ..." and exits 130.
+/// (The DCP master's socket waits retried on EINTR are pinned by dcp/tests/interrupt.rs.)
+#[test]
+fn bug15_the_rig_ended_by_a_signal_says_so_and_exits_130() {
+    use std::io::{BufRead, Read};
+    for signal in ["-INT", "-TERM"] {
+        let mut rig = std::process::Command::new(env!("CARGO_BIN_EXE_pamsim"))
+            .args(["rig", "--bind", "127.0.0.1:0"])
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        std::io::BufReader::new(rig.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        assert!(line.starts_with("listening on"), "{line}");
+        let sent = std::process::Command::new("kill")
+            .args([signal, &rig.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(sent.success());
+        let began = std::time::Instant::now();
+        let status = loop {
+            if let Some(status) = rig.try_wait().unwrap() {
+                break status;
+            }
+            assert!(
+                began.elapsed() < Duration::from_secs(10),
+                "rig {signal} hangs"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        let mut stderr = String::new();
+        rig.stderr
+            .take()
+            .unwrap()
+            .read_to_string(&mut stderr)
+            .unwrap();
+        assert_eq!(status.code(), Some(130), "{signal}: {stderr}");
+        assert!(
+            stderr.contains("pamsim rig: interrupted at t = 0 s"),
+            "{signal}: {stderr}"
+        );
+    }
+}
+
+/// Finding 16: a temporary path in a message (`.../pamsim-jxeojp/.../parameters.ssv: No such
+/// file`). Whatever is missing or broken inside an `.ssp`, `run`, `validate` and `ssp show` name
+/// the `.ssp` and the entry as the user knows them, never pamsim's extraction folder.
+#[test]
+fn bug16_no_temporary_path_in_any_message_about_an_ssp() {
+    use crate::hardening::{good_ssp, names_a_temporary_folder, rewrite_zip};
+    let good = good_ssp();
+    let broken = |name: &str, change: &dyn Fn(&str, Vec<u8>) -> Option<Vec<u8>>| {
+        let path = unique(name);
+        rewrite_zip(&good, &path, change);
+        path
+    };
+    let cases = [
+        (
+            broken("no-ssv.ssp", &|n, b| {
+                (n != "resources/parameters.ssv").then_some(b)
+            }),
+            "resources/parameters.ssv",
+        ),
+        (
+            broken("bad-ssv.ssp", &|n, b| {
+                Some(if n == "resources/parameters.ssv" {
+                    b"<x/>".to_vec()
+                } else {
+                    b
+                })
+            }),
+            "resources/parameters.ssv",
+        ),
+        (
+            broken("no-fmu.ssp", &|n, b| {
+                (n != "resources/gain.fmu").then_some(b)
+            }),
+            "resources/gain.fmu",
+        ),
+        (
+            broken("cut-fmu.ssp", &|n, b| {
+                Some(if n == "resources/gain.fmu" {
+                    b[..200].to_vec()
+                } else {
+                    b
+                })
+            }),
+            "resources/gain.fmu",
+        ),
+        (
+            broken("no-ssd.ssp", &|n, b| {
+                (n != "SystemStructure.ssd").then_some(b)
+            }),
+            "SystemStructure.ssd",
+        ),
+    ];
+    for (ssp, entry) in &cases {
+        for command in [
+            vec!["run", s(ssp), "--no-progress"],
+            vec!["validate", s(ssp)],
+            vec!["ssp", "show", s(ssp)],
+        ] {
+            let run = pamsim(&command);
+            let said = format!("{}{}", run.stdout, run.stderr);
+            assert!(matches!(run.code, Some(2..=5)), "{command:?}: {said}");
+            assert!(!names_a_temporary_folder(&said), "{command:?}: {said}");
+            assert!(said.contains(s(ssp)), "{command:?} names the .ssp: {said}");
+            assert!(said.contains(entry), "{command:?} names {entry}: {said}");
+        }
+    }
+}
