@@ -84,6 +84,17 @@ pub enum DcpError {
     /// A datagram that is not a valid PDU, where one was required.
     #[error(transparent)]
     Decode(#[from] DecodeError),
+    /// The slave refused STC_register with PROTOCOL_ERROR_GENERIC, what a slave whose allow
+    /// rule excludes the master answers (`pamsim rig --allow`; issue 20 finding 17).
+    #[error(
+        "the DCP slave at {slave} refused STC_register from this master ({master}) with PROTOCOL_ERROR_GENERIC: the rig admits only the master its allow rule names (`pamsim rig --allow`), check it and this master's address"
+    )]
+    NotAllowed {
+        /// The slave's control address.
+        slave: SocketAddr,
+        /// This master's address.
+        master: SocketAddr,
+    },
     /// Invalid arguments or configuration.
     #[error("invalid configuration: {0}")]
     Config(String),

@@ -282,6 +282,13 @@ impl DcpMaster {
                 error_code,
             }),
             Pdu::RspNack {
+                error_code: ErrorCode::PROTOCOL_ERROR_GENERIC,
+                ..
+            } => Err(DcpError::NotAllowed {
+                slave: self.config.slave,
+                master: self.local_addr(),
+            }),
+            Pdu::RspNack {
                 error_code,
                 exp_seq_id,
                 ..

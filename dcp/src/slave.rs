@@ -221,6 +221,8 @@ pub struct SlaveStats {
     pub ignored_foreign: u64,
     /// Datagrams from addresses that [`SlaveSetup::allow`] excludes, dropped without answer.
     pub not_allowed: u64,
+    /// The last address that [`SlaveSetup::allow`] excluded (for the rig's log).
+    pub last_not_allowed: Option<SocketAddr>,
     /// Times the slave gave up a silent master and went back to ALIVE.
     pub masters_released: u64,
     /// Datagrams dropped silently: unknown type, not for a slave, wrong receiver, short header,
@@ -264,6 +266,7 @@ impl SlaveStats {
             state: StateId::ALIVE,
             ignored_foreign: 0,
             not_allowed: 0,
+            last_not_allowed: None,
             masters_released: 0,
             dropped_invalid: 0,
             acks: 0,

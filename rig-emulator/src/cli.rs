@@ -9,7 +9,7 @@ use std::time::Duration;
 use clap::Parser;
 use dcp::{AllowedMaster, OpMode, Uuid};
 
-use crate::{DEFAULT_PORT, Emulator, EmulatorOptions, apply_parameter_set};
+use crate::{DEFAULT_PORT, Emulator, EmulatorHandle, EmulatorOptions, apply_parameter_set};
 
 /// A DCP 1.0 slave over UDP with the pam-arm plant physics behind it: the emulated rig that
 /// pam_arm_rig.fmu talks to. Prints `listening on ADDR` when ready, runs until killed (or --duration).
@@ -196,6 +196,7 @@ pub fn run_cli(args: &[String]) -> ExitCode {
         }
     };
     let dcpx = options.emulator.dcpx.clone();
+    let allow = options.emulator.allow;
     // Before the address is printed: a signal from then on ends the session cleanly.
     let signals = signals();
     let handle = match Emulator::start(options.emulator) {
@@ -212,7 +213,7 @@ pub fn run_cli(args: &[String]) -> ExitCode {
     // Line-buffered stdout may sit in a pipe: flush so that a parent sees the address now.
     use std::io::Write;
     let _ = std::io::stdout().flush();
-    if wait_for_signal(signals, options.duration) {
+    if wait_for_signal(signals, options.duration, &handle, allow) {
         let status = handle.status();
         drop(handle);
         eprintln!(
@@ -240,23 +241,47 @@ fn signals() -> Option<std::sync::mpsc::Receiver<()>> {
     .map(|()| signalled)
 }
 
-/// Waits `duration` (`None`: for ever); whether a signal ended the wait.
+/// Waits `duration` (`None`: for ever); whether a signal ended the wait. Meanwhile says once
+/// which master address the `--allow` rule refused (issue 20 finding 17).
 fn wait_for_signal(
     signals: Option<std::sync::mpsc::Receiver<()>>,
     duration: Option<Duration>,
+    handle: &EmulatorHandle,
+    allow: Option<AllowedMaster>,
 ) -> bool {
-    match (signals, duration) {
-        (Some(signalled), Some(d)) => signalled.recv_timeout(d).is_ok(),
-        (Some(signalled), None) => signalled.recv().is_ok(),
-        (None, Some(d)) => {
-            std::thread::sleep(d);
-            false
+    let end = duration.map(|d| std::time::Instant::now() + d);
+    let mut reported = None;
+    loop {
+        let left = end.map(|e| e.saturating_duration_since(std::time::Instant::now()));
+        if left == Some(Duration::ZERO) {
+            return false;
         }
-        (None, None) => loop {
-            std::thread::sleep(Duration::from_secs(3600));
-        },
+        let slice = left.map_or(REPORT_INTERVAL, |l| l.min(REPORT_INTERVAL));
+        match &signals {
+            Some(signalled) if signalled.recv_timeout(slice).is_ok() => return true,
+            Some(_) => {}
+            None => std::thread::sleep(slice),
+        }
+        if let (Some(allow), Some(stats)) = (allow, handle.stats())
+            && stats.last_not_allowed.is_some()
+            && stats.last_not_allowed != reported
+        {
+            reported = stats.last_not_allowed;
+            let rule = match allow {
+                AllowedMaster::Ip(_) => "any port of that IP address, no other",
+                AllowedMaster::Socket(_) => "that address and port, no other",
+            };
+            eprintln!(
+                "pamsim rig: refused the master at {} ({} datagram(s) refused so far): --allow {allow} admits {rule}",
+                reported.expect("checked above"),
+                stats.not_allowed
+            );
+        }
     }
 }
+
+/// How often the wait looks at the slave's refusals.
+const REPORT_INTERVAL: Duration = Duration::from_millis(100);
 
 #[cfg(test)]
 mod tests {

@@ -172,12 +172,20 @@ impl<M: SlaveModel> Runtime<M> {
             && !allow.admits(from)
         {
             self.stats().not_allowed += 1;
+            self.stats().last_not_allowed = Some(from);
+            // A master that registers is told it is refused, not left to time out asking
+            // whether the rig runs (issue 20 finding 17); nothing else is answered.
+            self.refuse_register(&bytes, from, ErrorCode::PROTOCOL_ERROR_GENERIC);
             return;
         }
         if let Some(master) = self.master {
             if from != master {
                 self.stats().ignored_foreign += 1;
-                self.refuse_foreign_register(&bytes, from);
+                self.refuse_register(
+                    &bytes,
+                    from,
+                    ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE,
+                );
                 return;
             }
             self.last_heard = Instant::now();
@@ -252,17 +260,12 @@ impl<M: SlaveModel> Runtime<M> {
     /// Another master tries to register while this one holds the slave: tell it so (NACK
     /// PDU_NOT_ALLOWED_IN_THIS_STATE, `sender` = its `receiver`) rather than leave it to time
     /// out and guess that the slave is not running. Nothing else is answered to strangers.
-    pub(super) fn refuse_foreign_register(&mut self, bytes: &[u8], from: SocketAddr) {
+    pub(super) fn refuse_register(&mut self, bytes: &[u8], from: SocketAddr, code: ErrorCode) {
         if bytes.len() != 24 || bytes[0] != PduType::STC_register.value() {
             return;
         }
         let seq = u16::from_le_bytes([bytes[1], bytes[2]]);
-        let answer = nack(
-            seq,
-            bytes[3],
-            seq.wrapping_add(1),
-            ErrorCode::PROTOCOL_ERROR_PDU_NOT_ALLOWED_IN_THIS_STATE,
-        );
+        let answer = nack(seq, bytes[3], seq.wrapping_add(1), code);
         self.stats().nacks += 1;
         let _ = self.link.send_to(&answer.encode(), from);
     }

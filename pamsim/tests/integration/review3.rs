@@ -345,3 +345,71 @@ fn bug16_no_temporary_path_in_any_message_about_an_ssp() {
         }
     }
 }
+
+/// Starts `pamsim rig ARGS`; the child and its control address.
+fn start_rig(args: &[&str]) -> (std::process::Child, std::net::SocketAddr) {
+    use std::io::BufRead;
+    let mut rig = std::process::Command::new(env!("CARGO_BIN_EXE_pamsim"))
+        .arg("rig")
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    std::io::BufReader::new(rig.stdout.take().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    let address = line
+        .strip_prefix("listening on ")
+        .unwrap_or_else(|| panic!("{line}"))
+        .trim()
+        .parse()
+        .unwrap();
+    (rig, address)
+}
+
+/// Finding 17 (the rig part): the emulator refusing a master that `--allow` excludes logged nothing,
+/// and the master timed out asking whether the rig was running. The rig says which address it
+/// refused under which rule; the master's error says the rig refused it.
+#[test]
+fn bug17_a_master_that_allow_excludes_is_told_and_the_rig_logs_it() {
+    use std::io::Read;
+    let (mut rig, address) = start_rig(&["--bind", "127.0.0.1:0", "--allow", "10.0.0.2"]);
+    let mut config =
+        dcp::master::MasterConfig::new(address, rig_emulator::default_uuid(), vec![], vec![]);
+    config.timeout = Duration::from_secs(2);
+    let mut master = dcp::master::DcpMaster::new(config).unwrap();
+    let local = master.local_addr();
+    let error = master.register().unwrap_err().to_string();
+    assert!(
+        error.contains(&format!("refused STC_register from this master ({local})"))
+            && error.contains("--allow"),
+        "{error}"
+    );
+    std::thread::sleep(Duration::from_millis(300));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &rig.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = rig.wait().unwrap();
+    let mut stderr = String::new();
+    rig.stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    assert_eq!(status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains(&format!("pamsim rig: refused the master at {local}"))
+            && stderr.contains("--allow 10.0.0.2 admits any port of that IP address, no other"),
+        "{stderr}"
+    );
+    assert_eq!(
+        stderr.matches("refused the master").count(),
+        1,
+        "once: {stderr}"
+    );
+}
