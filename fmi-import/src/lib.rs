@@ -258,7 +258,10 @@ fn read_description_text(archive_path: &Path, folder: &Path) -> Result<String> {
             model_description::MAX_MODEL_DESCRIPTION_BYTES
         )));
     }
-    std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))
+    let xml =
+        std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    user_file::refuse_doctype(&xml).map_err(refuse)?;
+    Ok(xml)
 }
 
 /// Reads the model description of an `.fmu` without loading its library (validated, see
@@ -300,6 +303,7 @@ pub fn read_model_description_from_archive(path: &Path) -> Result<ModelDescripti
     if xml.len() as u64 > limit {
         return Err(refuse(format!("more than the limit of {limit} bytes")));
     }
+    user_file::refuse_doctype(&xml).map_err(refuse)?;
     ModelDescription::from_xml(&xml).map_err(|e| refuse(e.to_string()))
 }
 

@@ -205,6 +205,20 @@ pub fn read_text(path: &Path, limit: u64) -> Result<String, Error> {
     })
 }
 
+/// Refuses an XML text with a document type declaration (issue 20 finding 18: entities, "billion
+/// laughs"): the FMI and SSP files declare none, and their readers expand no entities.
+pub fn refuse_doctype(xml: &str) -> Result<(), String> {
+    // Before the root element only (a `<!DOCTYPE` in a comment or text comes after it).
+    let root = (xml.match_indices('<').map(|(at, _)| at))
+        .find(|&at| !matches!(xml.as_bytes().get(at + 1), Some(b'?' | b'!')))
+        .unwrap_or(xml.len());
+    let prolog = &xml[..root];
+    if prolog.contains("<!DOCTYPE") {
+        return Err("a <!DOCTYPE> declaration (DTD, entities) is not allowed".into());
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,6 +6,11 @@
 //! system or component level, with `prefix`. Written by [`SspWriter`] so that FMPy's `simulate_ssp`
 //! reads the same file (see the crate README for what FMPy does and does not apply).
 
+/// Why an SSD or SSV with a document type declaration is refused (issue 20 finding 18: an entity
+/// bomb, "billion laughs", was accepted): SSP 1.0 files declare none, and entities are not expanded.
+pub const DOCTYPE_REFUSED: &str =
+    "a <!DOCTYPE> declaration (DTD, entities) is not allowed in an SSP 1.0 file";
+
 pub mod check;
 pub mod error;
 mod read;

@@ -123,6 +123,7 @@ pub fn read_ssd_text_with_problems(
                 continue;
             }
             Event::Eof => break,
+            Event::DocType(_) => return Err(bad(crate::DOCTYPE_REFUSED.into())),
             _ => continue,
         };
         let name = local_name(&element);
@@ -137,10 +138,13 @@ pub fn read_ssd_text_with_problems(
         }
         match name.as_str() {
             "SystemStructureDescription" => {
+                // SSP 1.0 only (issue 20 finding 18: version="2.0" was read as 1.0).
                 if let Some(version) = attribute(&element, "version")
-                    && !version.starts_with("1.")
+                    && version.trim() != "1.0"
                 {
-                    return Err(bad(format!("SSP version {version} is not 1.x")));
+                    return Err(bad(format!(
+                        "version=\"{version}\": this reader reads SSP 1.0 (version=\"1.0\") only"
+                    )));
                 }
             }
             "System" => {

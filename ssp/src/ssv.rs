@@ -80,6 +80,7 @@ pub fn read_ssv(xml: &str) -> Result<Vec<SsvParameter>> {
                 return Err(bad("text outside any element".into()));
             }
             Event::Eof => break,
+            Event::DocType(_) => return Err(bad(crate::DOCTYPE_REFUSED.into())),
             _ => continue,
         };
         let name = String::from_utf8_lossy(element.local_name().as_ref()).into_owned();

@@ -606,9 +606,15 @@ fn allow_limits_the_slave_to_one_master_address() {
     config.timeout = Duration::from_millis(100);
     let mut stranger = DcpMaster::new(config).unwrap();
     // Told that it is refused (issue 20 finding 17), not left to time out.
-    assert!(matches!(stranger.register(), Err(DcpError::NotAllowed { .. })));
+    assert!(matches!(
+        stranger.register(),
+        Err(DcpError::NotAllowed { .. })
+    ));
     assert!(rig.slave.stats().not_allowed >= 1);
-    assert_eq!(rig.slave.stats().last_not_allowed, Some(stranger.local_addr()));
+    assert_eq!(
+        rig.slave.stats().last_not_allowed,
+        Some(stranger.local_addr())
+    );
     assert_eq!(rig.slave.state(), StateId::ALIVE);
 
     let mut s = setup(4, 24);

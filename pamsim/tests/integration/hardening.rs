@@ -74,7 +74,7 @@ fn unique(name: &str) -> PathBuf {
 }
 
 /// The entries of a zip as (name, bytes).
-fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
+pub(crate) fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
     (0..zip.len())
         .map(|i| {
@@ -385,7 +385,7 @@ pub(crate) fn good_ssp() -> PathBuf {
     path
 }
 
-fn ssd_of(ssp: &Path) -> String {
+pub(crate) fn ssd_of(ssp: &Path) -> String {
     String::from_utf8(
         read_zip(ssp)
             .into_iter()
@@ -396,7 +396,7 @@ fn ssd_of(ssp: &Path) -> String {
     .unwrap()
 }
 
-fn with_ssd(ssp: &Path, name: &str, ssd: &str) -> PathBuf {
+pub(crate) fn with_ssd(ssp: &Path, name: &str, ssd: &str) -> PathBuf {
     let out = unique(name);
     rewrite_zip(ssp, &out, |entry, bytes| {
         Some(if entry == "SystemStructure.ssd" {

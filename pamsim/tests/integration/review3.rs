@@ -413,3 +413,105 @@ fn bug17_a_master_that_allow_excludes_is_told_and_the_rig_logs_it() {
         "once: {stderr}"
     );
 }
+
+const LAUGHS: &str = "<!DOCTYPE lolz [<!ENTITY lol \"lol\"><!ENTITY lol2 \"&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;\">]>";
+
+/// Finding 18: an SSD `version="2.0"`, a DOCTYPE with entities (billion laughs) in an SSD, an SSV
+/// or a modelDescription, and an entry named twice in an FMU or SSP archive were accepted. Each is
+/// refused, naming the version, the declaration or the entry.
+#[test]
+fn bug18_foreign_versions_doctypes_and_duplicate_entries_are_refused() {
+    use crate::hardening::{good_ssp, read_zip, ssd_of, with_ssd};
+    use crate::support::write_zip;
+    let good = good_ssp();
+    let ssd = ssd_of(&good);
+    let v2 = with_ssd(&good, "v2.ssp", &{
+        let root = ssd.find("SystemStructureDescription").unwrap();
+        let (head, rest) = ssd.split_at(root);
+        format!(
+            "{head}{}",
+            rest.replacen("version=\"1.0\"", "version=\"2.0\"", 1)
+        )
+    });
+    let run = pamsim(&["run", s(&v2)]);
+    assert_eq!(run.code, Some(4), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("version=\"2.0\": this reader reads SSP 1.0"),
+        "{}",
+        run.stderr
+    );
+    let xml_head = ssd.find("?>").map_or(0, |k| k + 2);
+    let mut bomb = ssd.clone();
+    bomb.insert_str(xml_head, LAUGHS);
+    let bomb = with_ssd(&good, "laughs.ssp", &bomb);
+    let run = pamsim(&["run", s(&bomb)]);
+    assert_eq!(run.code, Some(4), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("<!DOCTYPE> declaration"),
+        "{}",
+        run.stderr
+    );
+    // An .ssv parameter set with one.
+    let set = unique("laughs.ssv");
+    std::fs::write(&set, format!("<?xml version=\"1.0\"?>{LAUGHS}<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"p\"><ssv:Parameters><ssv:Parameter name=\"integrator.x0\"><ssv:Real value=\"1\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet>")).unwrap();
+    let fmu = test_fmu("integrator");
+    let run = pamsim(&["run", s(&fmu), "--parameter-set", s(&set)]);
+    assert_eq!(run.code, Some(2), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("<!DOCTYPE> declaration"),
+        "{}",
+        run.stderr
+    );
+    // A modelDescription with one.
+    let entries = read_zip(&fmu);
+    let with_doctype: Vec<(&str, Vec<u8>)> = (entries.iter())
+        .map(|(name, bytes)| {
+            let mut bytes = bytes.clone();
+            if name == "modelDescription.xml" {
+                let text = String::from_utf8(bytes).unwrap();
+                let at = text.find("?>").map_or(0, |k| k + 2);
+                bytes = format!("{}{LAUGHS}{}", &text[..at], &text[at..]).into_bytes();
+            }
+            (name.as_str(), bytes)
+        })
+        .collect();
+    let laughing = unique("laughs.fmu");
+    write_zip(&laughing, &with_doctype);
+    let info = pamsim(&["info", s(&laughing)]);
+    assert!(matches!(info.code, Some(3..=5)), "{}", info.stderr);
+    assert!(info.stderr.contains("DOCTYPE"), "{}", info.stderr);
+    // An entry named twice: the FMU's modelDescription.xml, an SSP's SystemStructure.ssd.
+    for (archive, twice) in [
+        (&fmu, "modelDescription.xml"),
+        (&good, "SystemStructure.ssd"),
+    ] {
+        let mut entries: Vec<(&str, Vec<u8>)> = Vec::new();
+        let original = read_zip(archive);
+        for (name, bytes) in &original {
+            entries.push((name.as_str(), bytes.clone()));
+        }
+        let copy = original.iter().find(|(n, _)| n == twice).unwrap();
+        // The zip writer refuses a name twice: write a twin of the same length, then rename it.
+        let twin = format!("{}X", &twice[..twice.len() - 1]);
+        entries.push((&twin, copy.1.clone()));
+        let doubled = unique("twice.zip");
+        write_zip(&doubled, &entries);
+        let mut bytes = std::fs::read(&doubled).unwrap();
+        let (from, to) = (twin.as_bytes(), twice.as_bytes());
+        let mut at = 0;
+        while let Some(k) = bytes[at..].windows(from.len()).position(|w| w == from) {
+            bytes[at + k..at + k + to.len()].copy_from_slice(to);
+            at += k + 1;
+        }
+        std::fs::write(&doubled, bytes).unwrap();
+        let run = pamsim(&["run", s(&doubled)]);
+        assert_eq!(run.code, Some(4), "{twice}: {}", run.stderr);
+        assert!(
+            run.stderr
+                .contains(&format!("entry `{twice}` is in the archive more than once")),
+            "{}",
+            run.stderr
+        );
+    }
+}
