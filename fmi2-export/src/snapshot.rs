@@ -96,7 +96,13 @@ pub(crate) fn deserialize<M: CoSimModel>(all: &[u8]) -> Result<Snapshot<M>, Stri
     if Sha256::digest(covered)[..CHECKSUM_LEN] != *checksum {
         return Err("serialized state is corrupt: the checksum does not match".into());
     }
-    let snapshot: Snapshot<M> = bincode::deserialize(payload)
+    // bincode::serialize's layout (fixint, little endian), and the payload is the snapshot whole:
+    // bytes after it were accepted (issue 20 finding 18).
+    use bincode::Options;
+    let snapshot: Snapshot<M> = bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .reject_trailing_bytes()
+        .deserialize(payload)
         .map_err(|e| format!("serialized state does not decode: {e}"))?;
     check_snapshot::<M>(&snapshot)?;
     Ok(snapshot)

@@ -408,6 +408,36 @@ fn a_crafted_state_in_step_in_progress_is_refused() {
     );
 }
 
+/// Issue 20 finding 18: a payload with bytes after the snapshot (length and checksum made to fit)
+/// was accepted; refused with a logged fmi2Error, the untouched bytes still restore.
+#[test]
+fn a_state_payload_with_trailing_bytes_is_refused() {
+    let _serial = serial();
+    let f = Fixture::initialized();
+    let bytes = f.serialize(f.get_state());
+    let at = payload_offset(&bytes);
+    let length = u64::from_le_bytes(bytes[at - 8..at].try_into().unwrap()) as usize;
+    let end = at + length;
+    let mut crafted = bytes[..end].to_vec();
+    crafted.extend_from_slice(&[0, 0, 0]);
+    crafted.extend_from_slice(&bytes[end..]);
+    crafted[at - 8..at].copy_from_slice(&(length as u64 + 3).to_le_bytes());
+    let (status, state) = f.deserialize(&reseal(crafted));
+    assert_eq!(status, fmi2Status_fmi2Error);
+    assert!(state.is_null());
+    assert!(
+        f.recorder.text().contains("does not decode"),
+        "{}",
+        f.recorder.text()
+    );
+    let (status, state) = f.deserialize(&bytes);
+    assert_eq!(status, fmi2Status_fmi2OK);
+    assert_eq!(
+        unsafe { glue::set_fmu_state::<M>(f.c, state) },
+        fmi2Status_fmi2OK
+    );
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(2000),
