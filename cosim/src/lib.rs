@@ -10,6 +10,7 @@
 
 pub mod algorithms;
 pub mod error;
+pub mod nonfinite;
 pub mod results;
 pub mod simulation;
 pub mod sweep;

@@ -144,13 +144,14 @@ fn run_and_report(
     let mut plotted =
         plot.map(|_| MemoryRecorder::columns(&plot::columns_needed(&simulation.column_names())));
     let mut ilc = IlcObserver::new();
+    let mut nonfinite = cosim::nonfinite::NonFiniteObserver::new();
     let mut progress = ProgressObserver::new(
         simulation.start_time(),
         simulation.stop_time(),
         !run.no_progress,
     );
     let outcome = {
-        let mut observers: Vec<&mut dyn Observer> = vec![&mut ilc];
+        let mut observers: Vec<&mut dyn Observer> = vec![&mut ilc, &mut nonfinite];
         if progress.is_enabled() {
             observers.push(&mut progress);
         }
@@ -173,7 +174,19 @@ fn run_and_report(
     if let Some(summary) = ilc.summary().filter(|s| !s.trials.is_empty()) {
         print!("{}", summary.table());
     }
-    report_outcome(&outcome, run.accept_discard)
+    let code = report_outcome(&outcome, run.accept_discard)?;
+    // NaN or infinite outputs (issue 20 finding 18): a warning, an error with --strict.
+    match nonfinite.summary() {
+        Some(summary) if run.strict && code == 0 => {
+            eprintln!("error: {summary} (--strict)");
+            Ok(1)
+        }
+        Some(summary) => {
+            eprintln!("warning: {summary}");
+            Ok(code)
+        }
+        None => Ok(code),
+    }
 }
 
 fn report_outcome(outcome: &Outcome, accept_discard: bool) -> Result<i32> {

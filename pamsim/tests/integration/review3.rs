@@ -515,3 +515,46 @@ fn bug18_foreign_versions_doctypes_and_duplicate_entries_are_refused() {
         );
     }
 }
+
+/// Finding 18: NaN or infinite outputs were recorded with exit 0 and no word. Each variable is
+/// warned about once (name, value, time) and the run's summary says so; exit 0 (1 with --strict).
+#[test]
+fn bug18_non_finite_outputs_are_warned_about_once() {
+    let fmu = test_fmu("gain");
+    let table = unique("huge.csv");
+    std::fs::write(&table, "time,gain.u\n0,1e200\n1,1e200\n").unwrap();
+    let out = unique("inf.csv");
+    let mut args = vec![
+        "run",
+        s(&fmu),
+        "--input",
+        s(&table),
+        "--param",
+        "gain.k=1e200",
+        "--stop-time",
+        "0.5",
+        "--step",
+        "0.1",
+        "--out",
+        s(&out),
+        "--no-progress",
+    ];
+    let run = pamsim(&args);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert_eq!(
+        run.stderr.matches("gain.y is inf at t = 0.1").count(),
+        1,
+        "{}",
+        run.stderr
+    );
+    assert!(
+        run.stderr
+            .contains("warning: 1 output(s) were NaN or infinite, recorded as they were: gain.y (inf at t = 0.1)"),
+        "{}",
+        run.stderr
+    );
+    assert!(std::fs::read_to_string(&out).unwrap().contains(",inf,"));
+    args.push("--strict");
+    let run = pamsim(&args);
+    assert_eq!(run.code, Some(1), "{}", run.stderr);
+}
