@@ -278,6 +278,9 @@ fn bug15_the_rig_ended_by_a_signal_says_so_and_exits_130() {
     }
 }
 
+/// A change of a zip's entries: `None` drops the entry.
+type EntryChange = dyn Fn(&str, Vec<u8>) -> Option<Vec<u8>>;
+
 /// Finding 16: a temporary path in a message (`.../pamsim-jxeojp/.../parameters.ssv: No such
 /// file`). Whatever is missing or broken inside an `.ssp`, `run`, `validate` and `ssp show` name
 /// the `.ssp` and the entry as the user knows them, never pamsim's extraction folder.
@@ -285,7 +288,7 @@ fn bug15_the_rig_ended_by_a_signal_says_so_and_exits_130() {
 fn bug16_no_temporary_path_in_any_message_about_an_ssp() {
     use crate::hardening::{good_ssp, names_a_temporary_folder, rewrite_zip};
     let good = good_ssp();
-    let broken = |name: &str, change: &dyn Fn(&str, Vec<u8>) -> Option<Vec<u8>>| {
+    let broken = |name: &str, change: &EntryChange| {
         let path = unique(name);
         rewrite_zip(&good, &path, change);
         path
