@@ -390,17 +390,16 @@ fn a_crafted_state_in_step_in_progress_is_refused() {
     assert_eq!(u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()), 2);
     let mut crafted = bytes.clone();
     crafted[at..at + 4].copy_from_slice(&3u32.to_le_bytes());
-    let crafted = reseal(crafted);
-    let (status, state) = f.deserialize(&crafted);
+    refused_and_the_original_restores(&f, &reseal(crafted), "StepInProgress", &bytes);
+}
+
+/// `crafted` is refused with a logged error naming `needle`; the untouched `bytes` still restore.
+fn refused_and_the_original_restores(f: &Fixture, crafted: &[u8], needle: &str, bytes: &[u8]) {
+    let (status, state) = f.deserialize(crafted);
     assert_eq!(status, fmi2Status_fmi2Error);
     assert!(state.is_null());
-    assert!(
-        f.recorder.text().contains("StepInProgress"),
-        "{}",
-        f.recorder.text()
-    );
-    // The untouched bytes still restore.
-    let (status, state) = f.deserialize(&bytes);
+    assert!(f.recorder.text().contains(needle), "{}", f.recorder.text());
+    let (status, state) = f.deserialize(bytes);
     assert_eq!(status, fmi2Status_fmi2OK);
     assert_eq!(
         unsafe { glue::set_fmu_state::<M>(f.c, state) },
@@ -422,20 +421,7 @@ fn a_state_payload_with_trailing_bytes_is_refused() {
     crafted.extend_from_slice(&[0, 0, 0]);
     crafted.extend_from_slice(&bytes[end..]);
     crafted[at - 8..at].copy_from_slice(&(length as u64 + 3).to_le_bytes());
-    let (status, state) = f.deserialize(&reseal(crafted));
-    assert_eq!(status, fmi2Status_fmi2Error);
-    assert!(state.is_null());
-    assert!(
-        f.recorder.text().contains("does not decode"),
-        "{}",
-        f.recorder.text()
-    );
-    let (status, state) = f.deserialize(&bytes);
-    assert_eq!(status, fmi2Status_fmi2OK);
-    assert_eq!(
-        unsafe { glue::set_fmu_state::<M>(f.c, state) },
-        fmi2Status_fmi2OK
-    );
+    refused_and_the_original_restores(&f, &reseal(crafted), "does not decode", &bytes);
 }
 
 proptest! {

@@ -18,19 +18,12 @@ pub(super) fn command(fmu: &Path) -> Result<i32> {
 
 /// The text of `pamsim info` for an FMI 3.0 description.
 pub fn info_text_fmi3(description: &Fmi3Description) -> String {
-    let mut text = String::new();
+    let mut text = identity(
+        [&description.model_name, &description.fmi_version],
+        ("Instantiation token", &description.instantiation_token),
+        [&description.description, &description.generation_tool],
+    );
     let mut line = |label: &str, value: &str| text.push_str(&format!("  {label:<22}{value}\n"));
-    line("Model name", &description.model_name);
-    line("FMI version", &description.fmi_version);
-    line("Instantiation token", &description.instantiation_token);
-    line(
-        "Description",
-        description.description.as_deref().unwrap_or(""),
-    );
-    line(
-        "Generation tool",
-        description.generation_tool.as_deref().unwrap_or(""),
-    );
     let flag = |v: Option<bool>| v.unwrap_or(false).to_string();
     match &description.co_simulation {
         Some(cs) => {
@@ -108,6 +101,25 @@ pub fn info_text_fmi3(description: &Fmi3Description) -> String {
     text
 }
 
+/// The first lines of `pamsim info`, the same for both standards: model name, FMI version, the
+/// GUID or instantiation token, description, generation tool.
+fn identity(
+    [name, version]: [&String; 2],
+    (token_label, token): (&str, &String),
+    [description, tool]: [&Option<String>; 2],
+) -> String {
+    [
+        ("Model name", name.as_str()),
+        ("FMI version", version.as_str()),
+        (token_label, token.as_str()),
+        ("Description", description.as_deref().unwrap_or("")),
+        ("Generation tool", tool.as_deref().unwrap_or("")),
+    ]
+    .iter()
+    .map(|(label, value)| format!("  {label:<22}{value}\n"))
+    .collect()
+}
+
 fn lower_first(text: &str) -> String {
     let mut chars = text.chars();
     chars
@@ -128,19 +140,12 @@ fn variable_type(value: &VariableType) -> (&'static str, Option<String>) {
 
 /// The text of `pamsim info`.
 pub fn info_text(description: &ModelDescription) -> String {
-    let mut text = String::new();
+    let mut text = identity(
+        [&description.model_name, &description.fmi_version],
+        ("GUID", &description.guid),
+        [&description.description, &description.generation_tool],
+    );
     let mut line = |label: &str, value: &str| text.push_str(&format!("  {label:<22}{value}\n"));
-    line("Model name", &description.model_name);
-    line("FMI version", &description.fmi_version);
-    line("GUID", &description.guid);
-    line(
-        "Description",
-        description.description.as_deref().unwrap_or(""),
-    );
-    line(
-        "Generation tool",
-        description.generation_tool.as_deref().unwrap_or(""),
-    );
     line(
         "Naming convention",
         description

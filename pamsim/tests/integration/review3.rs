@@ -234,20 +234,9 @@ fn bug9_a_closed_stdout_is_not_a_panic() {
 /// (The DCP master's socket waits retried on EINTR are pinned by dcp/tests/interrupt.rs.)
 #[test]
 fn bug15_the_rig_ended_by_a_signal_says_so_and_exits_130() {
-    use std::io::{BufRead, Read};
+    use std::io::Read;
     for signal in ["-INT", "-TERM"] {
-        let mut rig = std::process::Command::new(env!("CARGO_BIN_EXE_pamsim"))
-            .args(["rig", "--bind", "127.0.0.1:0"])
-            .stdin(std::process::Stdio::null())
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        std::io::BufReader::new(rig.stdout.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        assert!(line.starts_with("listening on"), "{line}");
+        let (mut rig, _) = start_rig(&["--bind", "127.0.0.1:0"]);
         let sent = std::process::Command::new("kill")
             .args([signal, &rig.id().to_string()])
             .status()
