@@ -12,6 +12,7 @@
 //!   same file (device and inode: a hard link) is refused, so nothing the command writes can
 //!   overwrite what it reads. [`check_not_output`] refuses such a path before it is opened.
 
+use std::collections::HashMap;
 use std::fs;
 use std::io::Read;
 use std::os::unix::fs::MetadataExt;
@@ -27,42 +28,39 @@ pub const USER_FILE_LIMIT: u64 = 256 << 20;
 /// [`crate::ExtractLimits`]).
 pub const ARCHIVE_FILE_LIMIT: u64 = 4 << 30;
 
-/// An output declared by the running command.
-#[derive(Debug, Clone)]
-struct Output {
-    /// How the command names it (`--out`, `summary`, ...).
-    what: String,
-    /// As given.
-    given: PathBuf,
-    /// Absolute, its folder's links resolved.
-    resolved: PathBuf,
-    /// Device and inode when the file existed at declaration.
-    id: Option<(u64, u64)>,
+/// The outputs declared by the running command: (what, path as given), found by resolved path
+/// and by device and inode (for the files that existed at declaration). Looked up in constant
+/// time: a sweep declares one CSV per run and opens FMUs for every run.
+#[derive(Debug, Default)]
+struct Outputs {
+    declared: Vec<(String, PathBuf)>,
+    by_path: HashMap<PathBuf, usize>,
+    by_id: HashMap<(u64, u64), usize>,
 }
 
-static OUTPUTS: Mutex<Vec<Output>> = Mutex::new(Vec::new());
+static OUTPUTS: Mutex<Option<Outputs>> = Mutex::new(None);
 
 /// Declares files the running command will write (`(what, path)`, e.g. `("--out", "x.csv")`):
 /// from now on reading any of them is refused. Call before reading any input.
 pub fn declare_outputs<'a>(outputs: impl IntoIterator<Item = (&'a str, &'a Path)>) {
-    let declared: Vec<Output> = outputs
-        .into_iter()
-        .map(|(what, path)| Output {
-            what: what.to_string(),
-            given: path.to_path_buf(),
-            resolved: resolved(path),
-            id: fs::metadata(path).ok().map(|m| (m.dev(), m.ino())),
-        })
-        .collect();
-    lock().extend(declared);
+    let mut guard = lock();
+    let table = guard.get_or_insert_with(Outputs::default);
+    for (what, path) in outputs {
+        let k = table.declared.len();
+        table.declared.push((what.to_string(), path.to_path_buf()));
+        table.by_path.insert(resolved(path), k);
+        if let Ok(m) = fs::metadata(path) {
+            table.by_id.insert((m.dev(), m.ino()), k);
+        }
+    }
 }
 
 /// Forgets every declared output (a library caller that runs several commands in one process).
 pub fn clear_outputs() {
-    lock().clear();
+    *lock() = None;
 }
 
-fn lock() -> std::sync::MutexGuard<'static, Vec<Output>> {
+fn lock() -> std::sync::MutexGuard<'static, Option<Outputs>> {
     OUTPUTS.lock().unwrap_or_else(|e| e.into_inner())
 }
 
@@ -85,30 +83,26 @@ fn refuse(path: &Path, kind: std::io::ErrorKind, text: String) -> Error {
     Error::io(path, std::io::Error::new(kind, text))
 }
 
-/// The declared output that `path` (with device and inode `id`, when known) is, if any.
-fn output_at(path: &Path, id: Option<(u64, u64)>) -> Option<Output> {
-    let outputs = lock();
-    if outputs.is_empty() {
-        return None;
-    }
-    let real = resolved(path);
-    outputs
-        .iter()
-        .find(|o| o.resolved == real || (id.is_some() && o.id == id))
-        .cloned()
+/// The declared output (what, path) that `path` (with device and inode `id`, when known) is.
+fn output_at(path: &Path, id: Option<(u64, u64)>) -> Option<(String, PathBuf)> {
+    let guard = lock();
+    let table = guard.as_ref().filter(|t| !t.declared.is_empty())?;
+    let k = id
+        .and_then(|id| table.by_id.get(&id))
+        .or_else(|| table.by_path.get(&resolved(path)))?;
+    Some(table.declared[*k].clone())
 }
 
 /// Refuses `path` if it is an output of the running command ([`declare_outputs`]).
 pub fn check_not_output(path: &Path) -> Result<(), Error> {
     let id = fs::metadata(path).ok().map(|m| (m.dev(), m.ino()));
     match output_at(path, id) {
-        Some(output) => Err(refuse(
+        Some((what, given)) => Err(refuse(
             path,
             std::io::ErrorKind::InvalidInput,
             format!(
-                "is also the output {} {} of this command; refusing to read a file it would overwrite",
-                output.what,
-                output.given.display()
+                "is also the output {what} {} of this command; refusing to read a file it would overwrite",
+                given.display()
             ),
         )),
         None => Ok(()),
