@@ -408,11 +408,10 @@ fn bug17_a_master_that_allow_excludes_is_told_and_the_rig_logs_it() {
 
 const LAUGHS: &str = "<!DOCTYPE lolz [<!ENTITY lol \"lol\"><!ENTITY lol2 \"&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;\">]>";
 
-/// Finding 18: an SSD `version="2.0"`, a DOCTYPE with entities (billion laughs) in an SSD, an SSV
-/// or a modelDescription, and an entry named twice in an FMU or SSP archive were accepted. Each is
-/// refused, naming the version, the declaration or the entry.
+/// Finding 18: an SSD `version="2.0"` and a DOCTYPE with entities (billion laughs) in an SSD, an
+/// SSV or a modelDescription were accepted. Each is refused, naming the version or the declaration.
 #[test]
-fn bug18_foreign_versions_doctypes_and_duplicate_entries_are_refused() {
+fn bug18_foreign_versions_and_doctypes_are_refused() {
     use crate::hardening::{good_ssp, read_zip, ssd_of, with_ssd};
     use crate::support::write_zip;
     let good = good_ssp();
@@ -473,7 +472,15 @@ fn bug18_foreign_versions_doctypes_and_duplicate_entries_are_refused() {
     let info = pamsim(&["info", s(&laughing)]);
     assert!(matches!(info.code, Some(3..=5)), "{}", info.stderr);
     assert!(info.stderr.contains("DOCTYPE"), "{}", info.stderr);
-    // An entry named twice: the FMU's modelDescription.xml, an SSP's SystemStructure.ssd.
+}
+
+/// Finding 18: an entry named twice in an FMU or SSP archive (the zip crate keeps the last) was
+/// accepted; refused naming the entry.
+#[test]
+fn bug18_an_entry_named_twice_in_an_archive_is_refused() {
+    use crate::hardening::{good_ssp, read_zip};
+    use crate::support::write_zip;
+    let (fmu, good) = (test_fmu("integrator"), good_ssp());
     for (archive, twice) in [
         (&fmu, "modelDescription.xml"),
         (&good, "SystemStructure.ssd"),
