@@ -234,31 +234,9 @@ fn bug9_a_closed_stdout_is_not_a_panic() {
 /// (The DCP master's socket waits retried on EINTR are pinned by dcp/tests/interrupt.rs.)
 #[test]
 fn bug15_the_rig_ended_by_a_signal_says_so_and_exits_130() {
-    use std::io::Read;
     for signal in ["-INT", "-TERM"] {
         let (mut rig, _) = start_rig(&["--bind", "127.0.0.1:0"]);
-        let sent = std::process::Command::new("kill")
-            .args([signal, &rig.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(sent.success());
-        let began = std::time::Instant::now();
-        let status = loop {
-            if let Some(status) = rig.try_wait().unwrap() {
-                break status;
-            }
-            assert!(
-                began.elapsed() < Duration::from_secs(10),
-                "rig {signal} hangs"
-            );
-            std::thread::sleep(Duration::from_millis(20));
-        };
-        let mut stderr = String::new();
-        rig.stderr
-            .take()
-            .unwrap()
-            .read_to_string(&mut stderr)
-            .unwrap();
+        let (status, stderr) = signal_and_wait(&mut rig, signal);
         assert_eq!(status.code(), Some(130), "{signal}: {stderr}");
         assert!(
             stderr.contains("pamsim rig: interrupted at t = 0 s"),
@@ -338,6 +316,36 @@ fn bug16_no_temporary_path_in_any_message_about_an_ssp() {
     }
 }
 
+/// Sends `signal` (`-INT`, `-TERM`) to `child` and waits (at most 10 s) for it to end; its exit
+/// status and stderr.
+fn signal_and_wait(
+    child: &mut std::process::Child,
+    signal: &str,
+) -> (std::process::ExitStatus, String) {
+    use std::io::Read;
+    let sent = std::process::Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let began = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(began.elapsed() < Duration::from_secs(10), "{signal}: hangs");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    (status, stderr)
+}
+
 /// Starts `pamsim rig ARGS`; the child and its control address.
 fn start_rig(args: &[&str]) -> (std::process::Child, std::net::SocketAddr) {
     use std::io::BufRead;
@@ -367,7 +375,6 @@ fn start_rig(args: &[&str]) -> (std::process::Child, std::net::SocketAddr) {
 /// refused under which rule; the master's error says the rig refused it.
 #[test]
 fn bug17_a_master_that_allow_excludes_is_told_and_the_rig_logs_it() {
-    use std::io::Read;
     let (mut rig, address) = start_rig(&["--bind", "127.0.0.1:0", "--allow", "10.0.0.2"]);
     let mut config =
         dcp::master::MasterConfig::new(address, rig_emulator::default_uuid(), vec![], vec![]);
@@ -381,18 +388,7 @@ fn bug17_a_master_that_allow_excludes_is_told_and_the_rig_logs_it() {
         "{error}"
     );
     std::thread::sleep(Duration::from_millis(300));
-    let killed = std::process::Command::new("kill")
-        .args(["-INT", &rig.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(killed.success());
-    let status = rig.wait().unwrap();
-    let mut stderr = String::new();
-    rig.stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut stderr)
-        .unwrap();
+    let (status, stderr) = signal_and_wait(&mut rig, "-INT");
     assert_eq!(status.code(), Some(130), "{stderr}");
     assert!(
         stderr.contains(&format!("pamsim rig: refused the master at {local}"))
