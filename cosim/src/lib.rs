@@ -11,6 +11,7 @@
 
 pub mod algorithms;
 pub mod error;
+pub mod nonfinite;
 pub mod results;
 pub mod simulation;
 pub mod sweep;

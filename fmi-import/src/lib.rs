@@ -10,6 +10,7 @@ mod instance;
 pub mod logging;
 mod me;
 mod me_step;
+pub mod user_file;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -259,7 +260,10 @@ fn read_description_text(archive_path: &Path, folder: &Path) -> Result<String> {
             model_description::MAX_MODEL_DESCRIPTION_BYTES
         )));
     }
-    std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))
+    let xml =
+        std::fs::read_to_string(&xml_path).map_err(|e| refuse(format!("cannot be read: {e}")))?;
+    user_file::refuse_doctype(&xml).map_err(refuse)?;
+    Ok(xml)
 }
 
 /// Reads the model description of an `.fmu` without loading its library (validated, see
@@ -322,6 +326,7 @@ pub(crate) fn archive_description_text(path: &Path) -> Result<String> {
     if xml.len() as u64 > limit {
         return Err(refuse(format!("more than the limit of {limit} bytes")));
     }
+    user_file::refuse_doctype(&xml).map_err(refuse)?;
     Ok(xml)
 }
 

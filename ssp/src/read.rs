@@ -123,6 +123,7 @@ pub fn read_ssd_text_with_problems(
                 continue;
             }
             Event::Eof => break,
+            Event::DocType(_) => return Err(bad(crate::DOCTYPE_REFUSED.into())),
             _ => continue,
         };
         let name = local_name(&element);
@@ -137,10 +138,13 @@ pub fn read_ssd_text_with_problems(
         }
         match name.as_str() {
             "SystemStructureDescription" => {
+                // SSP 1.0 only (issue 20 finding 18: version="2.0" was read as 1.0).
                 if let Some(version) = attribute(&element, "version")
-                    && !version.starts_with("1.")
+                    && version.trim() != "1.0"
                 {
-                    return Err(bad(format!("SSP version {version} is not 1.x")));
+                    return Err(bad(format!(
+                        "version=\"{version}\": this reader reads SSP 1.0 (version=\"1.0\") only"
+                    )));
                 }
             }
             "System" => {
@@ -372,27 +376,25 @@ pub(super) fn open(path: &Path) -> Result<SystemFile> {
     } else {
         path.to_path_buf()
     };
-    // Errors name the .ssp and the entry, not the temporary folder.
-    let entry_error =
-        |entry: &str, e: std::io::Error| Error::System(format!("{}: {entry}: {e}", path.display()));
-    let xml = std::fs::read_to_string(&ssd_path).map_err(|e| {
-        if is_archive {
-            entry_error("SystemStructure.ssd", e)
-        } else {
-            Error::io(&ssd_path, e)
-        }
+    // The one rule for a user's file (regular, at most USER_FILE_LIMIT, not an output). An entry
+    // of an archive is named as `X.ssp: entry`, never by its temporary path (issue 20 finding 16).
+    let in_archive = |entry: &str| is_archive.then(|| entry.to_string());
+    let read_text = |file: &Path, entry: Option<String>| -> Result<String> {
+        let limit = fmi_import::user_file::USER_FILE_LIMIT;
+        fmi_import::user_file::read_text(file, limit).map_err(|e| match (entry, e) {
+            (Some(entry), fmi_import::Error::Io { source, .. }) => {
+                Error::System(format!("{entry}: {source}"))
+            }
+            (_, e) => Error::Import(e),
+        })
+    };
+    let xml = read_text(&ssd_path, in_archive("SystemStructure.ssd")).map_err(|e| match e {
+        Error::System(reason) => Error::System(format!("{}: {reason}", path.display())),
+        other => other,
     })?;
     let read_source = |source: &str| -> Result<String> {
         let relative = fmi_import::archive::safe_entry_path(source).map_err(Error::System)?;
-        let file = base.join(relative);
-        let mut text = String::new();
-        // A regular file only: a FIFO named as a parameter file would block the read forever.
-        use std::io::Read;
-        fmi_import::archive::open_regular_file(&file)
-            .map_err(|e| Error::System(format!("{}: {source}: {e}", path.display())))?
-            .read_to_string(&mut text)
-            .map_err(|e| entry_error(source, e))?;
-        Ok(text)
+        read_text(&base.join(relative), in_archive(source))
     };
     let (system, mut problems) =
         read_ssd_text_with_problems(&xml, &read_source).map_err(|e| match e {

@@ -4,6 +4,7 @@
 mod calibrate_cmd;
 mod design_cmd;
 mod info;
+mod paths;
 mod run;
 mod ssp_cmd;
 mod sweep;
@@ -272,7 +273,8 @@ impl log::Log for StderrLogger {
     }
     fn log(&self, record: &log::Record) {
         if self.enabled(record.metadata()) {
-            eprintln!("{:<5} {}", record.level(), record.args());
+            let text = fmi2_export::compact_numbers(&record.args().to_string());
+            eprintln!("{:<5} {text}", record.level());
         }
     }
     fn flush(&self) {}
@@ -317,13 +319,19 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
     match run_command(cli.command) {
         Ok(code) => code,
         Err(error) => {
-            eprintln!("error: {error}");
+            // Numbers short: no 300-digit number in any message (issue 20 finding 16).
+            eprintln!(
+                "error: {}",
+                fmi2_export::compact_numbers(&error.to_string())
+            );
             exit_code(&error)
         }
     }
 }
 
 fn run_command(command: Command) -> Result<i32> {
+    // Outputs declared and the named inputs checked against them before anything is read.
+    paths::guard(&command)?;
     match command {
         Command::Info { fmu } => info::command(&fmu),
         Command::Validate { fmu, strict } => validate::command(&fmu, strict),

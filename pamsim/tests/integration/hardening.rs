@@ -73,7 +73,7 @@ fn unique(name: &str) -> PathBuf {
 }
 
 /// The entries of a zip as (name, bytes).
-fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
+pub(crate) fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
     let mut zip = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
     (0..zip.len())
         .map(|i| {
@@ -86,7 +86,11 @@ fn read_zip(path: &Path) -> Vec<(String, Vec<u8>)> {
 }
 
 /// A copy of the archive at `from` with `change` applied to its entries.
-fn rewrite_zip(from: &Path, to: &Path, change: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>) {
+pub(crate) fn rewrite_zip(
+    from: &Path,
+    to: &Path,
+    change: impl Fn(&str, Vec<u8>) -> Option<Vec<u8>>,
+) {
     let entries: Vec<(String, Vec<u8>)> = read_zip(from)
         .into_iter()
         .filter_map(|(name, bytes)| change(&name, bytes).map(|b| (name, b)))
@@ -99,7 +103,7 @@ fn rewrite_zip(from: &Path, to: &Path, change: impl Fn(&str, Vec<u8>) -> Option<
 }
 
 /// Whether a message names one of pamsim's extraction folders (`$TMPDIR/pamsim-XXXX`).
-fn names_a_temporary_folder(text: &str) -> bool {
+pub(crate) fn names_a_temporary_folder(text: &str) -> bool {
     let without_test_files = text.replace(&out_dir().display().to_string(), "");
     without_test_files.contains(&std::env::temp_dir().join("pamsim-").display().to_string())
 }
@@ -364,7 +368,7 @@ fn info_and_run_apply_the_model_description_validation() {
 }
 
 /// A good two-component SSP (gain -> integrator -> gain) to break.
-fn good_ssp() -> PathBuf {
+pub(crate) fn good_ssp() -> PathBuf {
     let path = unique("good.ssp");
     let mut writer = SspWriter::new("loop");
     writer
@@ -380,7 +384,7 @@ fn good_ssp() -> PathBuf {
     path
 }
 
-fn ssd_of(ssp: &Path) -> String {
+pub(crate) fn ssd_of(ssp: &Path) -> String {
     String::from_utf8(
         read_zip(ssp)
             .into_iter()
@@ -391,7 +395,7 @@ fn ssd_of(ssp: &Path) -> String {
     .unwrap()
 }
 
-fn with_ssd(ssp: &Path, name: &str, ssd: &str) -> PathBuf {
+pub(crate) fn with_ssd(ssp: &Path, name: &str, ssd: &str) -> PathBuf {
     let out = unique(name);
     rewrite_zip(ssp, &out, |entry, bytes| {
         Some(if entry == "SystemStructure.ssd" {
