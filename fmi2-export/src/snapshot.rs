@@ -16,7 +16,7 @@ const MAGIC: &[u8; 8] = b"PAMFMUST";
 /// state carries the Rosenbrock-W Jacobian kept while a joint rests in an end stop. 3: Model Exchange
 /// (the states EventMode and ContinuousTimeMode; the plant's sampled disturbances and the models'
 /// count of sample instants).
-pub(crate) const FORMAT_VERSION: u32 = 3;
+pub(crate) const FORMAT_VERSION: u32 = 4;
 const CHECKSUM_LEN: usize = 16;
 
 pub(crate) fn serialize<M: CoSimModel>(snapshot: &Snapshot<M>) -> Result<Vec<u8>, String> {

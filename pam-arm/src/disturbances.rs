@@ -8,21 +8,32 @@
 //! | valve spool dead band | d = clamp(u, 0, 10) − u_w; D(d) = sign(d)·max(\|d\| − b_i, 0), b_i = s_b,i b | `valve.dead_band` b, V; `axis[i].valve_dead_band_scale` s_b,i (1) | \[E]: the MPYE's spool overlap, different from valve to valve; no spool motion for \|u − u_w\| < b_i |
 //! | valve hysteresis (play) | y_k = clamp(y_{k−1}, D − w/2, D + w/2); u_eff = u_w + y_k | `valve.hysteresis` w, V (loop width) | \[E]: the MPYE datasheet's hysteresis (≤ 0.4 % FS) and a worn spool |
 //! | supply ripple and droop | P_s,k = P_s + A sin(2π f t_k + φ) − R ṁ_{k−1}, clamped to [P_atm, P_s + A] | `supply.ripple_amplitude` A, `supply.ripple_frequency` f, `supply.droop_resistance` R; φ seeded | \[E]: compressor and regulator ripple, line resistance; ṁ_{k−1} is the supply mass flow at the end of the previous `advance` |
-//! | drift of the muscles | x_{k+1} = x_k e^{−Δt/τ} + σ √(1 − e^{−2Δt/τ}) ξ_k (Ornstein-Uhlenbeck, exact), started from its stationary law | `drift.temperature_std` σ_T (K), `drift.contraction_std` σ_κ, `drift.time_constant` τ | \[E]: warm-up of the air and muscles (the gas temperature T + x_T) and creep of the rest contraction (κ_mid,i + x_κ,i, per axis) between trials |
-//! | the wearer's arm | τ_i,k+1 = τ_i,k e^{−2π f_c Δt} + s_τ,i σ_τ √(1 − e^{−4π f_c Δt}) ξ_k per axis i, held over each `advance` | `wearer.torque_std` σ_τ (N·m), `wearer.bandwidth` f_c (Hz), `axis[i].wearer_torque_scale` s_τ,i (1) | \[E]: a relaxed human arm resists and helps at 0.1-1 Hz, a few N·m, more at some joints than at others |
+//! | drift of the muscles | x_{k+1} = x_k e^{−T/τ} + σ √(1 − e^{−2T/τ}) ξ_k (Ornstein-Uhlenbeck, exact) at knots T = τ/8 apart, a smooth band-limited path between them (`smooth`), started from its stationary law | `drift.temperature_std` σ_T (K), `drift.contraction_std` σ_κ, `drift.time_constant` τ | \[E]: warm-up of the air and muscles (the gas temperature T + x_T) and creep of the rest contraction (κ_mid,i + x_κ,i, per axis) between trials |
+//! | the wearer's arm | the same process per axis i with τ = 1/(2π f_c) and σ_i = s_τ,i σ_τ, started at rest (zero torque), a smooth function of time (`smooth`) | `wearer.torque_std` σ_τ (N·m), `wearer.bandwidth` f_c (Hz), `axis[i].wearer_torque_scale` s_τ,i (1) | \[E]: a relaxed human arm resists and helps at 0.1-1 Hz, a few N·m, more at some joints than at others |
 //! | valve-to-valve spread (repeatable, per axis) | C_max,i = s_v,i C_max, C_leak,i = s_v,i C_leak in every path of valve i (ISO 6358, Eq. 34-35 as replaced in `pneumatics`) | `axis[i].valve_flow_scale` s_v,i (1) | \[E]: valves of one type differ by ±10-20 % in flow, tubing length and fittings by more |
 //! | start-of-trial reset error | q₀,i + σ_q ξ_i at instantiate/reset, clamped inside the joint limits | `reset.angle_error_std` σ_q (rad) | \[E]: the arm is never put back exactly where it was |
 //!
-//! Everything is applied once per [`Plant::advance`](crate::Plant::advance) call (piecewise constant over
-//! the call) from a state kept here and saved with the plant, so an FMU state restores it bit for bit.
-//! Each disturbance draws from its own stream of the seed, so switching one on or off leaves the others'
-//! sequences as they were.
+//! The valve disturbances and the supply's ripple and droop are applied once per
+//! [`Plant::advance`](crate::Plant::advance) call (held over the call; the ripple is deterministic and
+//! followed continuously it drives the chambers' stiff laminar mode near the supply pressure, which the
+//! explicit steps resolve less accurately: tried, 2·10⁻⁶ rad from the reference on the valve step);
+//! the drift and the wearer's torque are smooth functions of time that the right-hand side evaluates
+//! where the integrator asks ([`Varying`]; issue 19 item 5: held per call, their jumps cost 40
+//! right-hand sides per 10 ms instead of 7). Model Exchange samples them
+//! at its sample instants and holds them ([`Disturbances::step`]). The state is kept here and saved
+//! with the plant, so an FMU state restores it bit for bit. Each disturbance draws from its own stream
+//! of the seed, so switching one on or off leaves the others' sequences as they were, and the knot
+//! processes draw per knot, not per call: the paths do not depend on the communication step.
 
 use serde::{Deserialize, Serialize};
 
 use crate::pneumatics::{GasConstants, valve_mass_flow, valve_path_conductances};
 use crate::sensors::SplitMix64;
 use crate::{AXES, PlantParameters};
+
+mod smooth;
+use smooth::window_at;
+pub use smooth::{KNOTS_PER_CORRELATION_TIME, KnotNoise, Window};
 
 /// Stream constants: each disturbance's generator is seeded with `seed ^ STREAM[k]`.
 const STREAM_RESET: u64 = 0x5245_5345_5445_5252; // "RESETERR"
@@ -90,16 +101,72 @@ pub struct Disturbances {
     supply_flow_kg_s: f64,
     /// Phase φ of the supply ripple, rad.
     ripple_phase_rad: f64,
-    /// Drift of the gas temperature, K.
+    /// Drift of the gas temperature at the start of the last step, K.
     drift_temperature_k: f64,
-    /// Drift of the rest contraction of each axis.
+    /// Drift of the rest contraction of each axis at the start of the last step.
     drift_contraction: [f64; AXES],
-    /// The wearer's torque in effect, N·m.
+    /// The wearer's torque at the start of the last step, N·m.
     wearer_torque_n_m: [f64; AXES],
     /// Offset of the initial angles drawn at instantiate/reset, rad.
     reset_offset_rad: [f64; AXES],
-    drift_rng: SplitMix64,
-    wearer_rng: SplitMix64,
+    /// The drift's unit-variance knot process: channel 0 the gas temperature, 1-4 the contractions.
+    drift_noise: KnotNoise,
+    /// The wearer's unit-variance knot process, one channel per axis.
+    wearer_noise: KnotNoise,
+}
+
+/// The disturbances that vary within an `advance` call, as smooth functions of the time since its start
+/// (issue 19 item 5; `smooth`): evaluated by the right-hand side ([`Varying::at`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Varying {
+    /// Plant time at the start of the call, s.
+    t0_s: f64,
+    /// σ_τ s_τ,i per axis, N·m, and the windows covering the call (empty: the wearer off).
+    wearer_std_n_m: [f64; AXES],
+    wearer: Vec<Window>,
+    /// σ_T (K) and σ_κ, and the windows covering the call (empty: the drift off).
+    drift_std: (f64, f64),
+    drift: Vec<Window>,
+}
+
+/// What the varying disturbances add at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Offsets {
+    /// Added to the joint torques, N·m.
+    pub torque_n_m: [f64; AXES],
+    /// The drift of the gas temperature (K) and of the rest contractions (None: off).
+    pub drift: Option<(f64, [f64; AXES])>,
+}
+
+impl Varying {
+    /// The offsets at `t` seconds after the start of the call.
+    pub fn at(&self, t: f64) -> Offsets {
+        let time = self.t0_s + t;
+        let mut torque_n_m = [0.0; AXES];
+        if !self.wearer.is_empty() {
+            let x = window_at(&self.wearer, time).value(time);
+            torque_n_m = std::array::from_fn(|i| self.wearer_std_n_m[i] * x[i]);
+        }
+        let drift = (!self.drift.is_empty()).then(|| {
+            let x = window_at(&self.drift, time).value(time);
+            let (temperature, contraction) = self.drift_std;
+            (
+                temperature * x[0],
+                std::array::from_fn(|i| contraction * x[1 + i]),
+            )
+        });
+        Offsets { torque_n_m, drift }
+    }
+
+    /// The knot instants inside (0, dt) after the start of the call, s: the path's second derivative
+    /// jumps there, so the integrator ends a step on each.
+    pub fn knots_within(&self, dt: f64) -> impl Iterator<Item = f64> + '_ {
+        self.wearer
+            .iter()
+            .chain(&self.drift)
+            .map(move |w| w.start_s - self.t0_s)
+            .filter(move |&t| t > 0.0 && t < dt)
+    }
 }
 
 impl Disturbances {
@@ -123,6 +190,9 @@ impl Disturbances {
             values.push(("wearer_torque_n_m", self.wearer_torque_n_m[i], -1e4, 1e4));
             values.push(("reset_offset_rad", self.reset_offset_rad[i], -pi, pi));
         }
+        for x in self.drift_noise.values().chain(self.wearer_noise.values()) {
+            values.push(("knot", x, -1e3, 1e6));
+        }
         match values
             .into_iter()
             .find(|(_, v, lo, hi)| !(v.is_finite() && v >= lo && v <= hi))
@@ -137,17 +207,9 @@ impl Disturbances {
     }
 }
 
-/// x e^{−Δt/τ} + σ √(1 − e^{−2Δt/τ}) ξ: one exact step of an Ornstein-Uhlenbeck process of stationary
-/// standard deviation σ and correlation time τ.
-fn ornstein_uhlenbeck(
-    x: f64,
-    std: f64,
-    time_constant_s: f64,
-    dt: f64,
-    rng: &mut SplitMix64,
-) -> f64 {
-    let decay = (-dt / time_constant_s).exp();
-    x * decay + std * (1.0 - decay * decay).sqrt() * rng.next_standard_normal()
+/// τ = 1/(2π f_c) of the wearer's torque, s.
+fn wearer_time_constant_s(p: &PlantParameters) -> f64 {
+    1.0 / (std::f64::consts::TAU * p.wearer_bandwidth_hz)
 }
 
 /// The dead zone of the spool: D(d) = sign(d)·max(|d| − b, 0), V.
@@ -199,25 +261,86 @@ impl Disturbances {
             std::array::from_fn(|_| p.reset_angle_error_std_rad * reset.next_standard_normal());
         let ripple_phase_rad =
             std::f64::consts::TAU * SplitMix64::new(seed ^ STREAM_RIPPLE).next_open01();
-        let mut drift_rng = SplitMix64::new(seed ^ STREAM_DRIFT);
-        let mut drift_temperature_k = 0.0;
-        let mut drift_contraction = [0.0; AXES];
-        if Levels::of(p).drift() {
-            drift_temperature_k = p.drift_temperature_std_k * drift_rng.next_standard_normal();
-            drift_contraction =
-                std::array::from_fn(|_| p.drift_contraction_std * drift_rng.next_standard_normal());
-        }
-        Disturbances {
+        let drift_noise = KnotNoise::new(
+            1 + AXES,
+            p.drift_time_constant_s,
+            0.0,
+            true,
+            SplitMix64::new(seed ^ STREAM_DRIFT),
+        );
+        let wearer_noise = KnotNoise::new(
+            AXES,
+            wearer_time_constant_s(p),
+            0.0,
+            false,
+            SplitMix64::new(seed ^ STREAM_WEARER),
+        );
+        let mut disturbances = Disturbances {
             play_v: [0.0; AXES],
             supply_flow_kg_s: 0.0,
             ripple_phase_rad,
-            drift_temperature_k,
-            drift_contraction,
+            drift_temperature_k: 0.0,
+            drift_contraction: [0.0; AXES],
             wearer_torque_n_m: [0.0; AXES],
             reset_offset_rad,
-            drift_rng,
-            wearer_rng: SplitMix64::new(seed ^ STREAM_WEARER),
+            drift_noise,
+            wearer_noise,
+        };
+        disturbances.sample_processes(p, 0.0);
+        disturbances
+    }
+
+    /// The drift and the wearer's torque at `time_s` (the knot processes moved on to it), kept as the
+    /// values of this step.
+    fn sample_processes(&mut self, p: &PlantParameters, time_s: f64) {
+        let levels = Levels::of(p);
+        if levels.drift() {
+            self.drift_noise.advance_to(time_s, p.drift_time_constant_s);
+            let x = self.drift_noise.window().value(time_s);
+            self.drift_temperature_k = p.drift_temperature_std_k * x[0];
+            self.drift_contraction = std::array::from_fn(|i| p.drift_contraction_std * x[1 + i]);
         }
+        if levels.wearer_std_n_m > 0.0 {
+            self.wearer_noise
+                .advance_to(time_s, wearer_time_constant_s(p));
+            let x = self.wearer_noise.window().value(time_s);
+            self.wearer_torque_n_m =
+                std::array::from_fn(|i| p.wearer_torque_std_n_m * p.wearer_torque_scale[i] * x[i]);
+        }
+    }
+
+    /// [`step`](Self::step) for Co-Simulation: also the drift and the wearer's torque over the whole
+    /// call as smooth functions of time (None: both off, everything held).
+    pub fn step_varying(
+        &mut self,
+        p: &PlantParameters,
+        valve_u: [f64; AXES],
+        time_s: f64,
+        dt: f64,
+    ) -> (Held, Option<Varying>) {
+        let held = self.step(p, valve_u, time_s, dt);
+        let levels = Levels::of(p);
+        if !(levels.drift() || levels.wearer_std_n_m > 0.0) {
+            return (held, None);
+        }
+        let mut varying = Varying {
+            t0_s: time_s,
+            wearer_std_n_m: std::array::from_fn(|i| {
+                p.wearer_torque_std_n_m * p.wearer_torque_scale[i]
+            }),
+            wearer: Vec::new(),
+            drift_std: (p.drift_temperature_std_k, p.drift_contraction_std),
+            drift: Vec::new(),
+        };
+        if levels.wearer_std_n_m > 0.0 {
+            self.wearer_noise
+                .cover(time_s, dt, wearer_time_constant_s(p), &mut varying.wearer);
+        }
+        if levels.drift() {
+            self.drift_noise
+                .cover(time_s, dt, p.drift_time_constant_s, &mut varying.drift);
+        }
+        (held, Some(varying))
     }
 
     /// The initial angles with the reset error: q₀ + offset, kept inside the joint limits, rad (exactly
@@ -252,13 +375,16 @@ impl Disturbances {
     }
 
     /// Advances the disturbance state over one `advance(valve_u, dt)` starting at `time_s`, and returns
-    /// what is held over it. Call it on a copy and keep the copy only if the step succeeds.
+    /// what is held over it: the valve and droop disturbances, and the ripple, drift and wearer's torque
+    /// at `time_s` (Model Exchange holds these over its sample period; Co-Simulation follows them
+    /// through the call, [`step_varying`](Self::step_varying)). `dt` is not used: the processes move by
+    /// time, not by calls. Call it on a copy and keep the copy only if the step succeeds.
     pub fn step(
         &mut self,
         p: &PlantParameters,
         valve_u: [f64; AXES],
         time_s: f64,
-        dt: f64,
+        _dt: f64,
     ) -> Held {
         let levels = Levels::of(p);
         let mut held = Held {
@@ -285,25 +411,8 @@ impl Disturbances {
             held.supply_offset_pa =
                 (ripple - droop).clamp(-p.supply_pressure_pa, p.supply_ripple_amplitude_pa);
         }
-        if levels.drift() {
-            let tau = p.drift_time_constant_s;
-            self.drift_temperature_k = ornstein_uhlenbeck(
-                self.drift_temperature_k,
-                p.drift_temperature_std_k,
-                tau,
-                dt,
-                &mut self.drift_rng,
-            );
-            for x in &mut self.drift_contraction {
-                *x = ornstein_uhlenbeck(*x, p.drift_contraction_std, tau, dt, &mut self.drift_rng);
-            }
-        }
+        self.sample_processes(p, time_s);
         if levels.wearer_std_n_m > 0.0 {
-            let tau = 1.0 / (std::f64::consts::TAU * p.wearer_bandwidth_hz);
-            for (t, scale) in self.wearer_torque_n_m.iter_mut().zip(p.wearer_torque_scale) {
-                let std = p.wearer_torque_std_n_m * scale;
-                *t = ornstein_uhlenbeck(*t, std, tau, dt, &mut self.wearer_rng);
-            }
             held.interaction_torque_n_m = self.wearer_torque_n_m;
         }
         held
@@ -358,408 +467,4 @@ impl Disturbances {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn with(f: impl FnOnce(&mut PlantParameters)) -> PlantParameters {
-        let mut p = PlantParameters::default();
-        f(&mut p);
-        p
-    }
-
-    #[test]
-    fn all_off_by_default_and_the_commands_pass_untouched() {
-        let p = PlantParameters::default();
-        let mut d = Disturbances::new(&p);
-        let u = [5.3, 4.9, 7.123456789, 0.1];
-        let held = d.step(&p, u, 0.0, 0.01);
-        assert_eq!(held.valve_u.map(f64::to_bits), u.map(f64::to_bits));
-        assert_eq!(held.supply_offset_pa, 0.0);
-        assert_eq!(held.interaction_torque_n_m, [0.0; AXES]);
-        assert_eq!(d.initial_angles_rad(&p), p.initial_angles_rad);
-        assert!(d.drifted_parameters(&p).is_none());
-    }
-
-    #[test]
-    fn dead_band_no_spool_command_inside_the_band() {
-        let p = with(|p| p.valve_dead_band_v = 0.4);
-        let mut d = Disturbances::new(&p);
-        for u in [5.0, 5.39, 4.61, 5.2, 4.8] {
-            let held = d.step(&p, [u; AXES], 0.0, 0.01);
-            assert_eq!(held.valve_u, [5.0; AXES], "u = {u}");
-        }
-        // Beyond the band the spool sees the excess: 5.9 V → 5.5 V, 3.0 V → 3.4 V.
-        let held = d.step(&p, [5.9, 3.0, 5.9, 3.0], 0.0, 0.01);
-        for (got, want) in held.valve_u.iter().zip([5.5, 3.4, 5.5, 3.4]) {
-            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
-        }
-    }
-
-    #[test]
-    fn dead_band_scale_sets_each_valve_its_own_band() {
-        let p = with(|p| {
-            p.valve_dead_band_v = 0.4;
-            p.valve_dead_band_scale = [0.0, 1.0, 2.0, 0.5];
-        });
-        let mut d = Disturbances::new(&p);
-        // 5.6 V: 0.6 V off centre; bands 0, 0.4, 0.8, 0.2 V leave 0.6, 0.2, 0, 0.4 V.
-        let held = d.step(&p, [5.6; AXES], 0.0, 0.01);
-        for (got, want) in held.valve_u.iter().zip([5.6, 5.2, 5.0, 5.4]) {
-            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
-        }
-    }
-
-    #[test]
-    fn wearer_torque_scale_scales_each_joint_of_the_same_draws() {
-        let one = with(|p| p.wearer_torque_std_n_m = 0.5);
-        let scaled = PlantParameters {
-            wearer_torque_scale: [0.0, 1.0, 2.0, 0.25],
-            ..one.clone()
-        };
-        let (mut a, mut b) = (Disturbances::new(&one), Disturbances::new(&scaled));
-        for k in 0..500 {
-            let t = k as f64 * 0.01;
-            let ta = a.step(&one, [5.0; AXES], t, 0.01).interaction_torque_n_m;
-            let tb = b.step(&scaled, [5.0; AXES], t, 0.01).interaction_torque_n_m;
-            for i in 0..AXES {
-                let want = ta[i] * scaled.wearer_torque_scale[i];
-                assert!(
-                    (tb[i] - want).abs() <= 1e-12 * ta[i].abs().max(1e-3),
-                    "step {k} axis {}: {} vs {want}",
-                    i + 1,
-                    tb[i]
-                );
-            }
-            assert_ne!(ta[0], 0.0);
-        }
-    }
-
-    #[test]
-    fn hysteresis_loop_has_the_width_of_the_parameter() {
-        let width = 0.3;
-        let p = with(|p| p.valve_hysteresis_v = width);
-        let mut d = Disturbances::new(&p);
-        // Ramp 5 → 8 → 2 → 8 V in 1 mV steps; record the input at which the output first passes 5.5 V
-        // going down and going up: they differ by the loop width.
-        let ramp: Vec<f64> = (0..=3000)
-            .map(|k| 5.0 + k as f64 * 1e-3)
-            .chain((0..=6000).map(|k| 8.0 - k as f64 * 1e-3))
-            .chain((0..=6000).map(|k| 2.0 + k as f64 * 1e-3))
-            .collect();
-        let mut down = None;
-        let mut up = None;
-        let mut last = f64::NAN;
-        for (k, &u) in ramp.iter().enumerate() {
-            let y = d.step(&p, [u; AXES], 0.0, 0.01).valve_u[0];
-            if k > 3000 && k <= 9001 && down.is_none() && y <= 5.5 && last > 5.5 {
-                down = Some(u);
-            }
-            if k > 9001 && up.is_none() && y >= 5.5 && last < 5.5 {
-                up = Some(u);
-            }
-            last = y;
-        }
-        let (down, up) = (down.unwrap(), up.unwrap());
-        assert!(
-            ((up - down) - width).abs() < 2.5e-3,
-            "loop width {} (up {up}, down {down})",
-            up - down
-        );
-    }
-
-    #[test]
-    fn supply_ripple_has_the_amplitude_of_the_parameter() {
-        let p = with(|p| {
-            p.supply_ripple_amplitude_pa = 2.0e4;
-            p.supply_ripple_frequency_hz = 3.0;
-        });
-        let mut d = Disturbances::new(&p);
-        let offsets: Vec<f64> = (0..10_000)
-            .map(|k| {
-                d.step(&p, [5.0; AXES], k as f64 * 1e-3, 1e-3)
-                    .supply_offset_pa
-            })
-            .collect();
-        let max = offsets.iter().cloned().fold(f64::MIN, f64::max);
-        let min = offsets.iter().cloned().fold(f64::MAX, f64::min);
-        assert!(
-            (max - 2.0e4).abs() < 5.0 && (min + 2.0e4).abs() < 5.0,
-            "{min}..{max}"
-        );
-    }
-
-    #[test]
-    fn droop_follows_the_previous_flow() {
-        let p = with(|p| p.supply_droop_resistance_pa_s_kg = 2.0e7);
-        let mut d = Disturbances::new(&p);
-        assert_eq!(d.step(&p, [5.0; AXES], 0.0, 0.01).supply_offset_pa, 0.0);
-        d.record_supply_flow(2.5e-3);
-        let offset = d.step(&p, [5.0; AXES], 0.01, 0.01).supply_offset_pa;
-        assert!((offset + 5.0e4).abs() < 1e-6, "{offset}");
-        // A full-open filling path from 6 bar into atmosphere draws grams per second.
-        let gas = crate::pneumatics::GasConstants {
-            gas_constant: p.gas_constant_j_kg_k,
-            temperature_k: p.gas_temperature_k,
-            alpha_in: p.polytropic_in,
-            alpha_out: p.polytropic_out,
-            alpha: p.polytropic_volume,
-            reference_density: p.reference_density_kg_m3,
-            reference_temperature_k: p.reference_temperature_k,
-            critical_ratio: p.valve_critical_ratio,
-            laminar_ratio: p.valve_laminar_ratio,
-        };
-        let atm = [p.atmospheric_pressure_pa; AXES];
-        let open = supply_mass_flow(
-            &p,
-            &gas,
-            p.supply_pressure_absolute_pa(),
-            &[1.0, 0.0, 0.0, 0.0],
-            &atm,
-            &atm,
-        );
-        assert!(open > 1e-3 && open < 1e-2, "{open} kg/s");
-    }
-
-    fn trace(p: &PlantParameters) -> Vec<u64> {
-        let mut d = Disturbances::new(p);
-        let mut out: Vec<u64> = d.initial_angles_rad(p).map(f64::to_bits).to_vec();
-        for k in 0..200 {
-            let held = d.step(p, [5.0; AXES], k as f64 * 0.01, 0.01);
-            out.extend(held.interaction_torque_n_m.map(f64::to_bits));
-            out.push(held.supply_offset_pa.to_bits());
-            let (t, c) = d.drift();
-            out.push(t.to_bits());
-            out.extend(c.map(f64::to_bits));
-        }
-        out
-    }
-
-    fn everything_on(seed: u64) -> PlantParameters {
-        with(|p| {
-            p.disturbance_seed = seed;
-            p.supply_ripple_amplitude_pa = 1.0e4;
-            p.drift_temperature_std_k = 2.0;
-            p.drift_contraction_std = 0.002;
-            p.wearer_torque_std_n_m = 0.5;
-            p.reset_angle_error_std_rad = 0.01;
-        })
-    }
-
-    #[test]
-    fn seeded_is_repeatable_and_another_seed_differs() {
-        assert_eq!(trace(&everything_on(7)), trace(&everything_on(7)));
-        let (a, b) = (trace(&everything_on(7)), trace(&everything_on(8)));
-        // Every part differs: reset offsets, torques, ripple, drift.
-        assert_ne!(a[..AXES], b[..AXES]);
-        assert_ne!(a, b);
-    }
-
-    #[test]
-    fn wearer_torque_and_drift_have_their_stationary_spread() {
-        let p = with(|p| {
-            p.wearer_torque_std_n_m = 2.0;
-            p.wearer_bandwidth_hz = 1.0;
-            p.drift_temperature_std_k = 3.0;
-            p.drift_time_constant_s = 1.0;
-        });
-        let mut d = Disturbances::new(&p);
-        let (mut torque, mut temperature) = (0.0, 0.0);
-        let n = 200_000;
-        for k in 0..n {
-            let held = d.step(&p, [5.0; AXES], k as f64 * 0.01, 0.01);
-            torque += held.interaction_torque_n_m[2].powi(2);
-            temperature += d.drift().0.powi(2);
-        }
-        let torque_std = (torque / n as f64).sqrt();
-        let temperature_std = (temperature / n as f64).sqrt();
-        assert!((torque_std - 2.0).abs() < 0.1, "{torque_std}");
-        assert!((temperature_std - 3.0).abs() < 0.3, "{temperature_std}");
-    }
-
-    #[test]
-    fn reset_error_stays_inside_the_joint_limits() {
-        let p = with(|p| {
-            p.reset_angle_error_std_rad = 0.05;
-            p.initial_angles_rad[3] = p.angle_min_rad[3];
-        });
-        for seed in 0..50 {
-            let p = PlantParameters {
-                disturbance_seed: seed,
-                ..p.clone()
-            };
-            let q = Disturbances::new(&p).initial_angles_rad(&p);
-            for (i, angle) in q.iter().enumerate().take(AXES) {
-                assert!(*angle >= p.angle_min_rad[i] && *angle <= p.angle_max_rad[i]);
-            }
-        }
-    }
-
-    // The disturbances in the plant.
-    use crate::Plant;
-
-    fn run(p: &PlantParameters, u: impl Fn(usize) -> [f64; AXES], steps: usize) -> Vec<u64> {
-        let mut plant = Plant::new(p.clone()).unwrap();
-        let mut bits = Vec::new();
-        for k in 0..steps {
-            plant.advance(u(k), 0.01).unwrap();
-            let out = plant.outputs();
-            bits.extend(out.joint_angle_rad.map(f64::to_bits));
-            bits.extend(out.pressure_a_pa.map(f64::to_bits));
-            bits.extend(out.pressure_b_pa.map(f64::to_bits));
-        }
-        bits
-    }
-
-    fn step_input(hold: [f64; AXES]) -> impl Fn(usize) -> [f64; AXES] {
-        move |k| {
-            let mut u = hold;
-            if k >= 5 {
-                u[2] += 1.0;
-                u[3] -= 0.8;
-            }
-            u
-        }
-    }
-
-    #[test]
-    fn all_off_the_seed_and_the_shapes_change_no_bit() {
-        let p = PlantParameters::default();
-        let hold = Plant::new(p.clone()).unwrap().holding_valve_inputs();
-        let moved = with(|q| {
-            q.disturbance_seed = 99;
-            q.supply_ripple_frequency_hz = 17.0;
-            q.drift_time_constant_s = 5.0;
-            q.wearer_bandwidth_hz = 3.0;
-        });
-        assert_eq!(
-            Plant::new(moved.clone()).unwrap().holding_valve_inputs(),
-            hold
-        );
-        assert_eq!(
-            run(&p, step_input(hold), 30),
-            run(&moved, step_input(hold), 30)
-        );
-    }
-
-    #[test]
-    fn valve_flow_scale_fills_its_muscle_faster_and_keeps_the_arm_at_rest() {
-        let p = PlantParameters::default();
-        let scaled = with(|q| q.valve_flow_scale = [1.0, 0.2, 3.0, 1.0]);
-        // At the holding command the arm rests with any scale: the static chamber pressure of a path
-        // pair depends only on the ratio of its conductances.
-        let mut plant = Plant::new(scaled.clone()).unwrap();
-        let hold = plant.holding_valve_inputs();
-        let start = plant.outputs().joint_angle_rad;
-        for _ in 0..50 {
-            plant.advance(hold, 0.01).unwrap();
-        }
-        for (i, (q, q0)) in plant
-            .outputs()
-            .joint_angle_rad
-            .iter()
-            .zip(start)
-            .enumerate()
-        {
-            assert!((q - q0).abs() < 1e-4, "axis {}: {q0} -> {q}", i + 1);
-        }
-        // One valve opened for 2 ms: the pressure rise of its muscle follows its scale.
-        let rise = |params: &PlantParameters, axis: usize| {
-            let mut plant = Plant::new(params.clone()).unwrap();
-            let mut u = plant.holding_valve_inputs();
-            let before = plant.outputs().pressure_a_pa[axis];
-            u[axis] = 8.0;
-            plant.advance(u, 0.002).unwrap();
-            plant.outputs().pressure_a_pa[axis] - before
-        };
-        for (axis, scale) in [(1, 0.2), (2, 3.0)] {
-            let ratio = rise(&scaled, axis) / rise(&p, axis);
-            assert!(
-                (ratio / scale - 1.0).abs() < 0.15,
-                "axis {}: pressure rise ratio {ratio}, scale {scale}",
-                axis + 1
-            );
-        }
-    }
-
-    #[test]
-    fn dead_band_holds_the_spool_in_the_plant() {
-        // Without leakage the holding command is the centre and a centred spool seals the chambers.
-        let sealed = with(|p| p.valve_leakage_conductance = 0.0);
-        let banded = PlantParameters {
-            valve_dead_band_v: 0.5,
-            ..sealed.clone()
-        };
-        let hold = Plant::new(banded.clone()).unwrap().holding_valve_inputs();
-        assert_eq!(hold, [5.0; AXES]);
-        let inside = |_: usize| [5.45, 4.55, 5.3, 4.7];
-        let centred = |_: usize| [5.0; AXES];
-        assert_eq!(run(&banded, inside, 20), run(&banded, centred, 20));
-        assert_ne!(run(&sealed, inside, 20), run(&sealed, centred, 20));
-    }
-
-    #[test]
-    fn every_disturbance_acts_and_a_saved_plant_continues_bit_for_bit() {
-        let p = PlantParameters::default();
-        let hold = Plant::new(p.clone()).unwrap().holding_valve_inputs();
-        let quiet = run(&p, step_input(hold), 20);
-        let on: [fn(&mut PlantParameters); 6] = [
-            |p| p.valve_hysteresis_v = 0.3,
-            |p| p.supply_ripple_amplitude_pa = 3.0e4,
-            |p| p.supply_droop_resistance_pa_s_kg = 2.0e7,
-            |p| p.drift_contraction_std = 0.003,
-            |p| p.wearer_torque_std_n_m = 1.0,
-            |p| p.reset_angle_error_std_rad = 0.01,
-        ];
-        for (k, switch) in on.iter().enumerate() {
-            let disturbed = with(switch);
-            let hold = Plant::new(disturbed.clone())
-                .unwrap()
-                .holding_valve_inputs();
-            assert_ne!(
-                run(&disturbed, step_input(hold), 20),
-                quiet,
-                "disturbance {k}"
-            );
-        }
-        let all = with(|p| on.iter().for_each(|switch| switch(p)));
-        let mut plant = Plant::new(all).unwrap();
-        let hold = plant.holding_valve_inputs();
-        for k in 0..10 {
-            plant.advance(step_input(hold)(k), 0.01).unwrap();
-        }
-        let saved = serde_json::to_string(&plant).unwrap();
-        let mut restored: Plant = serde_json::from_str(&saved).unwrap();
-        for k in 10..30 {
-            plant.advance(step_input(hold)(k), 0.01).unwrap();
-            restored.advance(step_input(hold)(k), 0.01).unwrap();
-            assert_eq!(
-                format!("{:?}", plant.outputs()),
-                format!("{:?}", restored.outputs()),
-                "step {k}"
-            );
-        }
-        assert_ne!(plant.disturbances().interaction_torque_n_m(), [0.0; AXES]);
-    }
-
-    #[test]
-    fn the_reset_error_moves_the_start_and_the_arm_rests_there() {
-        let p = with(|p| p.reset_angle_error_std_rad = 0.01);
-        let mut plant = Plant::new(p.clone()).unwrap();
-        let start = plant.outputs().joint_angle_rad;
-        assert_ne!(start, p.initial_angles_rad);
-        let hold = plant.holding_valve_inputs();
-        for _ in 0..50 {
-            plant.advance(hold, 0.01).unwrap();
-        }
-        let moved = plant.outputs().joint_angle_rad;
-        for i in 0..AXES {
-            assert!(
-                (moved[i] - start[i]).abs() < 1e-4,
-                "axis {}: {} -> {}",
-                i + 1,
-                start[i],
-                moved[i]
-            );
-        }
-    }
-}
+mod tests;

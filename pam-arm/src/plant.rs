@@ -542,16 +542,20 @@ impl Plant {
         }
         // The disturbances held over this call (README "Disturbances"); all off: the inputs unchanged.
         let mut disturbances = self.disturbances;
-        let held = disturbances.step(&self.params, valve_u, self.time, dt);
-        let drifted = disturbances.drifted_parameters(&self.params);
-        let reusable = drifted.is_none();
-        let model = match (drifted, self.model) {
-            (Some(drifted), _) => Model::new(&drifted),
-            (None, Some(m)) => m,
-            (None, None) => *self.model.insert(Model::new(&self.params)),
+        let (held, varying) = disturbances.step_varying(&self.params, valve_u, self.time, dt);
+        // With the drift on, the constants are those of the undrifted parameters and the drift is an
+        // offset of the right-hand side (`Model::with_offsets`), as the ripple and the wearer's torque.
+        let drifting = disturbances.drifted_parameters(&self.params).is_some();
+        let reusable = varying.is_none();
+        let model = match self.model {
+            Some(m) if !drifting => m,
+            _ if drifting => Model::new(&self.params),
+            _ => *self.model.insert(Model::new(&self.params)),
         };
         let mut m = model;
+        let base = m.drift_base();
         m.supply_pa += held.supply_offset_pa;
+        let varying = varying.as_ref().map(|v| (v, base));
         let external: [f64; AXES] =
             std::array::from_fn(|i| self.external_torque_n_m[i] + held.interaction_torque_n_m[i]);
         let spool = SpoolLag {
@@ -587,6 +591,7 @@ impl Plant {
                     &HeldInputs {
                         spool,
                         external_n_m: external,
+                        varying,
                     },
                     dt,
                 );
@@ -613,6 +618,7 @@ impl Plant {
                     &HeldInputs {
                         spool,
                         external_n_m: external,
+                        varying,
                     },
                     dt,
                 )
@@ -630,7 +636,12 @@ impl Plant {
                         max: 1.0e9 * self.substep_limit_s,
                     });
                 }
-                let (y, spool_end) = advance_fixed_rk4(&m, &y, &spool, &external, dt, steps as u64);
+                let inputs = HeldInputs {
+                    spool,
+                    external_n_m: external,
+                    varying,
+                };
+                let (y, spool_end) = advance_fixed_rk4(&m, &y, &inputs, dt, steps as u64);
                 (y, spool_end, self.step_control, None)
             }
         };
@@ -652,7 +663,8 @@ impl Plant {
             ));
         }
         self.disturbances = disturbances;
-        self.model = Some(model);
+        // Drifting: the constants at the new drift are rebuilt when asked for (`model()`).
+        self.model = (!drifting).then_some(model);
         self.state = s;
         self.step_control = control;
         self.stiff = stiff;

@@ -15,8 +15,9 @@
 //!
 //! Both are deterministic: a fixed sequence of floating-point operations, no threads, no clock.
 
-use super::model::{Model, N, Vector};
+use super::model::{DriftBase, Model, N, Vector};
 use super::rosenbrock::{self, Factors, Transformed};
+use crate::disturbances::Varying;
 use crate::{AXES, PlantError};
 use serde::{Deserialize, Serialize};
 
@@ -245,17 +246,47 @@ pub(super) struct SpoolLag {
     pub time_constant_s: f64,
 }
 
-/// What is held over one `advance`: the valves' set points (as the spool lag) and the external torque.
+/// What acts over one `advance`: the valves' set points (as the spool lag), the external torque held,
+/// and the disturbances that vary within the call (ripple, drift, wearer's torque; None: all held).
 #[derive(Clone, Copy, Debug)]
-pub(super) struct HeldInputs {
+pub(super) struct HeldInputs<'a> {
     pub spool: SpoolLag,
     pub external_n_m: [f64; AXES],
+    pub varying: Option<(&'a Varying, DriftBase)>,
 }
 
-impl HeldInputs {
-    /// ẏ at time t of the call (the spool where its lag has brought it by then).
-    fn rate(&self, model: &Model, t: f64, y: &Vector) -> Vector {
-        model.derivative(y, &self.spool.at(t), &self.external_n_m)
+impl HeldInputs<'_> {
+    /// ẏ at time t of the call (the spool where its lag has brought it by then, the varying
+    /// disturbances where their paths are then).
+    pub(super) fn rate(&self, model: &Model, t: f64, y: &Vector) -> Vector {
+        self.rate_with_spool(model, t, y, &self.spool.at(t))
+    }
+
+    fn rate_with_spool(&self, model: &Model, t: f64, y: &Vector, spool: &[f64; AXES]) -> Vector {
+        match &self.varying {
+            None => model.derivative(y, spool, &self.external_n_m),
+            Some((varying, base)) => {
+                let offsets = varying.at(t);
+                let external: [f64; AXES] =
+                    std::array::from_fn(|i| self.external_n_m[i] + offsets.torque_n_m[i]);
+                model
+                    .with_offsets(&offsets, base)
+                    .derivative(y, spool, &external)
+            }
+        }
+    }
+
+    /// The ends of the integration segments of a call of `dt`, ascending, `dt` last: the spools' centre
+    /// crossings and the knots of the varying disturbances, where the right-hand side has a kink in time.
+    fn segment_ends(&self, dt: f64) -> Vec<f64> {
+        let (crossings, count) = self.spool.centre_crossings(dt);
+        let mut ends: Vec<f64> = crossings[..count].to_vec();
+        if let Some((varying, _)) = &self.varying {
+            ends.extend(varying.knots_within(dt));
+            ends.sort_by(f64::total_cmp);
+        }
+        ends.push(dt);
+        ends
     }
 }
 
@@ -336,9 +367,8 @@ pub(super) fn advance_adaptive(
         None => f(0.0, &y),
     };
     let mut rejected = false;
-    let (crossings, count) = inputs.spool.centre_crossings(dt);
     let mut steps = 0_u32;
-    for end in crossings[..count].iter().copied().chain([dt]) {
+    for end in inputs.segment_ends(dt) {
         loop {
             steps += 1;
             if steps > MAX_STEPS_PER_ADVANCE {
@@ -528,7 +558,6 @@ pub(super) fn advance_stiff(
     // Whether the Jacobian was taken at the current (t, y).
     let mut fresh = false;
     let mut rejected = false;
-    let (crossings, count) = inputs.spool.centre_crossings(dt);
     let mut steps = 0_u32;
     let fail = |memory: &mut Option<StiffMemory>, replaced: Option<Option<StiffMemory>>, h| {
         if let Some(original) = replaced {
@@ -539,7 +568,7 @@ pub(super) fn advance_stiff(
         }
         Err(h)
     };
-    let mut segments = crossings[..count].iter().copied().chain([dt]).peekable();
+    let mut segments = inputs.segment_ends(dt).into_iter().peekable();
     while let Some(end) = segments.next() {
         loop {
             steps += 1;
@@ -639,15 +668,15 @@ type Extended = [f64; N + AXES];
 pub(super) fn advance_fixed_rk4(
     model: &Model,
     y0: &Vector,
-    spool: &SpoolLag,
-    external: &[f64; AXES],
+    inputs: &HeldInputs,
     dt: f64,
     substeps: u64,
 ) -> (Vector, [f64; AXES]) {
-    let f = |z: &Extended| -> Extended {
+    let spool = &inputs.spool;
+    let f = |t: f64, z: &Extended| -> Extended {
         let y: Vector = std::array::from_fn(|n| z[n]);
         let x: [f64; AXES] = std::array::from_fn(|i| z[N + i]);
-        let rate = model.derivative(&y, &x, external);
+        let rate = inputs.rate_with_spool(model, t, &y, &x);
         std::array::from_fn(|n| {
             if n < N {
                 rate[n]
@@ -662,11 +691,12 @@ pub(super) fn advance_fixed_rk4(
     };
     let h = dt / substeps as f64;
     let mut z: Extended = std::array::from_fn(|n| if n < N { y0[n] } else { spool.start[n - N] });
-    for _ in 0..substeps {
-        let k1 = f(&z);
-        let k2 = f(&plus(&z, &k1, 0.5 * h));
-        let k3 = f(&plus(&z, &k2, 0.5 * h));
-        let k4 = f(&plus(&z, &k3, h));
+    for step in 0..substeps {
+        let t = step as f64 * h;
+        let k1 = f(t, &z);
+        let k2 = f(t + 0.5 * h, &plus(&z, &k1, 0.5 * h));
+        let k3 = f(t + 0.5 * h, &plus(&z, &k2, 0.5 * h));
+        let k4 = f(t + h, &plus(&z, &k3, h));
         z = plus(
             &plus(&plus(&plus(&z, &k1, h / 6.0), &k2, h / 3.0), &k3, h / 3.0),
             &k4,

@@ -6,6 +6,7 @@
 //! where a function there would recompute a constant (the muscle's κ_max is a square root, the ISO 6358
 //! coefficient ρ₀√(T₀/T) another), the constant is cached here and the tests pin both forms together.
 
+use crate::disturbances::Offsets;
 use crate::dynamics::{ArmMasses, mass_matrix_and_bias};
 use crate::hysteresis::{bouc_wen_rate, hysteresis_factor};
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
@@ -65,6 +66,13 @@ pub(super) struct AxisForces {
     pub b: Muscle,
     /// r(F_a − F_b) (axis 1: r(F_a − F_spring)), N·m.
     pub torque: f64,
+}
+
+/// The undisturbed values the varying disturbances are added to.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct DriftBase {
+    pub temperature_k: f64,
+    pub contraction: [f64; AXES],
 }
 
 /// Everything the equations need, derived once from the parameters.
@@ -164,6 +172,38 @@ impl Model {
             },
             hysteresis: p.hysteresis,
             hysteresis_half_width: p.hysteresis_half_width,
+        }
+    }
+
+    /// This model with the varying disturbances of one instant (`disturbances::Varying`): the drift of
+    /// the gas temperature (R T and ρ₀√(T₀/T) of Eq. 31 and ISO 6358) and of the
+    /// rest contractions (Eq. 27's pretension), kept inside the table's ranges as
+    /// `Disturbances::drifted_parameters` keeps them, from the undrifted values `base`.
+    pub fn with_offsets(&self, offsets: &Offsets, base: &DriftBase) -> Model {
+        let mut m = *self;
+        if let Some((temperature, contraction)) = offsets.drift {
+            let t = (base.temperature_k + temperature).clamp(250.0, 350.0);
+            m.gas.temperature_k = t;
+            m.gas_rt = m.gas.gas_constant * t;
+            m.flow_coefficient =
+                m.gas.reference_density * (m.gas.reference_temperature_k / t).sqrt();
+            for (axis, (rest, offset)) in m
+                .axes
+                .iter_mut()
+                .zip(base.contraction.iter().zip(contraction))
+            {
+                axis.mid_contraction = (rest + offset).clamp(0.0, 0.25);
+            }
+        }
+        m
+    }
+
+    /// What [`with_offsets`](Self::with_offsets) offsets: this model's gas temperature and rest
+    /// contractions.
+    pub fn drift_base(&self) -> DriftBase {
+        DriftBase {
+            temperature_k: self.gas.temperature_k,
+            contraction: self.axes.map(|a| a.mid_contraction),
         }
     }
 
