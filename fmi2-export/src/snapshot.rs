@@ -15,7 +15,8 @@ const MAGIC: &[u8; 8] = b"PAMFMUST";
 /// with the interface, not with a model's internal state); bump when either changes. 2: the plant's
 /// state carries the Rosenbrock-W Jacobian kept while a joint rests in an end stop. 3: Model Exchange
 /// (the states EventMode and ContinuousTimeMode; the plant's sampled disturbances and the models'
-/// count of sample instants).
+/// count of sample instants). 4: the plant's drift and wearer's torque are knot processes (pam-arm
+/// `disturbances::smooth`: their windows and generators replace the per-call values).
 pub(crate) const FORMAT_VERSION: u32 = 4;
 const CHECKSUM_LEN: usize = 16;
 

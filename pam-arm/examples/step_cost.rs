@@ -1,8 +1,9 @@
 //! CPU time per 10 ms communication step of the plant (issue 12, item 1), measured as this thread's time
 //! on the CPU (`CLOCK_THREAD_CPUTIME_ID`, so a loaded machine does not inflate it as it does a wall clock),
-//! at rest and over the demo's first closed-loop trial; `--accuracy` adds the angle error against the
-//! reference RK4 at h/100 on the valve step, the end-stop contact, resting in an end stop and the trial
-//! (~1 min).
+//! at rest, over the demo's first closed-loop trial, with the valves centred and under the calibration's
+//! 90 s excitation (issue 19); where the excited arm's steps go; `--accuracy` adds the angle error
+//! against the reference RK4 at h/100 on the valve step, the end-stop contact, resting in an end stop,
+//! the trial and the excitation (~2 min).
 //!
 //! `cargo run --release -p pam-arm --example step_cost [-- --accuracy]`
 use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
@@ -29,6 +30,17 @@ fn cost(start: &Plant, inputs: &[[f64; AXES]], repeats: usize) -> (f64, f64) {
     )
 }
 
+/// The same plant integrated by the reference RK4 at its stability bound.
+fn with_rk4(start: &Plant) -> Plant {
+    let mut p = start.clone();
+    p.set_solver_settings(SolverSettings {
+        integrator: Integrator::FixedRk4,
+        ..SolverSettings::default()
+    })
+    .unwrap();
+    p
+}
+
 fn angles(plant: &mut Plant, inputs: &[[f64; AXES]]) -> Vec<[f64; AXES]> {
     inputs
         .iter()
@@ -53,6 +65,98 @@ fn max_error(start: &Plant, params: &PlantParameters, inputs: &[[f64; AXES]]) ->
     (error, evaluations as f64 / inputs.len() as f64)
 }
 
+/// The valve voltages of `examples/calibrate/make-synthetic-log` (its shape, our own draws): per axis a
+/// chirp of ±0.8 V from 0.2 to 3 Hz over the first half, then random steps of ±0.3-1 V held 0.4-1.5 s,
+/// axis 1 biased by −0.5 V (it rises into its upper stop within 10 s and rests there), 10 ms samples.
+fn excitation(duration_s: f64, seed: u64) -> Vec<[f64; AXES]> {
+    let mut rng = pam_arm::sensors::SplitMix64::new(seed);
+    let mut uniform = |lo: f64, hi: f64| lo + (hi - lo) * rng.next_open01();
+    let half = duration_s / 2.0;
+    let steps: Vec<Vec<(f64, f64, f64)>> = (0..AXES)
+        .map(|_| {
+            let (mut sequence, mut t) = (Vec::new(), half);
+            while t < duration_s {
+                let hold = uniform(0.4, 1.5);
+                let sign = if uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+                sequence.push((t, t + hold, sign * uniform(0.3, 1.0)));
+                t += hold;
+            }
+            sequence
+        })
+        .collect();
+    let bias = [-0.5, 0.0, 0.0, 0.0];
+    (0..=(duration_s / STEP_S).round() as usize)
+        .map(|k| {
+            let t = k as f64 * STEP_S;
+            std::array::from_fn(|axis| {
+                let u = if t < half {
+                    let (f0, f1) = (0.2, 3.0);
+                    let phase = std::f64::consts::TAU * (f0 * t + (f1 - f0) * t * t / (2.0 * half))
+                        + 1.3 * axis as f64;
+                    5.0 + bias[axis] + 0.8 * phase.sin()
+                } else {
+                    let step = steps[axis]
+                        .iter()
+                        .find(|(from, to, _)| *from <= t && t < *to);
+                    5.0 + bias[axis] + step.map_or(0.0, |s| s.2)
+                };
+                u.clamp(0.0, 10.0)
+            })
+        })
+        .collect()
+}
+
+/// Where the excited arm's evaluations go: each call classed by what the joints do over it (beyond an
+/// end stop at its start and end: resting; entering or leaving: a strike), the valve inputs (a step of
+/// more than 0.1 V, a spool command crossing the centre) and the integrator the call took.
+fn excited_causes(start: &Plant, inputs: &[[f64; AXES]]) {
+    let p = start.parameters();
+    let beyond =
+        |q: [f64; AXES]| (0..AXES).any(|i| q[i] > p.angle_max_rad[i] || q[i] < p.angle_min_rad[i]);
+    let causes = [
+        "a joint resting beyond its stop (Rosenbrock-W)",
+        "a joint resting beyond its stop (DP5)",
+        "a joint striking or leaving a stop",
+        "free, a valve step > 0.1 V",
+        "free, a valve command crossing 5 V",
+        "free, valves moving smoothly or held",
+    ];
+    let mut tally = [(0_u64, 0_u64, 0_u64); 6];
+    let mut plant = start.clone();
+    let mut previous = inputs[0];
+    for u in inputs {
+        let (q0, before) = (plant.outputs().joint_angle_rad, plant.integrator_stats());
+        plant.advance(*u, STEP_S).unwrap();
+        let (q1, after) = (plant.outputs().joint_angle_rad, plant.integrator_stats());
+        let class = match (beyond(q0), beyond(q1)) {
+            (true, true) if after.stiff_calls > before.stiff_calls => 0,
+            (true, true) => 1,
+            (false, false) if (0..AXES).any(|i| (u[i] - previous[i]).abs() > 0.1) => 3,
+            (false, false) if (0..AXES).any(|i| (u[i] - 5.0) * (previous[i] - 5.0) < 0.0) => 4,
+            (false, false) => 5,
+            _ => 2,
+        };
+        let entry = &mut tally[class];
+        entry.0 += 1;
+        entry.1 += after.evaluations - before.evaluations;
+        entry.2 += after.rejected - before.rejected;
+        previous = *u;
+    }
+    let total = plant.integrator_stats().evaluations as f64;
+    println!(
+        "\n| excited arm, calls where | calls | RHS evaluations per call | rejected steps per call | share of the evaluations |\n|---|---|---|---|---|"
+    );
+    for (cause, (calls, evaluations, rejected)) in causes.iter().zip(tally) {
+        let per = |x: u64| x as f64 / calls.max(1) as f64;
+        println!(
+            "| {cause} | {calls} | {:.1} | {:.2} | {:.0} % |",
+            per(evaluations),
+            per(rejected),
+            100.0 * evaluations as f64 / total
+        );
+    }
+}
+
 fn main() {
     let accuracy = std::env::args().any(|a| a == "--accuracy");
     let mut controller = ArmController::new(ControllerConfig::default()).unwrap();
@@ -72,32 +176,32 @@ fn main() {
         })
         .collect();
     let rest = vec![start.holding_valve_inputs(); 3000];
+    let excited_start = Plant::new(PlantParameters::default()).unwrap();
+    let excited = excitation(90.0, 11);
     // `pamsim run dist/pam_arm_plant.fmu`: the valves at their 5 V start values for 600 s.
     let centred = vec![[5.0; AXES]; 60_000];
-    let rk4 = {
-        let mut p = start.clone();
-        p.set_solver_settings(SolverSettings {
-            integrator: Integrator::FixedRk4,
-            ..SolverSettings::default()
-        })
-        .unwrap();
-        p
-    };
     println!("| case | integrator | CPU µs per 10 ms step | RHS evaluations per step |");
     println!("|---|---|---|---|");
     for (case, inputs, repeats) in [
         ("at rest (holding inputs)", &rest, 10),
         ("demo closed loop, trial 1 (replayed)", &trial, 10),
         ("valves centred (5 V), 600 s", &centred, 1),
+        ("excited: the calibration's 90 s excitation", &excited, 3),
     ] {
-        let (us, evaluations) = cost(&start, inputs, repeats);
+        let from = if inputs.len() == excited.len() {
+            &excited_start
+        } else {
+            &start
+        };
+        let (us, evaluations) = cost(from, inputs, repeats);
         println!(
             "| {case} | adaptive (DP5, ROS34PW2 resting in a stop) | {us:.2} | {evaluations:.2} |"
         );
         let rk4_inputs = &inputs[..inputs.len().min(3000)];
-        let (us, _) = cost(&rk4, rk4_inputs, 1);
+        let (us, _) = cost(&with_rk4(from), rk4_inputs, 1);
         println!("| {case} | reference RK4 (h = 0.49 ms) | {us:.1} | 84 |");
     }
+    excited_causes(&excited_start, &excited);
     paper_arm_cost();
     if accuracy {
         println!(
@@ -136,6 +240,10 @@ fn main() {
         let (error, evaluations) = max_error(&start, &demo, &trial);
         println!(
             "| demo's first trial, 30 s closed loop (inputs replayed) | {error:.2e} | {evaluations:.1} |"
+        );
+        let (error, evaluations) = max_error(&excited_start, &PlantParameters::default(), &excited);
+        println!(
+            "| the calibration's 90 s excitation (chirps, then steps; axis 1 in its upper stop from 10 s) | {error:.2e} | {evaluations:.1} |"
         );
     }
 }

@@ -17,9 +17,7 @@ use crate::pneumatics::{
 use crate::sensors::{SplitMix64, encoder_reading};
 use crate::{AXES, ParameterError, PlantError, PlantParameters};
 pub use exchange::{CONTINUOUS_STATES, EVENT_INDICATORS, SAMPLE_PERIOD_S, STATE_NAMES};
-use integrator::{
-    HeldInputs, STIFF_MIN_STEP_S, SpoolLag, advance_adaptive, advance_fixed_rk4, advance_stiff,
-};
+use integrator::{HeldInputs, SpoolLag, advance_adaptive, advance_fixed_rk4, advance_stiff};
 pub use integrator::{Integrator, IntegratorStats, SolverSettings, StepControl, StiffMemory};
 use model::{
     ANGLE, AxisForces, HYSTERESIS_A, HYSTERESIS_B, Model, PRESSURE_A, PRESSURE_B, VELOCITY, Vector,
@@ -34,7 +32,7 @@ pub const RK4_STABLE_RADIUS: f64 = 2.5;
 
 /// Width of the progressive engagement of the end-stop damping, rad (0.1°): the damping grows linearly with
 /// the penetration over this width, so the stop torque is continuous at contact.
-const END_STOP_DAMPING_RAMP_RAD: f64 = 0.1 * std::f64::consts::PI / 180.0;
+pub(crate) const END_STOP_DAMPING_RAMP_RAD: f64 = 0.1 * std::f64::consts::PI / 180.0;
 
 /// The continuous state of the arm (the integrator's vector).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -574,12 +572,11 @@ impl Plant {
             .map(|(rate, _)| rate);
         let mut stiff = None;
         let (y, spool_end, control, end_rate) = match self.solver.integrator {
-            Integrator::Adaptive
-                if m.in_contact(&y) && self.step_control.next_step_s >= STIFF_MIN_STEP_S =>
-            {
+            Integrator::Adaptive if m.in_contact(&y) && self.step_control.wants_stiff() => {
                 // A joint rests in an end stop at the start of the call and the steps are long (not a
                 // strike): linearly implicit steps with the kept Jacobian (README "Integrator").
                 let mut control = self.step_control;
+                self.stats.stiff_calls += 1;
                 // Taken, not cloned (a Jacobian and its LU, 9 kB); put back as it was on an error.
                 stiff = self.stiff.take();
                 let result = advance_stiff(
@@ -605,10 +602,12 @@ impl Plant {
                         });
                     }
                 };
+                control.after_stiff();
                 (y, spool.at(dt), control, None)
             }
             Integrator::Adaptive => {
                 let mut control = self.step_control;
+                control.after_explicit(m.in_contact(&y));
                 let (y, rate) = advance_adaptive(
                     &m,
                     &self.solver,

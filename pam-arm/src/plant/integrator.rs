@@ -158,6 +158,12 @@ pub struct StepControl {
     pub next_step_s: f64,
     /// The error norm of the last accepted step (Hairer's `facold`, ≥ 10⁻⁴).
     pub previous_error: f64,
+    /// Calls of DP5 to take in contact before the Rosenbrock-W steps are tried again (they stepped
+    /// short the last time: the rest of the arm moving, not the stop's mode, set the step).
+    pub stiff_wait_calls: u32,
+    /// The wait after the next short-stepping Rosenbrock-W call (doubles each time, up to
+    /// [`STIFF_MAX_WAIT_CALLS`]; 0 again once a call starts out of contact).
+    pub stiff_backoff_calls: u32,
 }
 
 impl Default for StepControl {
@@ -165,6 +171,40 @@ impl Default for StepControl {
         Self {
             next_step_s: 0.0,
             previous_error: 1e-4,
+            stiff_wait_calls: 0,
+            stiff_backoff_calls: 0,
+        }
+    }
+}
+
+impl StepControl {
+    /// Whether a call that starts in contact takes the Rosenbrock-W steps: the proposed step is long (the
+    /// joint rests, it does not strike) and they have not stepped short lately.
+    pub(super) fn wants_stiff(&self) -> bool {
+        self.next_step_s >= STIFF_MIN_STEP_S && self.stiff_wait_calls == 0
+    }
+
+    /// After a Rosenbrock-W call: if it ends proposing less than [`STIFF_KEEP_STEP_S`] it was held by
+    /// accuracy, where DP5's order 5 is cheaper (issue 19: the excited arm with axis 1 resting in its
+    /// stop while the others move, 34 evaluations per 10 ms against DP5's 21), so DP5 takes the next
+    /// calls, twice as many each time it happens again.
+    pub(super) fn after_stiff(&mut self) {
+        if self.next_step_s < STIFF_KEEP_STEP_S {
+            self.stiff_backoff_calls =
+                (2 * self.stiff_backoff_calls).clamp(1, STIFF_MAX_WAIT_CALLS);
+            self.stiff_wait_calls = self.stiff_backoff_calls;
+        } else {
+            self.stiff_backoff_calls = 0;
+        }
+    }
+
+    /// After a DP5 call, `in_contact` whether it started in contact.
+    pub(super) fn after_explicit(&mut self, in_contact: bool) {
+        if in_contact {
+            self.stiff_wait_calls = self.stiff_wait_calls.saturating_sub(1);
+        } else {
+            self.stiff_wait_calls = 0;
+            self.stiff_backoff_calls = 0;
         }
     }
 }
@@ -178,6 +218,8 @@ pub struct IntegratorStats {
     pub accepted: u64,
     /// Rejected steps.
     pub rejected: u64,
+    /// `advance` calls integrated by the Rosenbrock-W method (a joint resting in an end stop).
+    pub stiff_calls: u64,
 }
 
 /// First step when the controller has no history, s: short against every time constant of the plant (the
@@ -416,7 +458,9 @@ pub(super) fn advance_adaptive(
                     error.max(ratio)
                 };
             }
-            if model.in_contact(&y) || model.in_contact(&y_new) {
+            // Tighter only across a kink of the end-stop law (a joint changes piece: strikes, leaves,
+            // passes the damper's ramp): a joint resting in a stop is on one smooth piece.
+            if model.stop_pieces(&y) != model.stop_pieces(&y_new) {
                 error /= settings.contact_tolerance_factor;
             }
             let grow = error.powf(EXPONENT);
@@ -468,6 +512,11 @@ pub(super) fn advance_adaptive(
 /// there, DP5 is held near its stability bound by the stop's mode (≈ 3 ms on the forearm axes, 5 ms on
 /// axis 1) and the implicit steps grow to the whole communication step.
 pub(super) const STIFF_MIN_STEP_S: f64 = 2e-3;
+/// A Rosenbrock-W call that ends proposing a shorter step than this was held by accuracy, not by the
+/// stop's mode (DP5 is held to ≈ 3-5 ms there by stability): DP5 takes the next calls, s.
+pub(super) const STIFF_KEEP_STEP_S: f64 = 4e-3;
+/// Longest wait before the Rosenbrock-W steps are tried again in contact, calls (1.28 s at 10 ms).
+pub const STIFF_MAX_WAIT_CALLS: u32 = 128;
 /// Accepted Rosenbrock steps after which the Jacobian is taken again (1 s of resting in a stop at 10 ms).
 const JACOBIAN_REFRESH_STEPS: u32 = 100;
 /// A proposed step up to this factor longer than the current one keeps the current one (and its LU).

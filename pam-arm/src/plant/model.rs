@@ -10,7 +10,7 @@ use crate::disturbances::Offsets;
 use crate::dynamics::{ArmMasses, mass_matrix_and_bias};
 use crate::hysteresis::{bouc_wen_rate, hysteresis_factor};
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
-use crate::plant::end_stop_torque;
+use crate::plant::{END_STOP_DAMPING_RAMP_RAD, end_stop_torque};
 use crate::pneumatics::{
     GasConstants, chamber_in_out, iso6358_flow_function, valve_path_conductances,
 };
@@ -287,6 +287,32 @@ impl Model {
         (0..AXES).any(|i| {
             let q = y[ANGLE + i];
             q > self.axes[i].angle_max_rad || q < self.axes[i].angle_min_rad
+        })
+    }
+
+    /// Which smooth piece of the end-stop law (`end_stop_torque`) each joint of `y` is on: 0 free, then
+    /// per side (above: 1-3, below: 4-6) inside the damper's 0.1° ramp, deeper, or moving out so fast
+    /// that the law's "never pulls" clamp holds it at zero. The end-stop torque has a kink only where a
+    /// joint changes piece; on one piece the right-hand side is as smooth as in free motion.
+    pub fn stop_pieces(&self, y: &Vector) -> [u8; AXES] {
+        std::array::from_fn(|i| {
+            let axis = &self.axes[i];
+            let (q, v) = (y[ANGLE + i], y[VELOCITY + i]);
+            let (depth, outward, side) = if q > axis.angle_max_rad {
+                (q - axis.angle_max_rad, -v, 1)
+            } else if q < axis.angle_min_rad {
+                (axis.angle_min_rad - q, v, 4)
+            } else {
+                return 0;
+            };
+            let ramp = (depth / END_STOP_DAMPING_RAMP_RAD).min(1.0);
+            if self.end_stop_stiffness * depth - self.end_stop_damping * ramp * outward < 0.0 {
+                side + 2
+            } else if ramp < 1.0 {
+                side
+            } else {
+                side + 1
+            }
         })
     }
 
