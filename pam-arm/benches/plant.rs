@@ -8,54 +8,27 @@
 //! * `resting in an end stop`: the valves centred at 5 V (as `pamsim run dist/pam_arm_plant.fmu`), axis 1
 //!   started 2° below its upper stop and advanced 1.5 s until it rests in it, then one step per iteration
 //!   (the Rosenbrock-W path of the integrator, README "Integrator").
+//! * `excited`: the 90 s valve excitation of the calibration examples (`support/excitation.rs`, the shape
+//!   of `examples/calibrate/make-synthetic-log`: chirps, then steps, axis 1 resting in its upper stop
+//!   from about 10 s) replayed one step per iteration from the datasheet arm at rest (issue 19).
 //! * `reference`: the same closed-loop replay with the fixed-step RK4 at its stability bound (the former
 //!   integrator; the accuracy reference at h/100 is the same code with 100× more substeps).
 //!
 //! Issue 12 asks for CPU time, so the measurement is this thread's time on the CPU
 //! (`CLOCK_THREAD_CPUTIME_ID` through the `cpu-time` crate): on a shared machine a wall clock also counts
 //! the time other processes held the core.
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use pam_arm::{AXES, Integrator, Plant, PlantParameters, SolverSettings};
 use pam_control::{ArmController, ControllerConfig};
 use std::hint::black_box;
 
+#[path = "support/excitation.rs"]
+mod excitation;
+#[path = "support/thread_cpu.rs"]
+mod thread_cpu;
+use thread_cpu::ThreadCpuTime;
+
 const STEP_S: f64 = 0.01;
-
-/// CPU time of the benchmarking thread, ns.
-struct ThreadCpuTime;
-
-static WALL: WallTime = WallTime;
-
-impl Measurement for ThreadCpuTime {
-    type Intermediate = cpu_time::ThreadTime;
-    type Value = f64;
-
-    fn start(&self) -> Self::Intermediate {
-        cpu_time::ThreadTime::now()
-    }
-
-    fn end(&self, start: Self::Intermediate) -> f64 {
-        start.elapsed().as_nanos() as f64
-    }
-
-    fn add(&self, a: &f64, b: &f64) -> f64 {
-        a + b
-    }
-
-    fn zero(&self) -> f64 {
-        0.0
-    }
-
-    fn to_f64(&self, value: &f64) -> f64 {
-        *value
-    }
-
-    fn formatter(&self) -> &dyn ValueFormatter {
-        // Nanoseconds, as the wall clock's values: its formatter prints them.
-        WALL.formatter()
-    }
-}
 
 /// The plant at the demo's start and the valve inputs of its first closed-loop trial.
 fn recorded_first_trial() -> (Plant, Vec<[f64; AXES]>) {
@@ -153,6 +126,12 @@ fn one_step(c: &mut Criterion<ThreadCpuTime>) {
         "plant: one 10 ms step in the demo's closed loop (adaptive)",
         &start,
         &inputs,
+    );
+    replay_steps(
+        c,
+        "plant: one 10 ms step under the calibration's excitation (adaptive)",
+        &Plant::new(PlantParameters::default()).expect("default parameters are valid"),
+        &excitation::excitation(90.0, 11),
     );
     replay_steps(
         c,
