@@ -10,6 +10,7 @@
 use std::sync::LazyLock;
 
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
+use crate::pneumatics::GasConstants;
 use crate::{AXES, ParameterError};
 use pam_kinematics::JOINT_LIMITS_DEG;
 use parameter_table::{
@@ -359,6 +360,21 @@ impl PlantParameters {
     }
 
     /// The Tondu-Lopez constants of the muscles.
+    /// The gas and valve-flow constants of the pneumatics (Eq. 31's gas, ISO 6358's references).
+    pub fn gas_constants(&self) -> GasConstants {
+        GasConstants {
+            gas_constant: self.gas_constant_j_kg_k,
+            temperature_k: self.gas_temperature_k,
+            alpha_in: self.polytropic_in,
+            alpha_out: self.polytropic_out,
+            alpha: self.polytropic_volume,
+            reference_density: self.reference_density_kg_m3,
+            reference_temperature_k: self.reference_temperature_k,
+            critical_ratio: self.valve_critical_ratio,
+            laminar_ratio: self.valve_laminar_ratio,
+        }
+    }
+
     pub fn muscle_constants(&self) -> MuscleConstants {
         MuscleConstants::new(
             self.muscle_inner_radius_m,

@@ -39,7 +39,7 @@ pub const KNOTS_PER_CORRELATION_TIME: f64 = 8.0;
 pub const MAX_CHANNELS: usize = 5;
 
 /// The Catmull-Rom weights of the knots x_{k−1}, x_k, x_{k+1}, x_{k+2} at s ∈ [0, 1].
-fn weights(s: f64) -> [f64; 4] {
+pub(super) fn weights(s: f64) -> [f64; 4] {
     let (s2, s3) = (s * s, s * s * s);
     [
         0.5 * (-s + 2.0 * s2 - s3),

@@ -138,17 +138,7 @@ fn droop_follows_the_previous_flow() {
     let offset = d.step(&p, [5.0; AXES], 0.01, 0.01).supply_offset_pa;
     assert!((offset + 5.0e4).abs() < 1e-6, "{offset}");
     // A full-open filling path from 6 bar into atmosphere draws grams per second.
-    let gas = crate::pneumatics::GasConstants {
-        gas_constant: p.gas_constant_j_kg_k,
-        temperature_k: p.gas_temperature_k,
-        alpha_in: p.polytropic_in,
-        alpha_out: p.polytropic_out,
-        alpha: p.polytropic_volume,
-        reference_density: p.reference_density_kg_m3,
-        reference_temperature_k: p.reference_temperature_k,
-        critical_ratio: p.valve_critical_ratio,
-        laminar_ratio: p.valve_laminar_ratio,
-    };
+    let gas = p.gas_constants();
     let atm = [p.atmospheric_pressure_pa; AXES];
     let open = supply_mass_flow(
         &p,
@@ -421,16 +411,7 @@ fn product_mean_standard_error(rho: f64, m: i64, n: usize) -> f64 {
     (sum / n as f64).sqrt()
 }
 
-/// Catmull-Rom weights (the module's w(s)), for the formulas.
-fn weights_of(s: f64) -> [f64; 4] {
-    let (s2, s3) = (s * s, s * s * s);
-    [
-        0.5 * (-s + 2.0 * s2 - s3),
-        0.5 * (2.0 - 5.0 * s2 + 3.0 * s3),
-        0.5 * (s + 4.0 * s2 - 3.0 * s3),
-        0.5 * (-s2 + s3),
-    ]
-}
+use smooth::weights as weights_of;
 
 /// The correlation of x(t_k + sT) and x(t_k + sT + lag·T) by the formula: wᵀ C w′ / √(v v′), C the
 /// AR(1) covariance of the knots the two cubics use.

@@ -112,17 +112,7 @@ impl Model {
     pub fn new(p: &PlantParameters) -> Self {
         let muscle = p.muscle_constants();
         let mid_angle = p.mid_range_angle_rad();
-        let gas = GasConstants {
-            gas_constant: p.gas_constant_j_kg_k,
-            temperature_k: p.gas_temperature_k,
-            alpha_in: p.polytropic_in,
-            alpha_out: p.polytropic_out,
-            alpha: p.polytropic_volume,
-            reference_density: p.reference_density_kg_m3,
-            reference_temperature_k: p.reference_temperature_k,
-            critical_ratio: p.valve_critical_ratio,
-            laminar_ratio: p.valve_laminar_ratio,
-        };
+        let gas = p.gas_constants();
         Self {
             axes: std::array::from_fn(|i| Axis {
                 pulley_m: p.pulley_radius_m[i],
