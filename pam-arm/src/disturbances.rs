@@ -191,7 +191,12 @@ impl Disturbances {
             values.push(("reset_offset_rad", self.reset_offset_rad[i], -pi, pi));
         }
         for x in self.drift_noise.values().chain(self.wearer_noise.values()) {
-            values.push(("knot", x, -1e3, 1e6));
+            values.push(("knot", x, -1e3, 1e3));
+        }
+        for noise in [&self.drift_noise, &self.wearer_noise] {
+            let (start_s, period_s) = noise.timing();
+            values.push(("knot window start", start_s, -1e15, 1e15));
+            values.push(("knot period", period_s, 1e-6, 1e7));
         }
         match values
             .into_iter()

@@ -35,6 +35,9 @@ use crate::sensors::SplitMix64;
 /// of the path grows with the knot rate).
 pub const KNOTS_PER_CORRELATION_TIME: f64 = 8.0;
 
+/// Knots beyond which [`KnotNoise::advance_to`] jumps instead of stepping.
+pub const FAR_KNOTS: f64 = 1000.0;
+
 /// Most channels of one process (the drift: gas temperature and four rest contractions).
 pub const MAX_CHANNELS: usize = 5;
 
@@ -158,8 +161,18 @@ impl KnotNoise {
         }
     }
 
-    /// Moves the window on until it holds `t_s` (t_k ≤ t < t_k + T).
+    /// Moves the window on until it holds `t_s` (t_k ≤ t < t_k + T). More than [`FAR_KNOTS`] knots on
+    /// (a process switched on late, a far time), the window jumps there with four knots drawn from the
+    /// stationary law: after 1000 knots (125 τ) the correlation with the old ones is e^{−125} = 0 in
+    /// double precision, so this is the same law, in bounded time.
     pub fn advance_to(&mut self, t_s: f64, tau_s: f64) {
+        let w = &self.window;
+        if (t_s - w.start_s) / w.period_s > FAR_KNOTS {
+            let knots = ((t_s - w.start_s) / w.period_s).floor();
+            let start_s = w.start_s + knots * w.period_s;
+            let rng = self.rng;
+            *self = KnotNoise::new(self.channels, tau_s, start_s, true, rng);
+        }
         while t_s >= self.window.end_s() {
             self.shift(tau_s);
         }
@@ -175,14 +188,14 @@ impl KnotNoise {
         }
     }
 
-    /// Every knot value and the period (a restored state is checked: `plant/restore.rs`).
+    /// Every knot value (a restored state is checked: `plant/restore.rs`).
     pub(crate) fn values(&self) -> impl Iterator<Item = f64> + '_ {
-        self.window
-            .knots
-            .iter()
-            .flatten()
-            .copied()
-            .chain([self.window.period_s])
+        self.window.knots.iter().flatten().copied()
+    }
+
+    /// The window's start and period, s (checked on restore: a period ≤ 0 would never move on).
+    pub(crate) fn timing(&self) -> (f64, f64) {
+        (self.window.start_s, self.window.period_s)
     }
 }
 

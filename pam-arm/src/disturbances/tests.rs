@@ -563,3 +563,20 @@ fn knot_noise_path_is_continuous_with_its_slope_at_the_knots() {
         );
     }
 }
+
+#[test]
+fn knot_noise_reaches_a_far_time_at_once_and_a_bad_window_is_refused() {
+    let mut noise = KnotNoise::new(1, 1.0, 0.0, false, SplitMix64::new(3));
+    noise.advance_to(1.0e9, 1.0);
+    let w = noise.window();
+    assert!(w.start_s <= 1.0e9 && 1.0e9 < w.end_s(), "{w:?}");
+    assert!(w.value(1.0e9)[0].is_finite());
+    // A restored state whose knot period could never move the window on is refused, naming it.
+    let d = Disturbances::new(&with(|p| p.wearer_torque_std_n_m = 1.0));
+    assert!(d.check_restored().is_ok());
+    let mut json = serde_json::to_value(d).unwrap();
+    json["wearer_noise"]["window"]["period_s"] = serde_json::json!(0.0);
+    let bad: Disturbances = serde_json::from_value(json).unwrap();
+    let error = bad.check_restored().unwrap_err().to_string();
+    assert!(error.contains("knot period"), "{error}");
+}
