@@ -428,8 +428,15 @@ impl Plant {
         let base = m.drift_base();
         m.supply_pa += held.supply_offset_pa;
         let varying = varying.as_ref().map(|v| (v, base));
+        // The wearer's torque: followed through the call by the right-hand side when it varies
+        // (`Varying`), else the held value (0 when off).
+        let wearer = if varying.is_some() {
+            [0.0; AXES]
+        } else {
+            held.interaction_torque_n_m
+        };
         let external: [f64; AXES] =
-            std::array::from_fn(|i| self.external_torque_n_m[i] + held.interaction_torque_n_m[i]);
+            std::array::from_fn(|i| self.external_torque_n_m[i] + wearer[i]);
         let spool = SpoolLag {
             start: self.state.spool,
             set_point: held

@@ -580,3 +580,47 @@ fn knot_noise_reaches_a_far_time_at_once_and_a_bad_window_is_refused() {
     let error = bad.check_restored().unwrap_err().to_string();
     assert!(error.contains("knot period"), "{error}");
 }
+
+#[test]
+fn the_wearer_acts_once_with_its_path_through_the_call() {
+    // Over a few calls the plant with the wearer on follows the same plant without it whose external
+    // torque is held at the wearer's value at each call's start (the former model), up to the
+    // torque's change within a call; a torque added twice would double the deflection instead.
+    let p = with(|p| {
+        p.wearer_torque_std_n_m = 2.0;
+        p.wearer_bandwidth_hz = 1.0;
+    });
+    let quiet = PlantParameters {
+        wearer_torque_std_n_m: 0.0,
+        ..p.clone()
+    };
+    let mut pushed = Plant::new(p).unwrap();
+    let mut held = Plant::new(quiet.clone()).unwrap();
+    let mut still = Plant::new(quiet).unwrap();
+    let u = pushed.holding_valve_inputs();
+    for _ in 0..50 {
+        let mut ahead = pushed.clone();
+        ahead.advance(u, 0.01).unwrap();
+        held.set_external_torque(ahead.disturbances().interaction_torque_n_m())
+            .unwrap();
+        for plant in [&mut pushed, &mut held, &mut still] {
+            plant.advance(u, 0.01).unwrap();
+        }
+    }
+    let (a, b, c) = (
+        pushed.outputs().joint_angle_rad,
+        held.outputs().joint_angle_rad,
+        still.outputs().joint_angle_rad,
+    );
+    for i in 0..AXES {
+        let deflection = (b[i] - c[i]).abs();
+        assert!(deflection > 1e-5, "axis {}: no deflection", i + 1);
+        assert!(
+            (a[i] - b[i]).abs() < 0.2 * deflection,
+            "axis {}: {} vs held {} (deflection {deflection})",
+            i + 1,
+            a[i],
+            b[i]
+        );
+    }
+}
