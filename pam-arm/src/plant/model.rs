@@ -6,10 +6,11 @@
 //! where a function there would recompute a constant (the muscle's κ_max is a square root, the ISO 6358
 //! coefficient ρ₀√(T₀/T) another), the constant is cached here and the tests pin both forms together.
 
+use crate::disturbances::Offsets;
 use crate::dynamics::{ArmMasses, mass_matrix_and_bias};
 use crate::hysteresis::{bouc_wen_rate, hysteresis_factor};
 use crate::muscle::{MAX_STRETCH, MuscleConstants};
-use crate::plant::end_stop_torque;
+use crate::plant::{END_STOP_DAMPING_RAMP_RAD, end_stop_torque};
 use crate::pneumatics::{
     GasConstants, chamber_in_out, iso6358_flow_function, valve_path_conductances,
 };
@@ -67,6 +68,13 @@ pub(super) struct AxisForces {
     pub torque: f64,
 }
 
+/// The undisturbed values the varying disturbances are added to.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct DriftBase {
+    pub temperature_k: f64,
+    pub contraction: [f64; AXES],
+}
+
 /// Everything the equations need, derived once from the parameters.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Model {
@@ -104,17 +112,7 @@ impl Model {
     pub fn new(p: &PlantParameters) -> Self {
         let muscle = p.muscle_constants();
         let mid_angle = p.mid_range_angle_rad();
-        let gas = GasConstants {
-            gas_constant: p.gas_constant_j_kg_k,
-            temperature_k: p.gas_temperature_k,
-            alpha_in: p.polytropic_in,
-            alpha_out: p.polytropic_out,
-            alpha: p.polytropic_volume,
-            reference_density: p.reference_density_kg_m3,
-            reference_temperature_k: p.reference_temperature_k,
-            critical_ratio: p.valve_critical_ratio,
-            laminar_ratio: p.valve_laminar_ratio,
-        };
+        let gas = p.gas_constants();
         Self {
             axes: std::array::from_fn(|i| Axis {
                 pulley_m: p.pulley_radius_m[i],
@@ -164,6 +162,38 @@ impl Model {
             },
             hysteresis: p.hysteresis,
             hysteresis_half_width: p.hysteresis_half_width,
+        }
+    }
+
+    /// This model with the varying disturbances of one instant (`disturbances::Varying`): the drift of
+    /// the gas temperature (R T and ρ₀√(T₀/T) of Eq. 31 and ISO 6358) and of the
+    /// rest contractions (Eq. 27's pretension), kept inside the table's ranges as
+    /// `Disturbances::drifted_parameters` keeps them, from the undrifted values `base`.
+    pub fn with_offsets(&self, offsets: &Offsets, base: &DriftBase) -> Model {
+        let mut m = *self;
+        if let Some((temperature, contraction)) = offsets.drift {
+            let t = (base.temperature_k + temperature).clamp(250.0, 350.0);
+            m.gas.temperature_k = t;
+            m.gas_rt = m.gas.gas_constant * t;
+            m.flow_coefficient =
+                m.gas.reference_density * (m.gas.reference_temperature_k / t).sqrt();
+            for (axis, (rest, offset)) in m
+                .axes
+                .iter_mut()
+                .zip(base.contraction.iter().zip(contraction))
+            {
+                axis.mid_contraction = (rest + offset).clamp(0.0, 0.25);
+            }
+        }
+        m
+    }
+
+    /// What [`with_offsets`](Self::with_offsets) offsets: this model's gas temperature and rest
+    /// contractions.
+    pub fn drift_base(&self) -> DriftBase {
+        DriftBase {
+            temperature_k: self.gas.temperature_k,
+            contraction: self.axes.map(|a| a.mid_contraction),
         }
     }
 
@@ -247,6 +277,32 @@ impl Model {
         (0..AXES).any(|i| {
             let q = y[ANGLE + i];
             q > self.axes[i].angle_max_rad || q < self.axes[i].angle_min_rad
+        })
+    }
+
+    /// Which smooth piece of the end-stop law (`end_stop_torque`) each joint of `y` is on: 0 free, then
+    /// per side (above: 1-3, below: 4-6) inside the damper's 0.1° ramp, deeper, or moving out so fast
+    /// that the law's "never pulls" clamp holds it at zero. The end-stop torque has a kink only where a
+    /// joint changes piece; on one piece the right-hand side is as smooth as in free motion.
+    pub fn stop_pieces(&self, y: &Vector) -> [u8; AXES] {
+        std::array::from_fn(|i| {
+            let axis = &self.axes[i];
+            let (q, v) = (y[ANGLE + i], y[VELOCITY + i]);
+            let (depth, outward, side) = if q > axis.angle_max_rad {
+                (q - axis.angle_max_rad, -v, 1)
+            } else if q < axis.angle_min_rad {
+                (axis.angle_min_rad - q, v, 4)
+            } else {
+                return 0;
+            };
+            let ramp = (depth / END_STOP_DAMPING_RAMP_RAD).min(1.0);
+            if self.end_stop_stiffness * depth - self.end_stop_damping * ramp * outward < 0.0 {
+                side + 2
+            } else if ramp < 1.0 {
+                side
+            } else {
+                side + 1
+            }
         })
     }
 
