@@ -30,6 +30,7 @@ pub mod fmi3_import;
 pub mod problem;
 mod structure;
 mod structure_checks;
+pub mod text;
 mod validate;
 pub mod values;
 mod variables;

@@ -191,7 +191,10 @@ pub fn run_cli(args: &[String]) -> ExitCode {
     let options = match parsed.options() {
         Ok(o) => o,
         Err(message) => {
-            eprintln!("pamsim rig: {}", fmi2_export::compact_numbers(&message));
+            eprintln!(
+                "pamsim rig: {}",
+                model_description::text::compact_numbers(&message)
+            );
             return ExitCode::from(2);
         }
     };
@@ -218,7 +221,7 @@ pub fn run_cli(args: &[String]) -> ExitCode {
         drop(handle);
         eprintln!(
             "pamsim rig: interrupted at t = {} s of session {} (valves centred)",
-            fmi2_export::readable(status.time_s),
+            model_description::text::readable(status.time_s),
             status.sessions
         );
         return ExitCode::from(INTERRUPTED);

@@ -273,7 +273,7 @@ impl log::Log for StderrLogger {
     }
     fn log(&self, record: &log::Record) {
         if self.enabled(record.metadata()) {
-            let text = fmi2_export::compact_numbers(&record.args().to_string());
+            let text = model_description::text::compact_numbers(&record.args().to_string());
             eprintln!("{:<5} {text}", record.level());
         }
     }
@@ -322,7 +322,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> i32
             // Numbers short: no 300-digit number in any message (issue 20 finding 16).
             eprintln!(
                 "error: {}",
-                fmi2_export::compact_numbers(&error.to_string())
+                model_description::text::compact_numbers(&error.to_string())
             );
             exit_code(&error)
         }

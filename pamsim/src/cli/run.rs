@@ -80,7 +80,7 @@ pub(super) fn command(
 
 /// The outcome in one line, numbers short (issue 20 finding 16).
 pub(super) fn stop_text(stop: &Stop) -> String {
-    fmi2_export::compact_numbers(&stop.describe())
+    model_description::text::compact_numbers(&stop.describe())
 }
 
 /// Checks every output path before anything runs (issue 9 item 9): none is another output, none
@@ -230,15 +230,15 @@ fn report_outcome(outcome: &Outcome, accept_discard: bool) -> Result<i32> {
         } if cosim::interrupt::requested() => {
             eprintln!(
                 "error: interrupted at t = {} (the step under way failed: {})",
-                fmi2_export::readable(*last_good_time),
-                fmi2_export::compact_numbers(&error.to_string())
+                model_description::text::readable(*last_good_time),
+                model_description::text::compact_numbers(&error.to_string())
             );
             Ok(interrupt::EXIT_CODE)
         }
         Stop::Failed { error, .. } => {
             eprintln!(
                 "error: {}",
-                fmi2_export::compact_numbers(&error.to_string())
+                model_description::text::compact_numbers(&error.to_string())
             );
             Ok(cosim_exit_code(error))
         }
