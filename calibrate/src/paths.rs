@@ -1,8 +1,8 @@
 //! What a calibration reads and what it writes, and the rule that it never writes over what it
 //! reads (issue 20 finding 4: a measured file in the output folder under an output's name,
 //! `fitted.ssv` or `evaluations.csv`, was overwritten by the calibration reading it). Checked
-//! before anything is written. Narrow to `calibrate` (its own outputs against its own inputs)
-//! until pamsim has one rule for every path a user gives.
+//! before anything is written, with the criterion of pamsim's one rule for every path a user
+//! gives ([`fmi_import::user_file`]).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use super::config::Config;
 use super::experiment::measured_path;
 use crate::{Error, Result};
+use fmi_import::user_file;
 
 /// Every file a calibration of `config` reads: the config, the system, the measured and the input
 /// files (after `--data`).
@@ -60,19 +61,16 @@ pub(crate) fn outputs(out: &Path, config: &Config) -> Vec<PathBuf> {
     names.into_iter().map(|name| out.join(name)).collect()
 }
 
-fn same_file(a: &Path, b: &Path) -> bool {
-    use std::os::unix::fs::MetadataExt;
-    match (std::fs::metadata(a), std::fs::metadata(b)) {
-        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
-        _ => false,
-    }
-}
-
-/// Refuses when an output is one of the inputs (the same file, by device and inode: links and
-/// other spellings of the path included), naming both.
+/// Refuses when an output is one of the inputs, naming both: the same file by the one rule for a
+/// user's file ([`fmi_import::user_file::same_file`]: the same path after `.`, `..` and links, or
+/// the same device and inode). Checked here, not through the process-wide table of declared
+/// outputs, because calibrate is also a library: a caller may well read `fitted.ssv` next.
 pub(crate) fn refuse_overwrite(outputs: &[PathBuf], inputs: &[(String, PathBuf)]) -> Result<()> {
     for output in outputs {
-        if let Some((what, input)) = inputs.iter().find(|(_, input)| same_file(output, input)) {
+        if let Some((what, input)) = inputs
+            .iter()
+            .find(|(_, input)| user_file::same_file(output, input))
+        {
             return Err(Error::Usage(format!(
                 "the output {} is {what} ({}): refusing to overwrite an input (move it out of the output folder or choose another --out-dir)",
                 output.display(),

@@ -83,6 +83,14 @@ fn refuse(path: &Path, kind: std::io::ErrorKind, text: String) -> Error {
     Error::io(path, std::io::Error::new(kind, text))
 }
 
+/// Whether `a` and `b` are one file by this rule: the same path after `.`, `..` and links are
+/// resolved, or the same device and inode (a hard link). What [`check_not_output`] applies to the
+/// declared outputs, for a caller that compares two paths of its own.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    let id = |p: &Path| fs::metadata(p).ok().map(|m| (m.dev(), m.ino()));
+    resolved(a) == resolved(b) || id(a).is_some_and(|x| id(b) == Some(x))
+}
+
 /// The declared output (what, path) that `path` (with device and inode `id`, when known) is.
 fn output_at(path: &Path, id: Option<(u64, u64)>) -> Option<(String, PathBuf)> {
     let guard = lock();

@@ -13,7 +13,7 @@
 //! | `sweep merge` | the summaries | `--out` |
 //! | `ssp create` | the `--fmu` files | the `.ssp` |
 //! | `ssp show` | system | - |
-//! | `calibrate`, `design` | config, `--data`, the config's files and `--resume` log | (the calibrate crate's own check) |
+//! | `calibrate`, `design` | config, `--data`, the config's files and `--resume` log | checked by the calibrate crate (`calibrate::paths`, with the rule's `same_file`), which knows the output folder |
 //! | `rig` | `--parameter-set` | `--dcpx` (declared by `rig_emulator::run_cli`) |
 
 use super::*;
