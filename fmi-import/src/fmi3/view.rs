@@ -133,7 +133,7 @@ fn initial(initial: schema::Initial) -> Initial {
 }
 
 /// The FMI 2.0-shaped value of element `k` of `variable`.
-fn value_type(variable: &Variable, k: usize) -> VariableType {
+fn value_type(md: &Fmi3Description, variable: &Variable, k: usize) -> VariableType {
     let start = variable.numeric_start().and_then(|s| s.get(k).copied());
     let (min, max) = variable.range();
     match variable.kind() {
@@ -143,7 +143,7 @@ fn value_type(variable: &Variable, k: usize) -> VariableType {
                 Variable::Float32(v) => v.nominal.map(f64::from),
                 _ => None,
             };
-            let (unit, display_unit) = variable.unit();
+            let (unit, display_unit) = md.unit_of(variable);
             VariableType::Real(RealType {
                 unit: unit.map(str::to_string),
                 display_unit: display_unit.map(str::to_string),
@@ -203,7 +203,7 @@ pub fn scalar_view(md: &Fmi3Description) -> Result<(ModelDescription, Vec<Elemen
                 causality: causality(variable.causality()),
                 variability: variability(variable.variability()),
                 initial: variable.declared_initial().map(initial),
-                value: value_type(variable, index),
+                value: value_type(md, variable, index),
             });
             elements.push(Element {
                 access,
@@ -306,7 +306,15 @@ fn units(md: &Fmi3Description) -> Vec<Unit> {
                     factor: b.factor,
                     offset: b.offset,
                 }),
-            display_units: Vec::new(),
+            // FMI 2.0 has no `inverse` display unit: those are left out of the view.
+            display_units: (unit.display_units.iter())
+                .filter(|d| d.inverse != Some(true))
+                .map(|d| model_description::DisplayUnit {
+                    name: d.name.clone(),
+                    factor: d.factor,
+                    offset: d.offset,
+                })
+                .collect(),
         })
         .collect()
 }
@@ -379,5 +387,37 @@ mod tests {
         assert_eq!(outputs[1].index, 6);
         assert_eq!(outputs[1].dependencies, Some(vec![3, 4]));
         assert!(view.co_simulation.unwrap().can_get_and_set_fmu_state);
+    }
+
+    #[test]
+    fn a_variable_takes_unit_and_display_unit_from_its_declared_type() {
+        let xml = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{t}">
+  <CoSimulation modelIdentifier="m"/>
+  <UnitDefinitions>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/><DisplayUnit name="per" inverse="true"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions><Float64Type name="angle" unit="rad" displayUnit="deg"/></TypeDefinitions>
+  <ModelVariables>
+    <Float64 name="a" valueReference="1" causality="output" declaredType="angle"/>
+    <Float64 name="b" valueReference="2" causality="output" declaredType="angle" displayUnit="rad"/>
+  </ModelVariables>
+  <ModelStructure><Output valueReference="1"/><Output valueReference="2"/></ModelStructure>
+</fmiModelDescription>"#;
+        let md = Fmi3Description::from_xml(xml).expect("parses");
+        let (view, _) = scalar_view(&md).expect("view");
+        let units = |k: usize| match &view.model_variables[k].value {
+            VariableType::Real(r) => (r.unit.clone(), r.display_unit.clone()),
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(units(0), (Some("rad".into()), Some("deg".into())));
+        assert_eq!(units(1), (Some("rad".into()), Some("rad".into())));
+        let rad = &view.unit_definitions[0];
+        let names: Vec<&str> = rad.display_units.iter().map(|d| d.name.as_str()).collect();
+        assert_eq!(
+            names,
+            ["deg"],
+            "the inverse display unit has no FMI 2.0 form"
+        );
     }
 }

@@ -434,17 +434,31 @@ fn check_causality(v: &Variable, at: &str, f: &mut Findings) {
     check_start(v, at, f);
 }
 
+impl Fmi3Description {
+    /// `(unit, displayUnit)` of a float variable, each taken from its declared type where the
+    /// variable gives none (FMI 3.0 section 2.4.4: a type's attributes are its variables'
+    /// defaults).
+    pub fn unit_of<'a>(&'a self, v: &'a Variable) -> (Option<&'a str>, Option<&'a str>) {
+        let (unit, display_unit) = v.unit();
+        let declared = v.declared_type();
+        let definition =
+            declared.and_then(|d| type_definitions(self).iter().find(|t| type_name(t) == d));
+        let (type_unit, type_display) = match definition {
+            Some(TypeDefinition::Float64(t)) => (t.unit.as_deref(), t.display_unit.as_deref()),
+            Some(TypeDefinition::Float32(t)) => (t.unit.as_deref(), t.display_unit.as_deref()),
+            _ => (None, None),
+        };
+        (unit.or(type_unit), display_unit.or(type_display))
+    }
+}
+
 fn check_type(md: &Fmi3Description, v: &Variable, at: &str, f: &mut Findings) {
     let declared = v.declared_type();
     let definition = declared.and_then(|d| type_definitions(md).iter().find(|t| type_name(t) == d));
-    // A variable without a unit has the unit of its declared type.
-    let (unit, display_unit) = v.unit();
-    let inherited = match definition {
-        Some(TypeDefinition::Float64(t)) => t.unit.as_deref(),
-        Some(TypeDefinition::Float32(t)) => t.unit.as_deref(),
-        _ => None,
-    };
-    check_unit(md, unit.or(inherited), display_unit, at, f);
+    // A variable without a unit has the unit of its declared type (its displayUnit is checked
+    // where it is written: on the variable here, on the type with the type definitions).
+    let (unit, _) = md.unit_of(v);
+    check_unit(md, unit, v.unit().1, at, f);
     let Some(declared) = declared else {
         return;
     };

@@ -94,7 +94,7 @@ pub fn info_text_fmi3(description: &Fmi3Description) -> String {
             lower_first(&causality),
             format!("{:?}", variable.kind()),
             start,
-            variable.unit().0.unwrap_or_default(),
+            description.unit_of(variable).0.unwrap_or_default(),
             dimensions
         ));
     }
