@@ -29,6 +29,15 @@ impl std::fmt::Display for Status {
     }
 }
 
+/// The status as the standard of `function` names it: `fmi3Error` for an `fmi3*` call.
+fn status_of(function: &str, status: &Status) -> String {
+    let name = status.to_string();
+    match function.starts_with("fmi3") {
+        true => name.replacen("fmi2", "fmi3", 1),
+        false => name,
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     #[error("{path}: {source}")]
@@ -43,7 +52,7 @@ pub enum Error {
     #[error("{path}: {reason}")]
     Library { path: PathBuf, reason: String },
     /// An FMI call returned fmi2Discard: the step (or call) was not done; the last good state stands.
-    #[error("{instance}: {function} returned fmi2Discard{}", message_suffix(.message))]
+    #[error("{instance}: {function} returned {}{}", status_of(function, &Status::Discard), message_suffix(.message))]
     Discard {
         instance: String,
         function: &'static str,
@@ -56,7 +65,7 @@ pub enum Error {
     #[error("{instance} ended the simulation at t = {time}")]
     Terminated { instance: String, time: f64 },
     /// An FMI call returned fmi2Error, fmi2Fatal, fmi2Pending or an unknown status.
-    #[error("{instance}: {function} returned {status}{}", message_suffix(.message))]
+    #[error("{instance}: {function} returned {}{}", status_of(function, status), message_suffix(.message))]
     Fmi {
         instance: String,
         function: &'static str,
@@ -91,3 +100,26 @@ impl Error {
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_status_is_named_in_the_standard_of_the_call() {
+        let error = |function| Error::Fmi {
+            instance: "x".into(),
+            function,
+            status: Status::Error,
+            message: None,
+        };
+        assert_eq!(
+            error("fmi3SetUInt64").to_string(),
+            "x: fmi3SetUInt64 returned fmi3Error"
+        );
+        assert_eq!(
+            error("fmi2DoStep").to_string(),
+            "x: fmi2DoStep returned fmi2Error"
+        );
+    }
+}
