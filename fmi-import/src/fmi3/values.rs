@@ -96,9 +96,27 @@ impl Instance3 {
             })
     }
 
+    /// Refuses to write a structural parameter: pamsim does not enter Configuration Mode (FMI 3.0
+    /// section 3.2.3), so an array's size is what the description's start values make it, and
+    /// a value the FMU would take only there is refused here, naming the variable.
+    fn refuse_structural(&self, reference: u32) -> Result<()> {
+        use model_description::fmi3_import::schema::Causality;
+        match self.fmu().description.variable_by_reference(reference) {
+            Some(v) if v.causality() == Causality::StructuralParameter => {
+                Err(Error::Usage(format!(
+                    "{}: `{}` is a structural parameter: pamsim keeps structural parameters at their start values (it does not enter FMI 3.0 Configuration Mode), so array sizes are the description's",
+                    self.name(),
+                    v.name()
+                )))
+            }
+            _ => Ok(()),
+        }
+    }
+
     /// Writes one scalar variable: a Real to a float, an Integer to any integer type (refused
     /// outside the type's range, naming it), a Boolean, a String.
     pub fn set_value(&mut self, reference: u32, value: &Value) -> Result<()> {
+        self.refuse_structural(reference)?;
         let access = self.access_of(reference)?;
         match (value, access) {
             (Value::Real(v), Access::Float64 | Access::Float32) => {
@@ -123,6 +141,7 @@ impl Instance3 {
     /// Writes an integer to a scalar variable of any integer type (Int64, UInt64 and UInt32 take
     /// values past FMI 2.0's Integer), refused outside the type's range, naming it.
     pub fn set_wide_integer(&mut self, reference: u32, value: i128) -> Result<()> {
+        self.refuse_structural(reference)?;
         let access = self.access_of(reference)?;
         let name = self.name().to_string();
         let (min, max): (i128, i128) = match access {

@@ -167,6 +167,21 @@ fn an_integer_parameter_outside_its_type_is_refused_naming_the_range() {
 }
 
 #[test]
+fn a_structural_parameter_is_refused_not_passed_to_the_fmu() {
+    // pamsim does not enter Configuration Mode: array sizes stay the description's.
+    let fmu = test_fmu("types3");
+    let options = RunOptions {
+        parameters: vec![("types3.n".to_string(), "5".to_string())],
+        ..RunOptions::default()
+    };
+    let error = last_row(&fmu, options).unwrap_err().to_string();
+    assert!(
+        error.contains("`n` is a structural parameter") && error.contains("Configuration Mode"),
+        "{error}"
+    );
+}
+
+#[test]
 fn an_array_input_fed_in_part_is_refused() {
     let fmu = test_fmu("types3");
     let options = RunOptions {
