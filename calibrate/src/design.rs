@@ -620,16 +620,7 @@ pub fn design(args: &DesignOptions) -> Result<(Designed, DesignConfig, Config, P
     let grid_step = config.experiments[index].step.unwrap_or(0.01);
     let out = (args.out_dir.clone())
         .unwrap_or_else(|| crate::beside_config(&args.config, &config, "design"));
-    // Never over a file it reads, but the designed experiment's own input file: `design` writes
-    // the new excitation there on purpose (the workflow's next step records with it).
-    let outputs = ["design-input.csv", "design.md", "design.png"].map(|name| out.join(name));
-    let designed_input = config.experiments[index]
-        .input
-        .as_ref()
-        .map(|p| config.resolve(p));
-    let mut inputs = super::paths::inputs(&args.config, &config, &Default::default());
-    inputs.retain(|(_, path)| Some(path) != designed_input.as_ref());
-    super::paths::refuse_overwrite(&outputs, &inputs)?;
+    super::paths::refuse_design_overwrite(&args.config, &config, index, &out)?;
     let pool = super::optimizer::worker_pool(config.optimizer.jobs)?;
     // The designed experiment need not have an input file yet: without one there is no
     // configured excitation to compare with.

@@ -80,3 +80,20 @@ pub(crate) fn refuse_overwrite(outputs: &[PathBuf], inputs: &[(String, PathBuf)]
     }
     Ok(())
 }
+
+/// `pamsim design`'s outputs in `out` against every file of `config` but the designed experiment's
+/// (number `index`) own input file: `design` writes the new excitation there on purpose (the
+/// workflow's next step records with it).
+pub(crate) fn refuse_design_overwrite(
+    config_path: &Path,
+    config: &Config,
+    index: usize,
+    out: &Path,
+) -> Result<()> {
+    let outputs = ["design-input.csv", "design.md", "design.png"].map(|name| out.join(name));
+    let designed = config.experiments[index].input.as_ref();
+    let designed = designed.map(|p| config.resolve(p));
+    let mut inputs = self::inputs(config_path, config, &BTreeMap::new());
+    inputs.retain(|(_, path)| Some(path) != designed.as_ref());
+    refuse_overwrite(&outputs, &inputs)
+}

@@ -173,3 +173,21 @@ def test_designed_excitation_identifies_what_check_called_identifiable(closed_lo
             assert float(row["simultaneous95_low"]) <= value <= float(row["simultaneous95_high"]), (seed, name, row)
             marginal.append(float(row["ci95_low"]) <= value <= float(row["ci95_high"]))
     assert sum(marginal) >= 0.8 * len(marginal), marginal
+
+
+def test_design_never_writes_over_a_file_it_reads(tmp_path, plant_fmu):
+    """Issue 20 finding 4 for `pamsim design`: a measured file that sits in the output folder under
+    an output's name is refused before anything is written (the designed experiment's own input
+    file is the one file design writes on purpose)."""
+    design_dir = tmp_path / "design"
+    design_dir.mkdir()
+    measured = design_dir / "design.md"
+    measured.write_text("time,angle[1]\n0,0\n")
+    config = tmp_path / "identify.toml"
+    config.write_text(config_text(plant_fmu, CANDIDATES, design_dir, measured))
+    result = subprocess.run([pamsim_binary(), "design", str(config), "--out-dir", str(design_dir)],
+                            capture_output=True, text=True)
+    assert result.returncode == 2, result.stderr + result.stdout
+    assert "refusing to overwrite" in result.stderr and "design.md" in result.stderr, result.stderr
+    assert measured.read_text() == "time,angle[1]\n0,0\n"
+    assert not (design_dir / "design-input.csv").exists()
