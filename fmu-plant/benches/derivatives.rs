@@ -9,10 +9,10 @@
 //!   shared body).
 //!
 //! The measurement is this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, crate `cpu-time`), as in
-//! `pam-arm/benches/plant.rs`: on the shared machine a wall clock also counts other processes.
+//! `pam-arm/benches/plant.rs`, whose measurement it includes: on the shared machine a wall clock also
+//! counts other processes.
 //!
 //! Run: `cargo bench -p fmu-plant --bench derivatives`.
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi2_export::CoSimModel;
 use fmi2_export::sys::*;
@@ -38,40 +38,9 @@ const COMMANDS: [f64; 4] = [7.0, 6.0, 4.0, 6.5];
 
 const NX: usize = 26;
 
-/// CPU time of the benchmarking thread, ns.
-struct ThreadCpuTime;
-
-static WALL: WallTime = WallTime;
-
-impl Measurement for ThreadCpuTime {
-    type Intermediate = cpu_time::ThreadTime;
-    type Value = f64;
-
-    fn start(&self) -> Self::Intermediate {
-        cpu_time::ThreadTime::now()
-    }
-
-    fn end(&self, start: Self::Intermediate) -> f64 {
-        start.elapsed().as_nanos() as f64
-    }
-
-    fn add(&self, a: &f64, b: &f64) -> f64 {
-        a + b
-    }
-
-    fn zero(&self) -> f64 {
-        0.0
-    }
-
-    fn to_f64(&self, value: &f64) -> f64 {
-        *value
-    }
-
-    fn formatter(&self) -> &dyn ValueFormatter {
-        // Nanoseconds, as the wall clock's values: its formatter prints them.
-        WALL.formatter()
-    }
-}
+#[path = "../../pam-arm/benches/support/thread_cpu.rs"]
+mod thread_cpu;
+use thread_cpu::ThreadCpuTime;
 
 fn bench(c: &mut Criterion<ThreadCpuTime>) {
     let recorder = Recorder::new();

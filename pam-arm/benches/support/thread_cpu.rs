@@ -1,6 +1,6 @@
 //! Criterion's measurement of this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID` through `cpu-time`): on a
 //! shared machine a wall clock also counts the time other processes held the core. Shared by the
-//! benches (`#[path]`-included: pam-arm's `plant`, and open to fmu-plant's `derivatives`).
+//! benches (`#[path]`-included: pam-arm's `plant` and fmu-plant's `derivatives`).
 use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 
 /// CPU time of the benchmarking thread, ns.
