@@ -13,7 +13,7 @@ fn here() -> PathBuf {
 }
 
 fn corpus() -> PathBuf {
-    std::env::var_os("PAMSIM_FMI_CORPUS")
+    std::env::var_os("FMI_CORPUS")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
             PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus")

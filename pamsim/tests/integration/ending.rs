@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use crate::cli::{pamsim, ssp_create};
 use crate::support::{out_dir, test_fmu, write_zip};
 
-/// `../shared/fmi-corpus` of the repository (or `$PAMSIM_FMI_CORPUS`).
+/// `../shared/fmi-corpus` of the repository (or `$FMI_CORPUS`, as every corpus test reads it).
 fn corpus() -> PathBuf {
-    std::env::var_os("PAMSIM_FMI_CORPUS")
+    std::env::var_os("FMI_CORPUS")
         .map(PathBuf::from)
         .unwrap_or_else(|| {
             PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shared/fmi-corpus")
